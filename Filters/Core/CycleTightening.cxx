@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CycleTightening.h"
+
+#include <cmath>
+
+namespace curvaturecycles
+{
+
+namespace
+{
+
+double Distance(const SurfaceMesh& m, Id a, Id b)
+{
+  const double* p = &m.Points[3 * static_cast<size_t>(a)];
+  const double* q = &m.Points[3 * static_cast<size_t>(b)];
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+    (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+/** The walk as a circular doubly linked list, so local moves cost O(1). */
+struct Walk
+{
+  std::vector<Id> Vertex, Prev, Next;
+  std::vector<unsigned char> Alive;
+  Id Live = 0;
+  Id Add(Id v)
+  {
+    this->Vertex.push_back(v);
+    this->Prev.push_back(NoId);
+    this->Next.push_back(NoId);
+    this->Alive.push_back(1);
+    ++this->Live;
+    return static_cast<Id>(this->Vertex.size()) - 1;
+  }
+  void Link(Id a, Id b)
+  {
+    this->Next[a] = b;
+    this->Prev[b] = a;
+  }
+  void Kill(Id a)
+  {
+    this->Alive[a] = 0;
+    --this->Live;
+  }
+};
+
+/** Third vertex w of a real triangle on either side of edge u-v, if the walk goes u-v-w. */
+bool TriangleShortcut(const SurfaceMesh& m, Id u, Id v, Id w)
+{
+  const Id e = FindEdge(m, u, v);
+  if (e == NoId)
+  {
+    return false;
+  }
+  for (Id h : m.EdgeHalfEdges[e])
+  {
+    const Id f = m.HalfEdgeFace[h];
+    if (!m.IsVirtualFace(f) && m.FaceOffsets[f + 1] - m.FaceOffsets[f] == 3 &&
+      m.Origin(m.Prev(h)) == w)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/** Ring neighbours of v in ccw order, or empty if a face at v is virtual or not a triangle. */
+bool TriangleRing(const SurfaceMesh& m, Id v, std::vector<Id>& ring)
+{
+  ring.clear();
+  const Id h0 = m.VertexHalfEdge[v];
+  Id h = h0;
+  do
+  {
+    const Id f = m.HalfEdgeFace[h];
+    if (m.IsVirtualFace(f) || m.FaceOffsets[f + 1] - m.FaceOffsets[f] != 3)
+    {
+      return false;
+    }
+    ring.push_back(m.Target(h));
+    h = m.RotateCcw(h);
+  } while (h != h0);
+  return true;
+}
+
+/** Shorter ring arc from u to w around v (excluding u and w), if shorter than u-v-w. */
+bool ShorterRingArc(const SurfaceMesh& m, Id u, Id v, Id w, std::vector<Id>& ring,
+  std::vector<Id>& arc)
+{
+  if (!TriangleRing(m, v, ring))
+  {
+    return false;
+  }
+  const Id n = static_cast<Id>(ring.size());
+  Id iu = NoId, iw = NoId;
+  for (Id i = 0; i < n; ++i)
+  {
+    iu = ring[i] == u ? i : iu;
+    iw = ring[i] == w ? i : iw;
+  }
+  if (iu == NoId || iw == NoId || iu == iw)
+  {
+    return false;
+  }
+  const double through = Distance(m, u, v) + Distance(m, v, w);
+  double best = through * (1.0 - 1e-9);
+  bool found = false;
+  for (int dir : { 1, -1 })
+  {
+    double len = 0.0;
+    for (Id i = iu; i != iw; i = (i + dir + n) % n)
+    {
+      len += Distance(m, ring[i], ring[(i + dir + n) % n]);
+    }
+    if (len < best)
+    {
+      best = len;
+      found = true;
+      arc.clear();
+      for (Id i = (iu + dir + n) % n; i != iw; i = (i + dir + n) % n)
+      {
+        arc.push_back(ring[i]);
+      }
+    }
+  }
+  return found;
+}
+
+} // namespace
+
+Id FindEdge(const SurfaceMesh& m, Id a, Id b)
+{
+  const Id h0 = m.VertexHalfEdge[a];
+  Id h = h0;
+  do
+  {
+    if (m.Target(h) == b)
+    {
+      return m.HalfEdgeEdge[h];
+    }
+    h = m.RotateCcw(h);
+  } while (h != h0);
+  return NoId;
+}
+
+double WalkLength(const SurfaceMesh& mesh, const Cycle& cycle)
+{
+  double length = 0.0;
+  for (Id e : cycle.Edges)
+  {
+    length += mesh.EdgeLength(e);
+  }
+  return length;
+}
+
+Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
+{
+  const Id n = static_cast<Id>(cycle.Vertices.size());
+  if (n < 3)
+  {
+    return 0;
+  }
+  Walk walk;
+  for (Id i = 0; i < n; ++i)
+  {
+    walk.Add(cycle.Vertices[i]);
+  }
+  for (Id i = 0; i < n; ++i)
+  {
+    walk.Link(i, (i + 1) % n);
+  }
+  std::vector<Id> work(walk.Vertex.size());
+  for (Id i = 0; i < n; ++i)
+  {
+    work[i] = n - 1 - i;
+  }
+  std::vector<Id> ring, arc;
+  Id moves = 0;
+  const Id budget = 64 * n + 4096; // strict shortening terminates; this guards rounding
+  while (!work.empty() && walk.Live > 3 && moves < budget)
+  {
+    const Id x = work.back();
+    work.pop_back();
+    if (!walk.Alive[x])
+    {
+      continue;
+    }
+    const Id p = walk.Prev[x], q = walk.Next[x];
+    const Id u = walk.Vertex[p], v = walk.Vertex[x], w = walk.Vertex[q];
+    if (u == w)
+    {
+      // Backtracking u-v-u: drop v and the second u.
+      walk.Kill(x);
+      walk.Kill(q);
+      walk.Link(p, walk.Next[q]);
+      work.push_back(p);
+      work.push_back(walk.Next[p]);
+      ++moves;
+    }
+    else if (TriangleShortcut(m, u, v, w))
+    {
+      walk.Kill(x);
+      walk.Link(p, q);
+      work.push_back(p);
+      work.push_back(q);
+      ++moves;
+    }
+    else if (widerSearch && ShorterRingArc(m, u, v, w, ring, arc))
+    {
+      walk.Kill(x);
+      Id last = p;
+      for (Id a : arc)
+      {
+        const Id y = walk.Add(a);
+        walk.Link(last, y);
+        work.push_back(y);
+        last = y;
+      }
+      walk.Link(last, q);
+      work.push_back(p);
+      work.push_back(q);
+      ++moves;
+    }
+  }
+  if (walk.Live < 3)
+  {
+    return 0; // only a contractible walk collapses; keep the input unchanged
+  }
+  Id start = 0;
+  while (!walk.Alive[start])
+  {
+    ++start;
+  }
+  Cycle out = cycle;
+  out.Vertices.clear();
+  out.Edges.clear();
+  Id x = start;
+  do
+  {
+    out.Vertices.push_back(walk.Vertex[x]);
+    out.Edges.push_back(FindEdge(m, walk.Vertex[x], walk.Vertex[walk.Next[x]]));
+    x = walk.Next[x];
+  } while (x != start);
+  out.Length = WalkLength(m, out);
+  cycle = std::move(out);
+  return moves;
+}
+
+} // namespace curvaturecycles

@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FundamentalCycles.h"
+
+#include "Cograph.h"
+#include "CycleTightening.h"
+#include "GeneratorSelection.h"
+#include "TreeLca.h"
+
+#include <algorithm>
+
+namespace curvaturecycles
+{
+
+std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
+  const std::vector<double>& sideWeights)
+{
+  std::vector<double> sum(mesh.NumberOfEdges(), 0.0);
+  std::vector<int> count(mesh.NumberOfEdges(), 0);
+  for (Id h = 0; h < mesh.NumberOfHalfEdges(); ++h)
+  {
+    const Id s = mesh.HalfEdgeSource[h];
+    if (s != NoId && s < static_cast<Id>(sideWeights.size()))
+    {
+      sum[mesh.HalfEdgeEdge[h]] += sideWeights[s];
+      ++count[mesh.HalfEdgeEdge[h]];
+    }
+  }
+  for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    sum[e] = count[e] > 0 ? sum[e] / count[e] : mesh.EdgeLength(e);
+  }
+  return sum;
+}
+
+namespace
+{
+
+/** Sec. 3.3: the generator edge plus the tree path between its ends, through the LCA. */
+Cycle ExtractTreeCycle(const SurfaceMesh& mesh, const RootedTree& tree, const TreeLca& lca, Id e)
+{
+  Cycle c;
+  const Id a = mesh.EdgeVertices[e][0], b = mesh.EdgeVertices[e][1];
+  const Id m = lca.Query(a, b);
+  c.Component = mesh.VertexComponent[a];
+  c.GeneratorEdge = e;
+  for (Id v = a; v != m; v = tree.Parent[v])
+  {
+    c.Vertices.push_back(v);
+    c.Edges.push_back(tree.ParentEdge[v]);
+  }
+  std::vector<Id> down;
+  for (Id v = b; v != m; v = tree.Parent[v])
+  {
+    down.push_back(v);
+  }
+  c.Vertices.push_back(m);
+  for (auto it = down.rbegin(); it != down.rend(); ++it)
+  {
+    c.Edges.push_back(tree.ParentEdge[*it]);
+    c.Vertices.push_back(*it);
+  }
+  c.Edges.push_back(e); // back from b to a
+  c.Length = WalkLength(mesh, c);
+  return c;
+}
+
+/** The boundary loops of each bounded component but its last: with the 2g cycles they
+ * span H1 of the bounded surface (rank 2g + b - 1). */
+std::vector<Cycle> BoundaryLoopCycles(const SurfaceMesh& mesh)
+{
+  std::vector<Cycle> loops;
+  std::vector<Id> seen(mesh.Components.size(), 0);
+  for (Id f = mesh.NumberOfFaces() - 1; f >= mesh.NumberOfRealFaces; --f)
+  {
+    const Id comp = mesh.FaceComponent[f];
+    if (!mesh.Components[comp].Valid() || seen[comp]++ == 0)
+    {
+      continue; // skip the last loop of each component
+    }
+    Cycle c;
+    c.Component = comp;
+    c.IsBoundaryLoop = true;
+    // Walk the real boundary half-edges (twins of the virtual face), in their direction.
+    for (Id h = mesh.FaceOffsets[f + 1] - 1; h >= mesh.FaceOffsets[f]; --h)
+    {
+      const Id real = mesh.HalfEdgeTwin[h];
+      c.Vertices.push_back(mesh.Origin(real));
+      c.Edges.push_back(mesh.HalfEdgeEdge[real]);
+    }
+    c.Length = WalkLength(mesh, c);
+    loops.push_back(std::move(c));
+  }
+  std::stable_sort(loops.begin(), loops.end(),
+    [](const Cycle& x, const Cycle& y) { return x.Component < y.Component; });
+  return loops;
+}
+
+std::vector<EdgeRole> ClassifyEdges(const SurfaceMesh& mesh, const RootedTree& tree,
+  const Multigraph& cograph, const std::vector<Id>& generators)
+{
+  const std::vector<unsigned char> bridge = FindBridges(cograph, {});
+  const std::vector<unsigned char> dangling = FindDanglingEdges(cograph);
+  std::vector<EdgeRole> roles(mesh.NumberOfEdges(), EdgeRole::Ignored);
+  for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    if (!mesh.Components[mesh.VertexComponent[mesh.EdgeVertices[e][0]]].Valid())
+    {
+      continue;
+    }
+    roles[e] = tree.InTree[e] ? EdgeRole::Tree
+      : dangling[e]           ? EdgeRole::DanglingBridge
+      : bridge[e]             ? EdgeRole::InternalBridge
+                              : EdgeRole::Cotree;
+  }
+  for (Id e : generators)
+  {
+    roles[e] = EdgeRole::Generator;
+  }
+  return roles;
+}
+
+} // namespace
+
+CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<double>& edgeWeights,
+  const FundamentalCycleOptions& options, bool (*progress)(void*, double), void* progressData)
+{
+  auto report = [&](double f) { return progress == nullptr || progress(progressData, f); };
+  CycleSet result;
+  result.Tree = BuildSpanningTree(mesh, options.Tree, edgeWeights, options.Roots);
+  if (!report(0.3))
+  {
+    return CycleSet();
+  }
+  const Multigraph cograph = BuildCograph(mesh, result.Tree);
+  result.CandidateLength =
+    CandidateCycleLengths(mesh, result.Tree, options.Length == CycleLength::Geometric);
+  if (!report(0.5))
+  {
+    return CycleSet();
+  }
+  result.Generators = options.Selection == SelectionMethod::Matroid
+    ? SelectGeneratorsByMatroid(cograph, result.CandidateLength)
+    : SelectGeneratorsByRepeatedBridges(cograph, result.CandidateLength);
+  result.Roles = ClassifyEdges(mesh, result.Tree, cograph, result.Generators);
+  if (!report(0.7))
+  {
+    return CycleSet();
+  }
+  // Order cycles by component, then by candidate length, then by edge id.
+  std::vector<Id> order = result.Generators;
+  std::sort(order.begin(), order.end(), [&](Id x, Id y) {
+    const Id cx = mesh.VertexComponent[mesh.EdgeVertices[x][0]];
+    const Id cy = mesh.VertexComponent[mesh.EdgeVertices[y][0]];
+    if (cx != cy)
+    {
+      return cx < cy;
+    }
+    const double lx = result.CandidateLength[x], ly = result.CandidateLength[y];
+    return lx < ly || (lx == ly && x < y);
+  });
+  result.Generators = order;
+  const TreeLca lca(result.Tree);
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    Cycle c = ExtractTreeCycle(mesh, result.Tree, lca, order[i]);
+    if (options.Tighten)
+    {
+      TightenCycle(mesh, c, options.WiderTightening);
+    }
+    result.Cycles.push_back(std::move(c));
+    if (i % 16 == 15 && !report(0.7 + 0.3 * static_cast<double>(i) / order.size()))
+    {
+      return CycleSet();
+    }
+  }
+  if (options.BoundaryGenerators)
+  {
+    std::vector<Cycle> loops = BoundaryLoopCycles(mesh);
+    std::vector<Cycle> merged;
+    size_t k = 0;
+    for (Cycle& c : result.Cycles)
+    {
+      while (k < loops.size() && loops[k].Component < c.Component)
+      {
+        merged.push_back(std::move(loops[k++]));
+      }
+      merged.push_back(std::move(c));
+    }
+    while (k < loops.size())
+    {
+      merged.push_back(std::move(loops[k++]));
+    }
+    result.Cycles = std::move(merged);
+  }
+  report(1.0);
+  return result;
+}
+
+} // namespace curvaturecycles

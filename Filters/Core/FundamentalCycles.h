@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FundamentalCycles.h
+ * @brief The whole of Sec. 3: tree, cograph bridges, LCA lengths, selection, extraction.
+ *
+ * ComputeFundamentalCycles() runs the pipeline on a SurfaceMesh and returns a CycleSet:
+ * per valid component, 2g closed edge walks forming a homology basis of the capped
+ * surface, plus the role of every edge for pictures like the paper's Fig. 2 and 4.
+ */
+#ifndef curvaturecycles_FundamentalCycles_h
+#define curvaturecycles_FundamentalCycles_h
+
+#include "SpanningTree.h"
+#include "SurfaceMesh.h"
+
+#include <vector>
+
+namespace curvaturecycles
+{
+
+/** How a candidate cycle is measured (Sec. 3.3). */
+enum class CycleLength
+{
+  Hops,     ///< number of edges: 1 + d(a) + d(b) - 2 d(lca)
+  Geometric ///< Euclidean length along T plus the edge
+};
+
+/** How the 2g generators are chosen among the candidates (Sec. 3.4). */
+enum class SelectionMethod
+{
+  RepeatedBridges, ///< the paper's greedy with repeated bridge removal, O(gn), reference
+  Matroid          ///< complement of a maximum spanning tree of the cograph, O(n log n)
+};
+
+/** Role of each mesh edge in the decomposition (Fig. 2 and 4). */
+enum class EdgeRole : unsigned char
+{
+  Tree = 0,
+  Cotree = 1,         ///< non-bridge cograph edge kept in the cotree
+  Generator = 2,      ///< one of the 2g leftover edges
+  DanglingBridge = 3, ///< bridge removed by shaving leaves: contractible cycle
+  InternalBridge = 4, ///< other bridge: separating cycle
+  Ignored = 5         ///< edge of an invalid component
+};
+
+/** A closed edge walk: Edges[i] joins Vertices[i] and Vertices[(i+1) % n]. */
+struct Cycle
+{
+  Id Component = NoId;
+  Id GeneratorEdge = NoId; ///< the leftover edge that induced it (NoId for boundary loops)
+  std::vector<Id> Vertices;
+  std::vector<Id> Edges;
+  double Length = 0.0; ///< Euclidean length
+  bool IsBoundaryLoop = false;
+};
+
+struct FundamentalCycleOptions
+{
+  TreeKind Tree = TreeKind::MinimumSpanning;
+  CycleLength Length = CycleLength::Hops;
+  SelectionMethod Selection = SelectionMethod::Matroid;
+  bool Tighten = true;       ///< triangle shortcut to a fixed point (Sec. 3.3)
+  bool WiderTightening = true; ///< also shortcut through vertex stars (homotopy preserving)
+  bool BoundaryGenerators = false; ///< add b-1 boundary loops per bounded component
+  std::vector<Id> Roots;     ///< per component root (NoId = lowest vertex id)
+};
+
+/** Everything a filter or a test may want to inspect. */
+struct CycleSet
+{
+  std::vector<Cycle> Cycles;
+  RootedTree Tree;
+  std::vector<EdgeRole> Roles;    ///< per edge
+  std::vector<double> CandidateLength; ///< per edge: LCA cycle length (non-tree edges)
+  std::vector<Id> Generators;     ///< the selected leftover edges, by component then order
+};
+
+/** Per-edge weights from per-corner weights (average of the sides that use the edge). */
+std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
+  const std::vector<double>& sideWeights);
+
+/**
+ * Runs Sec. 3 on every valid component. edgeWeights has one entry per edge (MST only);
+ * empty means uniform. progress, if given, is called with values in [0,1] and returns
+ * false to abort (the result is then empty).
+ */
+CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<double>& edgeWeights,
+  const FundamentalCycleOptions& options, bool (*progress)(void*, double) = nullptr,
+  void* progressData = nullptr);
+
+} // namespace curvaturecycles
+
+#endif

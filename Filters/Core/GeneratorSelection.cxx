@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "GeneratorSelection.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace curvaturecycles
+{
+
+namespace
+{
+
+/** Strict total order on edges: shorter cycle first, then lower edge id. */
+struct ShorterCycle
+{
+  const std::vector<double>& Length;
+  bool operator()(Id a, Id b) const
+  {
+    return this->Length[a] < this->Length[b] || (this->Length[a] == this->Length[b] && a < b);
+  }
+};
+
+std::vector<Id> PresentEdges(const Multigraph& g)
+{
+  std::vector<Id> edges;
+  for (Id e = 0; e < static_cast<Id>(g.Ends.size()); ++e)
+  {
+    if (g.Ends[e][0] != NoId)
+    {
+      edges.push_back(e);
+    }
+  }
+  return edges;
+}
+
+} // namespace
+
+std::vector<Id> SelectGeneratorsByRepeatedBridges(
+  const Multigraph& cograph, const std::vector<double>& length)
+{
+  std::vector<unsigned char> active(cograph.Ends.size(), 0);
+  const std::vector<Id> present = PresentEdges(cograph);
+  for (Id e : present)
+  {
+    active[e] = 1;
+  }
+  const ShorterCycle shorter{ length };
+  std::vector<Id> chosen;
+  for (;;)
+  {
+    // Sec. 3.4: candidates are the non-bridges of what is left of the cograph.
+    const std::vector<unsigned char> bridge = FindBridges(cograph, active);
+    Id best = NoId;
+    for (Id e : present)
+    {
+      if (active[e] && !bridge[e] && (best == NoId || shorter(e, best)))
+      {
+        best = e;
+      }
+    }
+    if (best == NoId)
+    {
+      break;
+    }
+    active[best] = 0;
+    chosen.push_back(best);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+std::vector<Id> SelectGeneratorsByMatroid(
+  const Multigraph& cograph, const std::vector<double>& length)
+{
+  std::vector<Id> edges = PresentEdges(cograph);
+  const ShorterCycle shorter{ length };
+  std::sort(edges.begin(), edges.end(), [&](Id a, Id b) { return shorter(b, a); });
+  std::vector<Id> up(cograph.NumberOfNodes);
+  std::iota(up.begin(), up.end(), 0);
+  auto find = [&](Id x) {
+    while (up[x] != x)
+    {
+      up[x] = up[up[x]];
+      x = up[x];
+    }
+    return x;
+  };
+  std::vector<Id> chosen;
+  for (Id e : edges)
+  {
+    const Id a = find(cograph.Ends[e][0]), b = find(cograph.Ends[e][1]);
+    if (a == b)
+    {
+      chosen.push_back(e); // closes a cycle of longer edges: a generator
+    }
+    else
+    {
+      up[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+} // namespace curvaturecycles

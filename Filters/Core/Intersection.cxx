@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Intersection.h"
+
+#include <cstdint>
+
+namespace curvaturecycles
+{
+
+PushOffCochain LeftPushOff(const SurfaceMesh& mesh, const Cycle& a)
+{
+  PushOffCochain cochain;
+  const Id n = static_cast<Id>(a.Vertices.size());
+  for (Id i = 0; i < n; ++i)
+  {
+    const Id v = a.Vertices[i];
+    const Id out = mesh.HalfEdgeFrom(a.Edges[i], v);
+    const Id back = mesh.HalfEdgeFrom(a.Edges[(i + n - 1) % n], v);
+    // The pushed curve passes v on its left: it crosses the edges leaving v strictly
+    // counter-clockwise after the outgoing edge and before the incoming one.
+    for (Id h = mesh.RotateCcw(out); h != back; h = mesh.RotateCcw(h))
+    {
+      const Id e = mesh.HalfEdgeEdge[h];
+      cochain.Edges.push_back(e);
+      cochain.Values.push_back(mesh.EdgeVertices[e][0] == v ? 1 : -1);
+    }
+  }
+  return cochain;
+}
+
+namespace
+{
+
+int Evaluate(const SurfaceMesh& mesh, const std::vector<int>& dense, const Cycle& b)
+{
+  int sum = 0;
+  const Id n = static_cast<Id>(b.Vertices.size());
+  for (Id i = 0; i < n; ++i)
+  {
+    const Id e = b.Edges[i];
+    const int value = dense[e];
+    if (value != 0)
+    {
+      sum += mesh.EdgeVertices[e][0] == b.Vertices[i] ? value : -value;
+    }
+  }
+  return sum;
+}
+
+void Scatter(const PushOffCochain& c, std::vector<int>& dense, int sign)
+{
+  for (size_t k = 0; k < c.Edges.size(); ++k)
+  {
+    dense[c.Edges[k]] += sign * c.Values[k];
+  }
+}
+
+} // namespace
+
+int SignedIntersection(const SurfaceMesh& mesh, const Cycle& a, const Cycle& b)
+{
+  std::vector<int> dense(mesh.NumberOfEdges(), 0);
+  Scatter(LeftPushOff(mesh, a), dense, 1);
+  return Evaluate(mesh, dense, b);
+}
+
+std::vector<int> IntersectionMatrix(const SurfaceMesh& mesh, const std::vector<Cycle>& cycles)
+{
+  const size_t n = cycles.size();
+  std::vector<int> matrix(n * n, 0);
+  std::vector<int> dense(mesh.NumberOfEdges(), 0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const PushOffCochain c = LeftPushOff(mesh, cycles[i]);
+    Scatter(c, dense, 1);
+    for (size_t j = 0; j < n; ++j)
+    {
+      if (j != i && cycles[j].Component == cycles[i].Component)
+      {
+        matrix[i * n + j] = Evaluate(mesh, dense, cycles[j]);
+      }
+    }
+    Scatter(c, dense, -1);
+  }
+  return matrix;
+}
+
+int RankMod2(const std::vector<int>& matrix, int n)
+{
+  const int words = (n + 63) / 64;
+  std::vector<std::uint64_t> rows(static_cast<size_t>(n) * words, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      if (matrix[static_cast<size_t>(i) * n + j] % 2 != 0)
+      {
+        rows[static_cast<size_t>(i) * words + j / 64] |= std::uint64_t(1) << (j % 64);
+      }
+    }
+  }
+  int rank = 0;
+  for (int col = 0; col < n && rank < n; ++col)
+  {
+    const int w = col / 64;
+    const std::uint64_t bit = std::uint64_t(1) << (col % 64);
+    int pivot = -1;
+    for (int r = rank; r < n && pivot < 0; ++r)
+    {
+      pivot = (rows[static_cast<size_t>(r) * words + w] & bit) ? r : -1;
+    }
+    if (pivot < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < words; ++k)
+    {
+      std::swap(rows[static_cast<size_t>(pivot) * words + k], rows[static_cast<size_t>(rank) * words + k]);
+    }
+    for (int r = 0; r < n; ++r)
+    {
+      if (r != rank && (rows[static_cast<size_t>(r) * words + w] & bit))
+      {
+        for (int k = 0; k < words; ++k)
+        {
+          rows[static_cast<size_t>(r) * words + k] ^= rows[static_cast<size_t>(rank) * words + k];
+        }
+      }
+    }
+    ++rank;
+  }
+  return rank;
+}
+
+} // namespace curvaturecycles

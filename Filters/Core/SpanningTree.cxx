@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SpanningTree.h"
+
+#include <algorithm>
+#include <numeric>
+#include <queue>
+
+namespace curvaturecycles
+{
+
+namespace
+{
+
+bool ValidVertex(const SurfaceMesh& mesh, Id v)
+{
+  const Id c = mesh.VertexComponent[v];
+  return c != NoId && mesh.Components[c].Valid();
+}
+
+std::vector<Id> ChooseRoots(const SurfaceMesh& mesh, const std::vector<Id>& wanted)
+{
+  std::vector<Id> roots(mesh.Components.size(), NoId);
+  for (size_t c = 0; c < mesh.Components.size(); ++c)
+  {
+    if (!mesh.Components[c].Valid())
+    {
+      continue;
+    }
+    roots[c] = mesh.Components[c].FirstVertex;
+    if (c < wanted.size() && wanted[c] >= 0 && wanted[c] < mesh.NumberOfPoints &&
+      mesh.VertexComponent[wanted[c]] == static_cast<Id>(c))
+    {
+      roots[c] = wanted[c];
+    }
+  }
+  return roots;
+}
+
+/** Sec. 3.2: Kruskal on (weight, edge id); then the tree is hung from each root. */
+void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, RootedTree& t)
+{
+  const Id ne = mesh.NumberOfEdges();
+  std::vector<Id> order;
+  order.reserve(ne);
+  for (Id e = 0; e < ne; ++e)
+  {
+    if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
+    {
+      order.push_back(e);
+    }
+  }
+  if (!w.empty())
+  {
+    std::stable_sort(order.begin(), order.end(), [&](Id a, Id b) { return w[a] < w[b]; });
+  }
+  std::vector<Id> up(mesh.NumberOfPoints);
+  std::iota(up.begin(), up.end(), 0);
+  auto find = [&](Id x) {
+    while (up[x] != x)
+    {
+      up[x] = up[up[x]];
+      x = up[x];
+    }
+    return x;
+  };
+  for (Id e : order)
+  {
+    const Id a = find(mesh.EdgeVertices[e][0]), b = find(mesh.EdgeVertices[e][1]);
+    if (a != b)
+    {
+      up[std::max(a, b)] = std::min(a, b);
+      t.InTree[e] = 1;
+    }
+  }
+  // Hang each tree from its root by a walk over tree edges in rotation order.
+  std::vector<Id> queue;
+  for (Id r : t.Roots)
+  {
+    if (r == NoId)
+    {
+      continue;
+    }
+    queue.assign(1, r);
+    t.Parent[r] = NoId;
+    for (size_t qi = 0; qi < queue.size(); ++qi)
+    {
+      const Id v = queue[qi];
+      const Id h0 = mesh.VertexHalfEdge[v];
+      Id h = h0;
+      do
+      {
+        const Id e = mesh.HalfEdgeEdge[h];
+        const Id x = mesh.Target(h);
+        if (t.InTree[e] && e != t.ParentEdge[v])
+        {
+          t.Parent[x] = v;
+          t.ParentEdge[x] = e;
+          queue.push_back(x);
+        }
+        h = mesh.RotateCcw(h);
+      } while (h != h0);
+    }
+  }
+}
+
+/** Paper Fig. 1: breadth-first tree, neighbours taken in rotation order. */
+void BreadthFirstTree(const SurfaceMesh& mesh, RootedTree& t)
+{
+  std::vector<unsigned char> seen(mesh.NumberOfPoints, 0);
+  std::vector<Id> queue;
+  for (Id r : t.Roots)
+  {
+    if (r == NoId)
+    {
+      continue;
+    }
+    queue.assign(1, r);
+    seen[r] = 1;
+    for (size_t qi = 0; qi < queue.size(); ++qi)
+    {
+      const Id v = queue[qi];
+      const Id h0 = mesh.VertexHalfEdge[v];
+      Id h = h0;
+      do
+      {
+        const Id x = mesh.Target(h);
+        if (!seen[x])
+        {
+          seen[x] = 1;
+          t.Parent[x] = v;
+          t.ParentEdge[x] = mesh.HalfEdgeEdge[h];
+          t.InTree[mesh.HalfEdgeEdge[h]] = 1;
+          queue.push_back(x);
+        }
+        h = mesh.RotateCcw(h);
+      } while (h != h0);
+    }
+  }
+}
+
+/** Shortest-path tree by Euclidean length (Dijkstra, ties by vertex id). */
+void ShortestPathTree(const SurfaceMesh& mesh, RootedTree& t)
+{
+  std::vector<double> dist(mesh.NumberOfPoints, -1.0);
+  std::vector<unsigned char> done(mesh.NumberOfPoints, 0);
+  using Item = std::pair<double, Id>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (Id r : t.Roots)
+  {
+    if (r == NoId)
+    {
+      continue;
+    }
+    dist[r] = 0.0;
+    heap.push({ 0.0, r });
+    while (!heap.empty())
+    {
+      const auto [d, v] = heap.top();
+      heap.pop();
+      if (done[v])
+      {
+        continue;
+      }
+      done[v] = 1;
+      const Id h0 = mesh.VertexHalfEdge[v];
+      Id h = h0;
+      do
+      {
+        const Id x = mesh.Target(h), e = mesh.HalfEdgeEdge[h];
+        const double nd = d + mesh.EdgeLength(e);
+        if (!done[x] && (dist[x] < 0.0 || nd < dist[x]))
+        {
+          dist[x] = nd;
+          t.Parent[x] = v;
+          t.ParentEdge[x] = e;
+          heap.push({ nd, x });
+        }
+        h = mesh.RotateCcw(h);
+      } while (h != h0);
+    }
+  }
+  for (Id v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (t.ParentEdge[v] != NoId)
+    {
+      t.InTree[t.ParentEdge[v]] = 1;
+    }
+  }
+}
+
+} // namespace
+
+void FinishRootedTree(const SurfaceMesh& mesh, RootedTree& t)
+{
+  const Id n = mesh.NumberOfPoints;
+  // Children as a CSR list, by increasing vertex id.
+  std::vector<Id> start(static_cast<size_t>(n) + 1, 0), child(n);
+  for (Id v = 0; v < n; ++v)
+  {
+    if (t.Parent[v] != NoId)
+    {
+      ++start[t.Parent[v] + 1];
+    }
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Id> fill(start.begin(), start.end() - 1);
+  for (Id v = 0; v < n; ++v)
+  {
+    if (t.Parent[v] != NoId)
+    {
+      child[fill[t.Parent[v]]++] = v;
+    }
+  }
+  t.Depth.assign(n, 0);
+  t.Distance.assign(n, 0.0);
+  t.Preorder.clear();
+  std::vector<Id> stack;
+  for (Id r : t.Roots)
+  {
+    if (r == NoId)
+    {
+      continue;
+    }
+    stack.assign(1, r);
+    while (!stack.empty())
+    {
+      const Id v = stack.back();
+      stack.pop_back();
+      t.Preorder.push_back(v);
+      if (t.Parent[v] != NoId)
+      {
+        t.Depth[v] = t.Depth[t.Parent[v]] + 1;
+        t.Distance[v] = t.Distance[t.Parent[v]] + mesh.EdgeLength(t.ParentEdge[v]);
+      }
+      for (Id i = start[v + 1]; i > start[v]; --i)
+      {
+        stack.push_back(child[i - 1]);
+      }
+    }
+  }
+}
+
+RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
+  const std::vector<double>& edgeWeights, const std::vector<Id>& roots)
+{
+  RootedTree t;
+  t.Parent.assign(mesh.NumberOfPoints, NoId);
+  t.ParentEdge.assign(mesh.NumberOfPoints, NoId);
+  t.InTree.assign(mesh.NumberOfEdges(), 0);
+  t.Roots = ChooseRoots(mesh, roots);
+  switch (kind)
+  {
+    case TreeKind::MinimumSpanning:
+      MinimumSpanningTree(mesh, edgeWeights, t);
+      break;
+    case TreeKind::BreadthFirst:
+      BreadthFirstTree(mesh, t);
+      break;
+    case TreeKind::ShortestPath:
+      ShortestPathTree(mesh, t);
+      break;
+  }
+  FinishRootedTree(mesh, t);
+  return t;
+}
+
+} // namespace curvaturecycles

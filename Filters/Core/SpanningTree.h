@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SpanningTree.h
+ * @brief The primal spanning tree T of the tree-cotree decomposition (Sec. 3.2, Fig. 1).
+ *
+ * Three constructions: the paper's minimum spanning tree on edge weights, a breadth-first
+ * tree (paper Fig. 1), and a shortest-path tree by Euclidean length (the greedy basis of
+ * Erickson-Whittlesey). Each gives one rooted tree per valid component.
+ */
+#ifndef curvaturecycles_SpanningTree_h
+#define curvaturecycles_SpanningTree_h
+
+#include "SurfaceMesh.h"
+
+#include <vector>
+
+namespace curvaturecycles
+{
+
+enum class TreeKind
+{
+  MinimumSpanning,
+  BreadthFirst,
+  ShortestPath
+};
+
+/** A rooted spanning forest: one tree per valid component, arrays indexed by vertex id. */
+struct RootedTree
+{
+  std::vector<Id> Parent;         ///< NoId at roots and at vertices outside valid components
+  std::vector<Id> ParentEdge;     ///< edge to the parent
+  std::vector<Id> Depth;          ///< hops from the root
+  std::vector<double> Distance;   ///< Euclidean length of the tree path from the root
+  std::vector<unsigned char> InTree; ///< per edge: 1 if the edge belongs to T
+  std::vector<Id> Roots;          ///< root of each component (NoId for invalid ones)
+  /** Vertices in preorder (parents before children), all trees concatenated. */
+  std::vector<Id> Preorder;
+};
+
+/**
+ * Builds T. edgeWeights (one per edge) is used by MinimumSpanning only, ties broken by
+ * edge id. roots[c] may name the root of component c (NoId: its lowest vertex id).
+ */
+RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
+  const std::vector<double>& edgeWeights, const std::vector<Id>& roots = {});
+
+/** Fills Depth, Distance, Preorder from Parent/ParentEdge (children visited by id). */
+void FinishRootedTree(const SurfaceMesh& mesh, RootedTree& tree);
+
+} // namespace curvaturecycles
+
+#endif

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file TreeLca.h
+ * @brief Lowest common ancestors in T and the candidate cycle lengths (Sec. 3.3).
+ *
+ * LCA by range minimum over the preorder: for u before v in preorder (u != v), lca(u, v)
+ * is the parent of the shallowest vertex in preorder positions (pos u, pos v]. The range
+ * minimum uses a sparse table over blocks of 32 entries, so memory stays O(n) for meshes
+ * of millions of vertices; a query is O(1) table look-ups plus two short scans.
+ */
+#ifndef curvaturecycles_TreeLca_h
+#define curvaturecycles_TreeLca_h
+
+#include "SpanningTree.h"
+
+#include <vector>
+
+namespace curvaturecycles
+{
+
+class TreeLca
+{
+public:
+  explicit TreeLca(const RootedTree& tree);
+  /** Lowest common ancestor of u and v, which must lie in the same tree. */
+  Id Query(Id u, Id v) const;
+
+private:
+  static constexpr Id Block = 32;
+  const RootedTree& Tree;
+  std::vector<Id> Position; ///< preorder position of each vertex
+  std::vector<std::vector<Id>> Table; ///< Table[k][b]: shallowest position in blocks b..b+2^k-1
+  Id Shallower(Id p, Id q) const;
+  Id ScanMin(Id first, Id last) const;
+};
+
+/** Sec. 3.3: hop length 1 + d(a) + d(b) - 2 d(lca) of the cycle of every non-tree edge
+ * (geometric: the edge length plus root distances); tree and ignored edges get 0. */
+std::vector<double> CandidateCycleLengths(const SurfaceMesh& mesh, const RootedTree& tree,
+  bool geometric);
+
+} // namespace curvaturecycles
+
+#endif

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Sec. 3 end to end on every test mesh and every option: 2g closed walks per component
+// forming a homology basis; tightening keeps homology (same intersection matrix) and
+// never lengthens; boundary generators add b-1 loops.
+#include "CycleInvariants.h"
+#include "CycleTightening.h"
+
+using namespace curvaturecycles;
+using namespace curvaturecycles::testing;
+
+namespace
+{
+
+std::vector<double> RandomWeights(const SurfaceMesh& m, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> w(m.NumberOfEdges());
+  for (double& x : w)
+  {
+    x = u(rng);
+  }
+  return w;
+}
+
+void CheckAllOptions(Checker& check, const TestMesh& t)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
+  const std::vector<std::vector<double>> weightSets = { {}, RandomWeights(m, 1) };
+  for (TreeKind tree : { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  {
+    for (CycleLength len : { CycleLength::Hops, CycleLength::Geometric })
+    {
+      for (const auto& w : weightSets)
+      {
+        FundamentalCycleOptions o;
+        o.Tree = tree;
+        o.Length = len;
+        o.Tighten = false;
+        const std::string name = t.Name + " tree " + std::to_string(static_cast<int>(tree)) +
+          " len " + std::to_string(static_cast<int>(len)) + (w.empty() ? "" : " random");
+        const CycleSet raw = ComputeFundamentalCycles(m, w, o);
+        const std::vector<int> before = CheckCycleSet(check, m, raw, name + " raw");
+        o.Tighten = true;
+        const CycleSet tight = ComputeFundamentalCycles(m, w, o);
+        const std::vector<int> after = CheckCycleSet(check, m, tight, name + " tight");
+        check(before == after, name + ": tightening keeps the intersection matrix");
+        for (size_t i = 0; i < raw.Cycles.size() && i < tight.Cycles.size(); ++i)
+        {
+          check(tight.Cycles[i].Length <= raw.Cycles[i].Length + 1e-9, name + ": never longer");
+        }
+      }
+    }
+  }
+  FundamentalCycleOptions ob;
+  ob.BoundaryGenerators = true;
+  CheckCycleSet(check, m, ComputeFundamentalCycles(m, {}, ob), t.Name + " boundary", true);
+}
+
+/** Tightening of an explicitly bad walk: a zig-zag around a torus meridian. */
+void CheckTighteningShortens(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(Torus(12, 8, true));
+  FundamentalCycleOptions o;
+  o.Tree = TreeKind::BreadthFirst;
+  o.Tighten = false;
+  const CycleSet raw = ComputeFundamentalCycles(m, {}, o);
+  double total = 0.0, tightTotal = 0.0;
+  Id moves = 0;
+  for (Cycle c : raw.Cycles)
+  {
+    total += c.Length;
+    moves += TightenCycle(m, c, true);
+    tightTotal += c.Length;
+    check(IsClosedWalk(m, c), "tightened walk is closed");
+  }
+  check(moves > 0 && tightTotal < total, "BFS cycles on a torus get shorter when tightened");
+}
+
+} // namespace
+
+int main()
+{
+  Checker check;
+  for (const TestMesh& t : ValidTestMeshes())
+  {
+    CheckAllOptions(check, t);
+  }
+  CheckTighteningShortens(check);
+  return check.Result("TestFundamentalCyclesCore");
+}
