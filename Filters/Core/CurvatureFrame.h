@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurvatureFrame.h
+ * @brief Principal curvature line fields on a polygon soup (paper Sec. 5).
+ *
+ * ComputeCurvatureFrame estimates, at every point of a PolygonSoup, a unit normal and two
+ * unit tangent directions of minimum and maximum curvature, smooths them as a line field
+ * (a direction and its negative are the same), measures the field's turbulence against the
+ * adjacent vertices and marks twirls as Singular so EdgeWeighting can turn them into hubs.
+ *
+ * Two estimators:
+ * - NormalCovariance (the paper, after Garland-Heckbert 97): Q = sum_f w_f N_f N_f^T over
+ *   the faces around the vertex. Its eigenvectors, by ascending eigenvalue, are
+ *   (1) the direction along which the face normals vary least, i.e. the MINIMUM curvature
+ *   direction (on a cylinder: the axis, where Q has a zero eigenvalue), (2) the direction
+ *   of largest normal variation, the MAXIMUM curvature direction, (3) the mean normal.
+ *   Normal variation along t is about |k(t)| times the ring size, so this ranks directions
+ *   by absolute curvature.
+ * - CurvatureTensor (Rusinkiewicz 2004): per face, the second fundamental form that best
+ *   maps the face's edges to the differences of the vertex normals (least squares, any
+ *   polygon size), rotated into each vertex frame and averaged with corner-area weights.
+ *   Its eigenpairs give principal directions and curvature values.
+ *
+ * Conventions. "Minimum" is the principal direction of smaller ABSOLUTE curvature, as in
+ * the normal covariance ranking; it does not depend on the orientation of the normals.
+ * MinCurvature / MaxCurvature are the signed normal curvatures along the output directions,
+ * measured with the per-face tensor for both estimators (positive where the surface bends
+ * away from the normal, e.g. 1/r on a sphere with outward normals). The tensor needs
+ * consistently oriented faces; the normal covariance does not.
+ *
+ * Output is finite and tangent everywhere: isolated points, points with non-finite
+ * coordinates and points whose faces are all degenerate get the normal (0,0,1) and the
+ * frame (1,0,0), (0,1,0); flat and umbilic points (no preferred direction) are counted,
+ * given a deterministic tangent frame, and marked Singular.
+ */
+#ifndef curvaturecycles_CurvatureFrame_h
+#define curvaturecycles_CurvatureFrame_h
+
+#include "CoreTypes.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace curvaturecycles
+{
+
+/**
+ * Runs body(begin, end) over a partition of [0, n). The default runs it serially; the VTK
+ * filters plug vtkSMPTools::For in here. The body only writes entries of its own range.
+ */
+using ParallelFor = std::function<void(Id n, const std::function<void(Id, Id)>& body)>;
+
+/** Runs body(0, n) on the calling thread. */
+void SerialFor(Id n, const std::function<void(Id, Id)>& body);
+
+struct CurvatureFrameOptions
+{
+  enum class Estimator
+  {
+    NormalCovariance, ///< the paper's Sec. 5 estimator, after Garland-Heckbert 97
+    CurvatureTensor   ///< Rusinkiewicz 2004 per-face tensor, more accurate, gives values
+  };
+  Estimator Method = Estimator::CurvatureTensor;
+  /** Weight the face normals (NormalCovariance) by face area. Default on. */
+  bool AreaWeighted = true;
+  /** NormalCovariance: faces within this many vertex rings (1 or 2). Default 1. */
+  int NeighborhoodRings = 1;
+  /** Sec. 5: Laplacian filtering passes of the line field; 0 keeps the raw estimate. */
+  int SmoothingIterations = 3;
+  /** Weight of a vertex's own direction against each neighbour's in a smoothing pass. */
+  double SmoothingSelfWeight = 1.0;
+  /** Sec. 5: mean angle (radians) between a vertex's direction and its neighbours' above
+   * which the vertex is a twirl and marked Singular. */
+  double TurbulenceThreshold = 0.4;
+  /** A point is flat when the normal turns by less than this (radians) across its ring:
+   * |k_max| * h for CurvatureTensor (h = mean incident side length), the normals' spread
+   * sqrt(lambda_mid / lambda_max) for NormalCovariance. */
+  double FlatTolerance = 1e-4;
+  /** A point is umbilic when (|k_max| - |k_min|) <= UmbilicTolerance * |k_max|. */
+  double UmbilicTolerance = 0.02;
+  /** Mark flat and umbilic points Singular (they have no preferred direction). */
+  bool MarkFlatAsSingular = true;
+  /** Partition of per-vertex and per-face loops; SerialFor when empty. */
+  ParallelFor For;
+};
+
+/** Bits of CurvatureField::Singular. */
+enum SingularFlags : std::uint8_t
+{
+  SingularTwirl = 1,   ///< FieldTurbulence above the threshold (Sec. 5)
+  SingularFlat = 2,    ///< flat or umbilic: no preferred direction
+  SingularInvalid = 4, ///< isolated, non-finite, or only degenerate faces around it
+};
+
+/** Count and first id of one kind of trouble, for warnings that name them. */
+struct DiagnosticCount
+{
+  Id Count = 0;
+  Id FirstId = NoId;
+  void Add(Id id)
+  {
+    if (this->Count++ == 0)
+    {
+      this->FirstId = id;
+    }
+  }
+};
+
+struct CurvatureField
+{
+  std::vector<double> MinDirection; ///< 3 per point, unit, tangent
+  std::vector<double> MaxDirection; ///< 3 per point, unit, tangent, orthogonal to Min
+  std::vector<double> Normals;      ///< 3 per point, unit
+  std::vector<double> MinCurvature; ///< signed normal curvature along MinDirection
+  std::vector<double> MaxCurvature; ///< signed normal curvature along MaxDirection
+  std::vector<double> Turbulence;   ///< mean neighbour angle of MinDirection, [0, pi/2]
+  /** Non-zero marks a hub for EdgeWeighting; the bits are SingularFlags. */
+  std::vector<std::uint8_t> Singular;
+
+  DiagnosticCount FlatOrUmbilic;   ///< points
+  DiagnosticCount Twirls;          ///< points above TurbulenceThreshold
+  DiagnosticCount Isolated;        ///< points used by no face
+  DiagnosticCount NonFinitePoints; ///< points with NaN or infinite coordinates
+  DiagnosticCount DegenerateFaces; ///< faces with < 3 points, zero area or a bad point
+  DiagnosticCount InvalidPoints;   ///< points with no usable face (includes the above)
+};
+
+/** Sec. 5: principal curvature frame, smoothed line field, turbulence and twirls. */
+CurvatureField ComputeCurvatureFrame(const PolygonSoup& soup, const CurvatureFrameOptions& options);
+
+/**
+ * Vertex -> face incidence in compressed rows: the faces of point p are
+ * Faces[Offsets[p]] .. Faces[Offsets[p+1]-1], ascending. A face listing a point twice
+ * appears twice.
+ */
+struct VertexFaces
+{
+  std::vector<Id> Offsets;
+  std::vector<Id> Faces;
+};
+VertexFaces BuildVertexFaces(const PolygonSoup& soup);
+
+/** Vertex -> adjacent vertices (polygon sides) in compressed rows, ascending, unique. */
+struct VertexNeighbors
+{
+  std::vector<Id> Offsets;
+  std::vector<Id> Neighbors;
+};
+VertexNeighbors BuildVertexNeighbors(const PolygonSoup& soup);
+
+} // namespace curvaturecycles
+
+#endif

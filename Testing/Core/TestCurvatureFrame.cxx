@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit test of CurvatureFrame (paper Sec. 5): both estimators against the exact principal
+// directions of a torus and an ellipsoid, a valid frame (finite, unit, tangent, orthogonal)
+// on sharp features, boundaries, flat regions and bad input, and the smoothing's effect.
+#include "CurvatureFrame.h"
+#include "CurvatureTestMeshes.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+using namespace curvaturecycles;
+using namespace curvaturecycles::testing;
+using Estimator = CurvatureFrameOptions::Estimator;
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool ok, const char* what, double value = 0.0)
+{
+  if (!ok && ++Failures <= 20) // the first few tell the story
+  {
+    std::printf("FAIL: %s (value %g)\n", what, value);
+  }
+}
+
+double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/** Worst violation of: finite, unit Min/Max/Normal, Min and Max tangent and orthogonal. */
+double FrameDefect(const CurvatureField& f)
+{
+  double worst = 0.0;
+  for (size_t p = 0; p < f.Turbulence.size(); ++p)
+  {
+    const double *a = &f.MinDirection[3 * p], *b = &f.MaxDirection[3 * p];
+    const double* n = &f.Normals[3 * p];
+    const double defects[] = { std::abs(Dot(a, a) - 1), std::abs(Dot(b, b) - 1),
+      std::abs(Dot(n, n) - 1), std::abs(Dot(a, n)), std::abs(Dot(b, n)), std::abs(Dot(a, b)) };
+    for (double d : defects)
+    {
+      worst = std::isfinite(d) ? std::max(worst, d) : std::numeric_limits<double>::infinity();
+    }
+    for (double v : { f.MinCurvature[p], f.MaxCurvature[p], f.Turbulence[p] })
+    {
+      worst = std::isfinite(v) ? worst : std::numeric_limits<double>::infinity();
+    }
+  }
+  return worst;
+}
+
+/** Angle errors (degrees) of the minimum direction where the surface is anisotropic. */
+std::vector<double> MinDirectionErrors(
+  const AnalyticSurface& s, const CurvatureField& f, double minAnisotropy)
+{
+  std::vector<double> errors;
+  for (Id p = 0; p < s.Soup.NumberOfPoints(); ++p)
+  {
+    if (s.Anisotropy[p] >= minAnisotropy)
+    {
+      errors.push_back(LineAngle(&f.MinDirection[3 * p], &s.MinDirection[3 * p]) * 180 / TestPi);
+    }
+  }
+  return errors;
+}
+
+CurvatureField Frame(const PolygonSoup& soup, Estimator method, int iterations = 3)
+{
+  CurvatureFrameOptions options;
+  options.Method = method;
+  options.SmoothingIterations = iterations;
+  return ComputeCurvatureFrame(soup, options);
+}
+
+void TestTorus()
+{
+  const double R = 2.0, r = 0.7;
+  const AnalyticSurface torus = MakeTorus(R, r, 85, 30);
+  const CurvatureField tensor = Frame(torus.Soup, Estimator::CurvatureTensor);
+  const CurvatureField covariance = Frame(torus.Soup, Estimator::NormalCovariance);
+  Check(FrameDefect(tensor) < 1e-9, "torus tensor frame valid", FrameDefect(tensor));
+  Check(FrameDefect(covariance) < 1e-9, "torus covariance frame valid", FrameDefect(covariance));
+  const auto et = MinDirectionErrors(torus, tensor, 0.0);
+  const auto ec = MinDirectionErrors(torus, covariance, 0.0);
+  Check(Quantile(et, 0.5) < 1.0, "torus tensor median error < 1 deg", Quantile(et, 0.5));
+  Check(Quantile(et, 0.9) < 2.0, "torus tensor p90 error < 2 deg", Quantile(et, 0.9));
+  Check(Quantile(ec, 0.5) < 10.0, "torus covariance median error < 10 deg", Quantile(ec, 0.5));
+  Check(Quantile(et, 0.5) < Quantile(ec, 0.5), "tensor beats covariance on the torus");
+  // Principal values: cos t / (R + r cos t) along the parallel, 1 / r along the meridian.
+  std::vector<double> minErr, maxErr;
+  for (Id p = 0; p < torus.Soup.NumberOfPoints(); ++p)
+  {
+    const double *x = &torus.Soup.Points[3 * p], *n = &torus.Normal[3 * p];
+    const double cosT = (n[0] * x[0] + n[1] * x[1]) / std::hypot(x[0], x[1]);
+    minErr.push_back(std::abs(tensor.MinCurvature[p] - cosT / (R + r * cosT)));
+    maxErr.push_back(std::abs(tensor.MaxCurvature[p] - 1.0 / r));
+  }
+  Check(Quantile(minErr, 0.9) < 0.05, "torus MinCurvature", Quantile(minErr, 0.9));
+  Check(Quantile(maxErr, 0.9) < 0.05, "torus MaxCurvature", Quantile(maxErr, 0.9));
+  Check(tensor.FlatOrUmbilic.Count == 0 && tensor.Twirls.Count == 0, "torus has no hubs");
+}
+
+void TestEllipsoid()
+{
+  const AnalyticSurface ell = MakeIcoEllipsoid(2.0, 1.4, 1.0, 4);
+  const CurvatureField tensor = Frame(ell.Soup, Estimator::CurvatureTensor);
+  const CurvatureField covariance = Frame(ell.Soup, Estimator::NormalCovariance);
+  Check(FrameDefect(tensor) < 1e-9, "ellipsoid tensor frame valid", FrameDefect(tensor));
+  Check(FrameDefect(covariance) < 1e-9, "ellipsoid covariance frame", FrameDefect(covariance));
+  const auto et = MinDirectionErrors(ell, tensor, 0.2);
+  const auto ec = MinDirectionErrors(ell, covariance, 0.2);
+  Check(Quantile(et, 0.5) < 1.0, "ellipsoid tensor median error < 1 deg", Quantile(et, 0.5));
+  Check(Quantile(et, 0.9) < 3.0, "ellipsoid tensor p90 error < 3 deg", Quantile(et, 0.9));
+  Check(Quantile(ec, 0.5) < 10.0, "ellipsoid covariance median < 10 deg", Quantile(ec, 0.5));
+  Check(Quantile(et, 0.5) < Quantile(ec, 0.5), "tensor beats covariance on the ellipsoid");
+  // The four umbilics are found, and every hub sits near one (Sec. 5 twirls).
+  Id hubs = 0;
+  for (Id p = 0; p < ell.Soup.NumberOfPoints(); ++p)
+  {
+    if (tensor.Singular[p])
+    {
+      Check(ell.Anisotropy[p] < 0.3, "ellipsoid hub away from an umbilic", ell.Anisotropy[p]);
+      ++hubs;
+    }
+  }
+  Check(hubs >= 4, "ellipsoid: hubs at the four umbilics", hubs);
+}
+
+void TestSmoothingAndOrientation()
+{
+  // On a jittered mesh the raw covariance field is noisy; Sec. 5 smoothing must reduce it.
+  const AnalyticSurface torus = MakeTorus(2.0, 0.7, 85, 30, 0.3, true);
+  const auto raw = MinDirectionErrors(torus, Frame(torus.Soup, Estimator::NormalCovariance, 0), 0);
+  const auto smooth =
+    MinDirectionErrors(torus, Frame(torus.Soup, Estimator::NormalCovariance, 5), 0);
+  Check(Quantile(smooth, 0.5) < 0.7 * Quantile(raw, 0.5), "smoothing reduces the error",
+    Quantile(smooth, 0.5));
+  // Minimum means smaller |k|: reversing every face must not swap the two fields.
+  PolygonSoup flipped = torus.Soup;
+  for (Id f = 0; f < flipped.NumberOfFaces(); ++f)
+  {
+    std::reverse(flipped.Connectivity.begin() + flipped.Offsets[f],
+      flipped.Connectivity.begin() + flipped.Offsets[f + 1]);
+  }
+  const CurvatureField a = Frame(torus.Soup, Estimator::CurvatureTensor);
+  const CurvatureField b = Frame(flipped, Estimator::CurvatureTensor);
+  double worst = 0.0;
+  for (Id p = 0; p < torus.Soup.NumberOfPoints(); ++p)
+  {
+    worst = std::max(worst, LineAngle(&a.MinDirection[3 * p], &b.MinDirection[3 * p]));
+    worst = std::max(worst, std::abs(a.MinCurvature[p] + b.MinCurvature[p]));
+  }
+  Check(worst < 1e-6, "orientation-independent minimum direction", worst);
+}
+
+void TestParallelMatchesSerial()
+{
+  const AnalyticSurface ell = MakeIcoEllipsoid(2.0, 1.4, 1.0, 3);
+  CurvatureFrameOptions options;
+  const CurvatureField serial = ComputeCurvatureFrame(ell.Soup, options);
+  options.For = [](Id n, const std::function<void(Id, Id)>& body)
+  {
+    for (Id begin = 0; begin < n; begin += 97) // uneven chunks, reversed order
+    {
+      const Id b = n - std::min<Id>(n, begin + 97), e = n - begin;
+      body(b, e);
+    }
+  };
+  const CurvatureField chunked = ComputeCurvatureFrame(ell.Soup, options);
+  Check(serial.MinDirection == chunked.MinDirection && serial.Singular == chunked.Singular &&
+      serial.Turbulence == chunked.Turbulence,
+    "partitioned loops give identical results");
+}
+
+void TestSharpFeaturesAndFlat()
+{
+  const int n = 6;
+  const PolygonSoup cube = MakeCube(n);
+  for (Estimator method : { Estimator::NormalCovariance, Estimator::CurvatureTensor })
+  {
+    const CurvatureField f = Frame(cube, method);
+    Check(FrameDefect(f) < 1e-9, "cube frame valid", FrameDefect(f));
+    // Points on a cube edge, not at a corner: the minimum direction runs along the edge.
+    for (Id p = 0; p < cube.NumberOfPoints(); ++p)
+    {
+      const double* x = &cube.Points[3 * p];
+      int onFaces = 0, freeAxis = -1;
+      for (int k = 0; k < 3; ++k)
+      {
+        const bool bound = std::abs(x[k]) < 1e-12 || std::abs(x[k] - 1) < 1e-12;
+        onFaces += bound;
+        freeAxis = bound ? freeAxis : k;
+      }
+      if (onFaces == 2 && x[freeAxis] > 1.5 / n && x[freeAxis] < 1 - 1.5 / n)
+      {
+        Check(std::abs(f.MinDirection[3 * p + freeAxis]) > 0.999, "cube edge direction",
+          f.MinDirection[3 * p + freeAxis]);
+      }
+      // Two grid steps from every edge all the faces that enter the estimate are coplanar.
+      bool inner = onFaces == 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        inner = inner && (x[k] == 0 || x[k] == 1 || (x[k] > 1.5 / n && x[k] < 1 - 1.5 / n));
+      }
+      if (inner)
+      {
+        Check(f.Singular[p] & SingularFlat, "cube face interior is flat", p);
+      }
+    }
+    const PolygonSoup grid = MakeFlatGrid(8);
+    const CurvatureField g = Frame(grid, method);
+    Check(FrameDefect(g) < 1e-9, "flat grid frame valid", FrameDefect(g));
+    Check(
+      g.FlatOrUmbilic.Count == grid.NumberOfPoints(), "flat grid all flat", g.FlatOrUmbilic.Count);
+    for (Id p = 0; p < grid.NumberOfPoints(); ++p)
+    {
+      Check(std::abs(g.Normals[3 * p + 2]) > 1 - 1e-12, "flat grid normal");
+      Check(std::abs(g.MinCurvature[p]) < 1e-9 && std::abs(g.MaxCurvature[p]) < 1e-9,
+        "flat grid zero curvature");
+    }
+  }
+}
+
+void TestBoundary()
+{
+  const AnalyticSurface cyl = MakeOpenCylinder(1.0, 3.0, 48, 30);
+  const CurvatureField f = Frame(cyl.Soup, Estimator::CurvatureTensor);
+  Check(FrameDefect(f) < 1e-9, "cylinder frame valid", FrameDefect(f));
+  const auto e = MinDirectionErrors(cyl, f, 0.0); // boundary rows included
+  Check(Quantile(e, 1.0) < 3.0, "cylinder worst error incl. boundary < 3 deg", Quantile(e, 1.0));
+  Check(f.Twirls.Count == 0 && f.FlatOrUmbilic.Count == 0, "cylinder has no hubs");
+}
+
+void TestBadInput()
+{
+  PolygonSoup soup = MakeTorus(2.0, 0.7, 20, 10).Soup;
+  const Id firstNew = soup.NumberOfPoints();
+  soup.AddPoint(5, 5, 5); // isolated
+  const Id nanPoint = soup.AddPoint(std::nan(""), 0, 0);
+  const Id degenerateFace = soup.NumberOfFaces();
+  soup.AddFace(std::vector<Id>{ 0, 1, 1 });        // zero area
+  soup.AddFace(std::vector<Id>{ 2, 3 });           // fewer than 3 points
+  soup.AddFace(std::vector<Id>{ 4, 5, nanPoint }); // touches the NaN point
+  soup.AddPoint(6, 6, 6);                          // a second isolated point
+  for (Estimator method : { Estimator::NormalCovariance, Estimator::CurvatureTensor })
+  {
+    const CurvatureField f = Frame(soup, method);
+    Check(FrameDefect(f) < 1e-9, "bad input: frame finite and valid", FrameDefect(f));
+    Check(f.Isolated.Count == 2 && f.Isolated.FirstId == firstNew, "isolated count and id");
+    Check(f.NonFinitePoints.Count == 1 && f.NonFinitePoints.FirstId == nanPoint, "NaN point");
+    Check(f.DegenerateFaces.Count == 3 && f.DegenerateFaces.FirstId == degenerateFace,
+      "degenerate faces", f.DegenerateFaces.Count);
+    Check(f.InvalidPoints.Count == 3, "invalid points", f.InvalidPoints.Count);
+    Check(f.Singular[nanPoint] & SingularInvalid, "NaN point marked invalid");
+  }
+}
+
+void TestAdjacency()
+{
+  const PolygonSoup soup = MakeCube(2);
+  const VertexFaces vf = BuildVertexFaces(soup);
+  const VertexNeighbors vn = BuildVertexNeighbors(soup);
+  // Brute force: scan all faces for every point.
+  for (Id p = 0; p < soup.NumberOfPoints(); ++p)
+  {
+    std::vector<Id> faces, neighbors;
+    for (Id f = 0; f < soup.NumberOfFaces(); ++f)
+    {
+      const Id b = soup.Offsets[f], n = soup.Offsets[f + 1] - b;
+      for (Id i = 0; i < n; ++i)
+      {
+        if (soup.Connectivity[b + i] == p)
+        {
+          faces.push_back(f);
+          neighbors.push_back(soup.Connectivity[b + (i + 1) % n]);
+          neighbors.push_back(soup.Connectivity[b + (i + n - 1) % n]);
+        }
+      }
+    }
+    std::sort(neighbors.begin(), neighbors.end());
+    neighbors.erase(std::unique(neighbors.begin(), neighbors.end()), neighbors.end());
+    Check(std::vector<Id>(vf.Faces.begin() + vf.Offsets[p], vf.Faces.begin() + vf.Offsets[p + 1]) ==
+        faces,
+      "vertex faces match brute force");
+    Check(std::vector<Id>(vn.Neighbors.begin() + vn.Offsets[p],
+            vn.Neighbors.begin() + vn.Offsets[p + 1]) == neighbors,
+      "vertex neighbours match brute force");
+  }
+}
+} // namespace
+
+int main()
+{
+  TestTorus();
+  TestEllipsoid();
+  TestSmoothingAndOrientation();
+  TestParallelMatchesSerial();
+  TestSharpFeaturesAndFlat();
+  TestBoundary();
+  TestBadInput();
+  TestAdjacency();
+  std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
+  return Failures ? 1 : 0;
+}
