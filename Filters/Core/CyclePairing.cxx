@@ -1,0 +1,507 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CyclePairing.h"
+
+#include "CycleTightening.h"
+#include "Intersection.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace curvaturecycles
+{
+
+namespace
+{
+
+/** Maximum cardinality matching of an n-node graph (Edmonds, Boost.Graph): mate or NoId. */
+std::vector<Id> MaximumMatching(Id n, const std::vector<std::array<Id, 2>>& edges)
+{
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
+  Graph graph(static_cast<std::size_t>(n));
+  for (const auto& edge : edges)
+  {
+    boost::add_edge(static_cast<Vertex>(edge[0]), static_cast<Vertex>(edge[1]), graph);
+  }
+  std::vector<Vertex> mate(static_cast<std::size_t>(n));
+  boost::edmonds_maximum_cardinality_matching(graph, mate.data());
+  std::vector<Id> result(static_cast<std::size_t>(n), NoId);
+  for (Id i = 0; i < n; ++i)
+  {
+    if (mate[i] != boost::graph_traits<Graph>::null_vertex())
+    {
+      result[i] = static_cast<Id>(mate[i]);
+    }
+  }
+  return result;
+}
+
+bool IsPerfect(const std::vector<Id>& mate)
+{
+  return std::find(mate.begin(), mate.end(), NoId) == mate.end();
+}
+
+/** Partners cross +-1 and every other pair 0 (mate may name NoId: then false). */
+bool IsSymplectic(const std::vector<int>& matrix, const std::vector<Id>& mate)
+{
+  const std::size_t n = mate.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (mate[i] == NoId)
+    {
+      return false;
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const int value = matrix[i * n + j];
+      if (static_cast<Id>(j) == mate[i] ? std::abs(value) != 1 : value != 0)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/** First violation of IsSymplectic, for messages: (i, j), or (NoId, NoId). */
+std::array<Id, 2> FirstSymplecticViolation(const std::vector<int>& matrix, const std::vector<Id>& mate)
+{
+  const Id n = static_cast<Id>(mate.size());
+  for (Id i = 0; i < n; ++i)
+  {
+    for (Id j = 0; j < n; ++j)
+    {
+      const int value = matrix[i * n + j];
+      if (j == mate[i] ? std::abs(value) != 1 : value != 0)
+      {
+        return { i, j };
+      }
+    }
+  }
+  return { NoId, NoId };
+}
+
+/** The best choice of one cycle in each of two pairs crossing +-1. */
+struct PairChoice
+{
+  Id Cycle0 = NoId;
+  Id Cycle1 = NoId;
+  double Weight = 0.0;
+};
+
+PairChoice ChoosePairCycles(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::vector<int>& cross, const std::array<Id, 2>& p, const std::array<Id, 2>& q)
+{
+  const std::size_t n1 = set1.Lengths.size();
+  PairChoice best;
+  for (Id a : p)
+  {
+    for (Id b : q)
+    {
+      const double weight = set0.Lengths[a] + set1.Lengths[b];
+      if (std::abs(cross[a * n1 + b]) == 1 && (best.Cycle0 == NoId || weight < best.Weight))
+      {
+        best = { a, b, weight };
+      }
+    }
+  }
+  return best;
+}
+
+/** The returned set when no mixed basis is accepted (Sec. 4.2: either set is valid). */
+void FallBack(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::string& reason, CycleMerge& merge)
+{
+  const Id chosen = !set0.Pairing.Symplectic && set1.Pairing.Symplectic ? 1 : 0;
+  const CycleSetCrossings& set = chosen == 0 ? set0 : set1;
+  merge.Merged = false;
+  merge.Reason = reason;
+  merge.FallbackSet = chosen;
+  merge.Verified = set.Pairing.Symplectic;
+  merge.Matrix = set.Matrix;
+  merge.Cycles.clear();
+  merge.TotalLength = 0.0;
+  for (Id i = 0; i < set.Pairing.NumberOfCycles; ++i)
+  {
+    merge.Cycles.push_back({ chosen, i, set.Pairing.PairId[i], set.Pairing.PairedCycleId[i] });
+    merge.TotalLength += set.Lengths[i];
+  }
+}
+
+} // namespace
+
+CyclePairing PairCycles(const std::vector<int>& matrix, Id n)
+{
+  CyclePairing pairing;
+  pairing.NumberOfCycles = n;
+  std::vector<std::array<Id, 2>> unitCrossings;
+  std::vector<Id> oddDegree(n, 0);
+  for (Id i = 0; i < n; ++i)
+  {
+    for (Id j = i + 1; j < n; ++j)
+    {
+      const int value = matrix[i * n + j];
+      if (value % 2 != 0)
+      {
+        pairing.OddCrossings.push_back({ i, j });
+        ++oddDegree[i];
+        ++oddDegree[j];
+      }
+      if (std::abs(value) == 1)
+      {
+        unitCrossings.push_back({ i, j });
+      }
+    }
+  }
+  pairing.CanonicalSchema =
+    std::all_of(oddDegree.begin(), oddDegree.end(), [](Id d) { return d == 1; });
+
+  std::vector<Id> mate(n, NoId);
+  if (pairing.CanonicalSchema)
+  {
+    for (const auto& edge : pairing.OddCrossings)
+    {
+      mate[edge[0]] = edge[1];
+      mate[edge[1]] = edge[0];
+    }
+  }
+  else
+  {
+    // Partners crossing exactly once are the complementary ones; any odd crossing will do
+    // when those cannot pair everything (Sec. 4.1 asks only for odd crossings).
+    mate = MaximumMatching(n, unitCrossings);
+    if (!IsPerfect(mate))
+    {
+      mate = MaximumMatching(n, pairing.OddCrossings);
+    }
+  }
+
+  pairing.PairId.assign(n, NoId);
+  pairing.PairedCycleId = mate;
+  for (Id i = 0; i < n; ++i)
+  {
+    if (mate[i] == NoId)
+    {
+      ++pairing.UnmatchedCycles;
+    }
+    else if (i < mate[i])
+    {
+      pairing.PairId[i] = pairing.PairId[mate[i]] = static_cast<Id>(pairing.Pairs.size());
+      pairing.Pairs.push_back({ i, mate[i] });
+    }
+  }
+  pairing.PerfectMatching = pairing.UnmatchedCycles == 0;
+  pairing.Symplectic = IsSymplectic(matrix, mate);
+  return pairing;
+}
+
+CycleMerge MergeCycleSets(
+  const CycleSetCrossings& set0, const CycleSetCrossings& set1, const std::vector<int>& cross)
+{
+  CycleMerge merge;
+  const auto& pairs0 = set0.Pairing.Pairs;
+  const auto& pairs1 = set1.Pairing.Pairs;
+  if (!set0.Pairing.PerfectMatching || !set1.Pairing.PerfectMatching)
+  {
+    FallBack(set0, set1,
+      std::string("set ") + (set0.Pairing.PerfectMatching ? "1" : "0") +
+        " has cycles without a complementary partner, so its pairs cannot be merged",
+      merge);
+    return merge;
+  }
+  if (pairs0.size() != pairs1.size())
+  {
+    std::ostringstream reason;
+    reason << "the sets have different numbers of pairs (" << pairs0.size() << " and "
+           << pairs1.size() << "); they do not describe the same surface";
+    FallBack(set0, set1, reason.str(), merge);
+    return merge;
+  }
+
+  // Sec. 4.2: the bipartite graph G^P of pairs, weighted by the two cycles' lengths.
+  const Id g = static_cast<Id>(pairs0.size());
+  std::vector<PairChoice> choice(static_cast<std::size_t>(g) * g);
+  std::vector<double> cost(choice.size(), 0.0);
+  std::vector<unsigned char> allowed(choice.size(), 0);
+  for (Id p = 0; p < g; ++p)
+  {
+    for (Id q = 0; q < g; ++q)
+    {
+      const PairChoice c = ChoosePairCycles(set0, set1, cross, pairs0[p], pairs1[q]);
+      choice[p * g + q] = c;
+      if (c.Cycle0 != NoId)
+      {
+        allowed[p * g + q] = 1;
+        cost[p * g + q] = c.Weight;
+        merge.PairGraphEdges.push_back({ p, q });
+        merge.PairGraphWeights.push_back(c.Weight);
+      }
+    }
+  }
+  const std::vector<Id> assignment = MinimumCostAssignment(cost, allowed, g);
+  if (assignment.empty())
+  {
+    std::ostringstream reason;
+    reason << "no perfect matching of the pairs: the bipartite pair graph has "
+           << merge.PairGraphEdges.size() << " edges for " << g
+           << " pairs per set, so no cycle choice crosses +-1 across the sets for every "
+              "pair (as in the torus example of Sec. 4.2)";
+    FallBack(set0, set1, reason.str(), merge);
+    return merge;
+  }
+
+  const std::size_t n1 = set1.Lengths.size();
+  for (Id p = 0; p < g; ++p)
+  {
+    const PairChoice& c = choice[p * g + assignment[p]];
+    const Id first = static_cast<Id>(merge.Cycles.size());
+    merge.Cycles.push_back({ 0, c.Cycle0, p, first + 1 });
+    merge.Cycles.push_back({ 1, c.Cycle1, p, first });
+    merge.TotalLength += c.Weight;
+  }
+  const std::size_t m = merge.Cycles.size();
+  merge.Matrix.assign(m * m, 0);
+  std::vector<Id> mate(m);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const MergedCycle& ci = merge.Cycles[i];
+    mate[i] = ci.PairedCycle;
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      const MergedCycle& cj = merge.Cycles[j];
+      const std::size_t a = ci.SourceCycle;
+      const std::size_t b = cj.SourceCycle;
+      int value = 0;
+      if (ci.SourceSet == 0 && cj.SourceSet == 0)
+      {
+        value = set0.Matrix[a * set0.Lengths.size() + b];
+      }
+      else if (ci.SourceSet == 1 && cj.SourceSet == 1)
+      {
+        value = set1.Matrix[a * n1 + b];
+      }
+      else
+      {
+        value = ci.SourceSet == 0 ? cross[a * n1 + b] : -cross[b * n1 + a];
+      }
+      merge.Matrix[i * m + j] = value;
+    }
+  }
+  merge.Verified = IsSymplectic(merge.Matrix, mate);
+  if (!merge.Verified)
+  {
+    const auto bad = FirstSymplecticViolation(merge.Matrix, mate);
+    const MergedCycle& ci = merge.Cycles[bad[0]];
+    const MergedCycle& cj = merge.Cycles[bad[1]];
+    std::ostringstream reason;
+    reason << "the minimum weight choice is not a complete basis: cycle " << ci.SourceCycle
+           << " of set " << ci.SourceSet << " and cycle " << cj.SourceCycle << " of set "
+           << cj.SourceSet << " cross " << merge.Matrix[bad[0] * m + bad[1]]
+           << (bad[1] == mate[bad[0]] ? " (partners must cross +-1)" : " (must be 0)");
+    FallBack(set0, set1, reason.str(), merge);
+    return merge;
+  }
+  merge.Merged = true;
+  return merge;
+}
+
+std::vector<int> CrossIntersectionMatrix(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& a, const std::vector<Cycle>& b)
+{
+  std::vector<int> cross(a.size() * b.size(), 0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    for (std::size_t j = 0; j < b.size(); ++j)
+    {
+      cross[i * b.size() + j] = SignedIntersection(mesh, a[i], b[j]);
+    }
+  }
+  return cross;
+}
+
+CycleMerge MergeCycleSets(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& set0, const std::vector<Cycle>& set1)
+{
+  CycleSetCrossings crossings[2];
+  const std::vector<Cycle>* sets[2] = { &set0, &set1 };
+  for (int s = 0; s < 2; ++s)
+  {
+    const Id n = static_cast<Id>(sets[s]->size());
+    crossings[s].Matrix = IntersectionMatrix(mesh, *sets[s]);
+    for (const Cycle& cycle : *sets[s])
+    {
+      crossings[s].Lengths.push_back(cycle.Length);
+    }
+    crossings[s].Pairing = PairCycles(crossings[s].Matrix, n);
+  }
+  return MergeCycleSets(crossings[0], crossings[1], CrossIntersectionMatrix(mesh, set0, set1));
+}
+
+std::vector<Id> MinimumCostAssignment(
+  const std::vector<double>& cost, const std::vector<unsigned char>& allowed, Id n)
+{
+  if (n == 0)
+  {
+    return {};
+  }
+  // A forbidden entry costs more than any assignment of allowed entries, so the optimum
+  // uses one only when no perfect assignment of allowed entries exists.
+  double largest = 0.0;
+  for (std::size_t k = 0; k < cost.size(); ++k)
+  {
+    if (allowed[k])
+    {
+      largest = std::max(largest, std::abs(cost[k]));
+    }
+  }
+  const double forbidden = 2.0 * (n + 1) * (largest + 1.0);
+  auto at = [&](Id i, Id j) { return allowed[i * n + j] ? cost[i * n + j] : forbidden; };
+
+  // Hungarian method with potentials (rows 1..n, columns 1..n, 0 is the sentinel).
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> u(n + 1, 0.0), v(n + 1, 0.0);
+  std::vector<Id> rowOfColumn(n + 1, 0), way(n + 1, 0);
+  for (Id i = 1; i <= n; ++i)
+  {
+    rowOfColumn[0] = i;
+    Id j0 = 0;
+    std::vector<double> minv(n + 1, infinity);
+    std::vector<unsigned char> used(n + 1, 0);
+    do
+    {
+      used[j0] = 1;
+      const Id i0 = rowOfColumn[j0];
+      double delta = infinity;
+      Id j1 = 0;
+      for (Id j = 1; j <= n; ++j)
+      {
+        if (!used[j])
+        {
+          const double reduced = at(i0 - 1, j - 1) - u[i0] - v[j];
+          if (reduced < minv[j])
+          {
+            minv[j] = reduced;
+            way[j] = j0;
+          }
+          if (minv[j] < delta)
+          {
+            delta = minv[j];
+            j1 = j;
+          }
+        }
+      }
+      for (Id j = 0; j <= n; ++j)
+      {
+        if (used[j])
+        {
+          u[rowOfColumn[j]] += delta;
+          v[j] -= delta;
+        }
+        else
+        {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (rowOfColumn[j0] != 0);
+    do
+    {
+      const Id j1 = way[j0];
+      rowOfColumn[j0] = rowOfColumn[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<Id> columnOfRow(n, NoId);
+  for (Id j = 1; j <= n; ++j)
+  {
+    const Id i = rowOfColumn[j] - 1;
+    if (!allowed[i * n + (j - 1)])
+    {
+      return {};
+    }
+    columnOfRow[i] = j - 1;
+  }
+  return columnOfRow;
+}
+
+long long IntegerDeterminant(const std::vector<int>& matrix, Id n)
+{
+  std::vector<long long> m(matrix.begin(), matrix.end());
+  long long sign = 1;
+  long long previous = 1;
+  for (Id k = 0; k + 1 < n; ++k)
+  {
+    if (m[k * n + k] == 0)
+    {
+      Id r = k + 1;
+      while (r < n && m[r * n + k] == 0)
+      {
+        ++r;
+      }
+      if (r == n)
+      {
+        return 0;
+      }
+      for (Id j = 0; j < n; ++j)
+      {
+        std::swap(m[k * n + j], m[r * n + j]);
+      }
+      sign = -sign;
+    }
+    for (Id i = k + 1; i < n; ++i)
+    {
+      for (Id j = k + 1; j < n; ++j)
+      {
+        // Bareiss: the division is exact.
+        m[i * n + j] = (m[i * n + j] * m[k * n + k] - m[i * n + k] * m[k * n + j]) / previous;
+      }
+    }
+    previous = m[k * n + k];
+  }
+  return n == 0 ? 1 : sign * m[(n - 1) * n + (n - 1)];
+}
+
+bool CycleFromVertexLoop(const SurfaceMesh& mesh, const std::vector<Id>& vertices, Cycle& cycle)
+{
+  cycle = Cycle();
+  std::size_t n = vertices.size();
+  if (n > 1 && vertices.front() == vertices.back())
+  {
+    --n;
+  }
+  if (n < 2)
+  {
+    return false;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    // FindEdge walks the rotation, complete on valid components only.
+    const Id v = vertices[i];
+    if (v < 0 || v >= mesh.NumberOfPoints || mesh.VertexComponent[v] == NoId ||
+      !mesh.Components[mesh.VertexComponent[v]].Valid())
+    {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Id e = FindEdge(mesh, vertices[i], vertices[(i + 1) % n]);
+    if (e == NoId)
+    {
+      return false;
+    }
+    cycle.Vertices.push_back(vertices[i]);
+    cycle.Edges.push_back(e);
+  }
+  cycle.Length = WalkLength(mesh, cycle);
+  cycle.Component = mesh.VertexComponent[vertices[0]];
+  return true;
+}
+
+} // namespace curvaturecycles
