@@ -516,9 +516,13 @@ Eigen::Vector2d DoubledAngle(const Vec3& d, const Vec3& e1, const Vec3& e2)
 }
 
 /**
- * One Laplacian pass at p (Sec. 5): neighbours' min lines and (turned by 90 degrees) max
- * lines, projected to p's tangent plane, averaged as doubled angles so that d and -d agree.
- * Flat points only receive. The new max direction is N x min: orthogonality is re-imposed.
+ * One Laplacian pass at p (Sec. 5): the neighbours' min lines, projected to p's tangent
+ * plane, averaged as doubled angles so that d and -d agree. Flat points only receive. The
+ * max field is not averaged separately but rebuilt as N x min after the pass, which
+ * re-imposes orthogonality; averaging projected max lines as well was measured to bias the
+ * result where the triangulation is not symmetric (e.g. 0.2 -> 1.1 degrees on the coarse
+ * torus grid of BenchCurvatureAccuracy), because the max field's projection turns with the
+ * normal along diagonal neighbours.
  */
 Vec3 SmoothedDirection(const Work& w, const CurvatureField& in, Id p)
 {
@@ -526,7 +530,7 @@ Vec3 SmoothedDirection(const Work& w, const CurvatureField& in, Id p)
   Eigen::Vector2d acc = Eigen::Vector2d::Zero();
   if (!w.Flat[p])
   {
-    acc[0] += 2.0 * w.Options.SmoothingSelfWeight;
+    acc[0] += w.Options.SmoothingSelfWeight;
   }
   for (Id k = w.VN.Offsets[p]; k < w.VN.Offsets[p + 1]; ++k)
   {
@@ -536,7 +540,6 @@ Vec3 SmoothedDirection(const Work& w, const CurvatureField& in, Id p)
       continue;
     }
     acc += DoubledAngle(Get3(in.MinDirection, q), e1, e2);
-    acc -= DoubledAngle(Get3(in.MaxDirection, q), e1, e2);
   }
   if (!(acc.norm() > 1e-12))
   {
