@@ -95,23 +95,25 @@ struct PairChoice
   double Weight = 0.0;
 };
 
-PairChoice ChoosePairCycles(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+/** All choices of one cycle in each of two pairs with signed crossing +-1, lightest first. */
+std::vector<PairChoice> PairChoices(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
   const std::vector<int>& cross, const std::array<Id, 2>& p, const std::array<Id, 2>& q)
 {
   const std::size_t n1 = set1.Lengths.size();
-  PairChoice best;
+  std::vector<PairChoice> list;
   for (Id a : p)
   {
     for (Id b : q)
     {
-      const double weight = set0.Lengths[a] + set1.Lengths[b];
-      if (std::abs(cross[a * n1 + b]) == 1 && (best.Cycle0 == NoId || weight < best.Weight))
+      if (std::abs(cross[a * n1 + b]) == 1)
       {
-        best = { a, b, weight };
+        list.push_back({ a, b, set0.Lengths[a] + set1.Lengths[b] });
       }
     }
   }
-  return best;
+  std::stable_sort(list.begin(), list.end(),
+    [](const PairChoice& x, const PairChoice& y) { return x.Weight < y.Weight; });
+  return list;
 }
 
 /** The returned set when no mixed basis is accepted (Sec. 4.2: either set is valid). */
@@ -201,8 +203,164 @@ CyclePairing PairCycles(const std::vector<int>& matrix, Id n)
   return pairing;
 }
 
-CycleMerge MergeCycleSets(
-  const CycleSetCrossings& set0, const CycleSetCrossings& set1, const std::vector<int>& cross)
+namespace
+{
+
+/** Signed crossing of two cycles of the union of the sets, (set, index) each. */
+int UnionCrossing(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::vector<int>& cross, const MergedCycle& x, const MergedCycle& y)
+{
+  const std::size_t n0 = set0.Lengths.size();
+  const std::size_t n1 = set1.Lengths.size();
+  const std::size_t a = x.SourceCycle;
+  const std::size_t b = y.SourceCycle;
+  if (x.SourceSet == y.SourceSet)
+  {
+    return x.SourceSet == 0 ? set0.Matrix[a * n0 + b] : set1.Matrix[a * n1 + b];
+  }
+  return x.SourceSet == 0 ? cross[a * n1 + b] : -cross[b * n1 + a];
+}
+
+/** Fills merge.Cycles/Matrix/TotalLength from one choice per pair of set 0; verifies. */
+bool TakeChoice(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::vector<int>& cross, const std::vector<PairChoice>& chosen, CycleMerge& merge)
+{
+  merge.Cycles.clear();
+  merge.TotalLength = 0.0;
+  for (std::size_t p = 0; p < chosen.size(); ++p)
+  {
+    const Id first = static_cast<Id>(merge.Cycles.size());
+    const Id pair = static_cast<Id>(p);
+    merge.Cycles.push_back({ 0, chosen[p].Cycle0, pair, first + 1 });
+    merge.Cycles.push_back({ 1, chosen[p].Cycle1, pair, first });
+    merge.TotalLength += chosen[p].Weight;
+  }
+  const std::size_t m = merge.Cycles.size();
+  merge.Matrix.assign(m * m, 0);
+  std::vector<Id> mate(m);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    mate[i] = merge.Cycles[i].PairedCycle;
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      merge.Matrix[i * m + j] = UnionCrossing(set0, set1, cross, merge.Cycles[i], merge.Cycles[j]);
+    }
+  }
+  return IsSymplectic(merge.Matrix, mate);
+}
+
+/**
+ * Branch and bound over one B pair and one +-1 choice per A pair, keeping only choices
+ * that cross 0 with everything chosen before: the lightest complete mixed basis, exact
+ * unless more than nodeLimit nodes are needed (then Exhausted is false).
+ */
+class VerifiedChoiceSearch
+{
+public:
+  VerifiedChoiceSearch(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+    const std::vector<int>& cross, const std::vector<std::vector<PairChoice>>& options, Id g,
+    long long nodeLimit)
+    : Set0(set0)
+    , Set1(set1)
+    , Cross(cross)
+    , Options(options)
+    , G(g)
+    , NodeLimit(nodeLimit)
+    , UsedB(g, 0)
+    , Current(g)
+    , LowerBound(g + 1, 0.0)
+  {
+    for (Id p = g; p-- > 0;)
+    {
+      double lightest = std::numeric_limits<double>::infinity();
+      for (Id q = 0; q < g; ++q)
+      {
+        for (const PairChoice& c : options[p * g + q])
+        {
+          lightest = std::min(lightest, c.Weight);
+        }
+      }
+      this->LowerBound[p] = this->LowerBound[p + 1] + lightest;
+    }
+    this->Visit(0, 0.0);
+  }
+  bool Found() const { return !this->Best.empty(); }
+  bool Exhausted() const { return this->Nodes <= this->NodeLimit; }
+  const std::vector<PairChoice>& BestChoice() const { return this->Best; }
+  long long NodesVisited() const { return this->Nodes; }
+
+private:
+  bool Compatible(Id p, const PairChoice& c) const
+  {
+    const MergedCycle a{ 0, c.Cycle0, NoId, NoId };
+    const MergedCycle b{ 1, c.Cycle1, NoId, NoId };
+    for (Id k = 0; k < p; ++k)
+    {
+      const MergedCycle a2{ 0, this->Current[k].Cycle0, NoId, NoId };
+      const MergedCycle b2{ 1, this->Current[k].Cycle1, NoId, NoId };
+      for (const MergedCycle& x : { a, b })
+      {
+        for (const MergedCycle& y : { a2, b2 })
+        {
+          if (UnionCrossing(this->Set0, this->Set1, this->Cross, x, y) != 0)
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+  void Visit(Id p, double weight)
+  {
+    if (++this->Nodes > this->NodeLimit ||
+      (!this->Best.empty() && weight + this->LowerBound[p] >= this->BestWeight))
+    {
+      return;
+    }
+    if (p == this->G)
+    {
+      this->Best = this->Current;
+      this->BestWeight = weight;
+      return;
+    }
+    for (Id q = 0; q < this->G; ++q)
+    {
+      if (this->UsedB[q])
+      {
+        continue;
+      }
+      for (const PairChoice& c : this->Options[p * this->G + q])
+      {
+        if (this->Compatible(p, c))
+        {
+          this->UsedB[q] = 1;
+          this->Current[p] = c;
+          this->Visit(p + 1, weight + c.Weight);
+          this->UsedB[q] = 0;
+        }
+      }
+    }
+  }
+
+  const CycleSetCrossings& Set0;
+  const CycleSetCrossings& Set1;
+  const std::vector<int>& Cross;
+  const std::vector<std::vector<PairChoice>>& Options;
+  const Id G;
+  const long long NodeLimit;
+  long long Nodes = 0;
+  std::vector<unsigned char> UsedB;
+  std::vector<PairChoice> Current;
+  std::vector<double> LowerBound; ///< lightest possible weight of pairs p..g-1
+  std::vector<PairChoice> Best;
+  double BestWeight = 0.0;
+};
+
+} // namespace
+
+CycleMerge MergeCycleSets(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::vector<int>& cross, const CycleMergeOptions& options)
 {
   CycleMerge merge;
   const auto& pairs0 = set0.Pairing.Pairs;
@@ -226,21 +384,21 @@ CycleMerge MergeCycleSets(
 
   // Sec. 4.2: the bipartite graph G^P of pairs, weighted by the two cycles' lengths.
   const Id g = static_cast<Id>(pairs0.size());
-  std::vector<PairChoice> choice(static_cast<std::size_t>(g) * g);
-  std::vector<double> cost(choice.size(), 0.0);
-  std::vector<unsigned char> allowed(choice.size(), 0);
+  std::vector<std::vector<PairChoice>> choices(static_cast<std::size_t>(g) * g);
+  std::vector<double> cost(choices.size(), 0.0);
+  std::vector<unsigned char> allowed(choices.size(), 0);
   for (Id p = 0; p < g; ++p)
   {
     for (Id q = 0; q < g; ++q)
     {
-      const PairChoice c = ChoosePairCycles(set0, set1, cross, pairs0[p], pairs1[q]);
-      choice[p * g + q] = c;
-      if (c.Cycle0 != NoId)
+      std::vector<PairChoice>& list = choices[p * g + q];
+      list = PairChoices(set0, set1, cross, pairs0[p], pairs1[q]);
+      if (!list.empty())
       {
         allowed[p * g + q] = 1;
-        cost[p * g + q] = c.Weight;
+        cost[p * g + q] = list.front().Weight;
         merge.PairGraphEdges.push_back({ p, q });
-        merge.PairGraphWeights.push_back(c.Weight);
+        merge.PairGraphWeights.push_back(list.front().Weight);
       }
     }
   }
@@ -255,92 +413,105 @@ CycleMerge MergeCycleSets(
     FallBack(set0, set1, reason.str(), merge);
     return merge;
   }
-
-  const std::size_t n1 = set1.Lengths.size();
+  std::vector<PairChoice> chosen(g);
   for (Id p = 0; p < g; ++p)
   {
-    const PairChoice& c = choice[p * g + assignment[p]];
-    const Id first = static_cast<Id>(merge.Cycles.size());
-    merge.Cycles.push_back({ 0, c.Cycle0, p, first + 1 });
-    merge.Cycles.push_back({ 1, c.Cycle1, p, first });
-    merge.TotalLength += c.Weight;
+    chosen[p] = choices[p * g + assignment[p]].front();
   }
-  const std::size_t m = merge.Cycles.size();
-  merge.Matrix.assign(m * m, 0);
-  std::vector<Id> mate(m);
-  for (std::size_t i = 0; i < m; ++i)
+  merge.MinimumMatchingVerified = TakeChoice(set0, set1, cross, chosen, merge);
+  if (merge.MinimumMatchingVerified)
   {
-    const MergedCycle& ci = merge.Cycles[i];
-    mate[i] = ci.PairedCycle;
-    for (std::size_t j = 0; j < m; ++j)
-    {
-      const MergedCycle& cj = merge.Cycles[j];
-      const std::size_t a = ci.SourceCycle;
-      const std::size_t b = cj.SourceCycle;
-      int value = 0;
-      if (ci.SourceSet == 0 && cj.SourceSet == 0)
-      {
-        value = set0.Matrix[a * set0.Lengths.size() + b];
-      }
-      else if (ci.SourceSet == 1 && cj.SourceSet == 1)
-      {
-        value = set1.Matrix[a * n1 + b];
-      }
-      else
-      {
-        value = ci.SourceSet == 0 ? cross[a * n1 + b] : -cross[b * n1 + a];
-      }
-      merge.Matrix[i * m + j] = value;
-    }
-  }
-  merge.Verified = IsSymplectic(merge.Matrix, mate);
-  if (!merge.Verified)
-  {
-    const auto bad = FirstSymplecticViolation(merge.Matrix, mate);
-    const MergedCycle& ci = merge.Cycles[bad[0]];
-    const MergedCycle& cj = merge.Cycles[bad[1]];
-    std::ostringstream reason;
-    reason << "the minimum weight choice is not a complete basis: cycle " << ci.SourceCycle
-           << " of set " << ci.SourceSet << " and cycle " << cj.SourceCycle << " of set "
-           << cj.SourceSet << " cross " << merge.Matrix[bad[0] * m + bad[1]]
-           << (bad[1] == mate[bad[0]] ? " (partners must cross +-1)" : " (must be 0)");
-    FallBack(set0, set1, reason.str(), merge);
+    merge.Merged = merge.Verified = true;
     return merge;
   }
-  merge.Merged = true;
+  // The paper's minimum weight matching is not a basis; describe why, then look for the
+  // lightest choice that is.
+  std::vector<Id> mate(merge.Cycles.size());
+  for (std::size_t i = 0; i < mate.size(); ++i)
+  {
+    mate[i] = merge.Cycles[i].PairedCycle;
+  }
+  const auto bad = FirstSymplecticViolation(merge.Matrix, mate);
+  std::ostringstream why;
+  why << "the minimum weight matching of the pairs is not a complete basis: cycle "
+      << merge.Cycles[bad[0]].SourceCycle << " of set " << merge.Cycles[bad[0]].SourceSet
+      << " and cycle " << merge.Cycles[bad[1]].SourceCycle << " of set "
+      << merge.Cycles[bad[1]].SourceSet << " cross "
+      << merge.Matrix[bad[0] * merge.Cycles.size() + bad[1]]
+      << (bad[1] == mate[bad[0]] ? " (partners must cross +-1)" : " (must be 0)");
+  if (options.SearchVerifiedChoice)
+  {
+    const VerifiedChoiceSearch search(set0, set1, cross, choices, g, options.SearchNodeLimit);
+    merge.SearchNodes = search.NodesVisited();
+    if (search.Found() && TakeChoice(set0, set1, cross, search.BestChoice(), merge))
+    {
+      merge.Merged = merge.Verified = true;
+      return merge;
+    }
+    why << (search.Exhausted() ? "; no other choice of one cycle per pair from each set is"
+                                 " a complete basis either"
+                               : "; the search for another choice hit its node limit");
+  }
+  FallBack(set0, set1, why.str(), merge);
   return merge;
 }
+
+namespace
+{
+
+/** Push-off matrix of the union of two sets: one scatter per cycle (IntersectionMatrix). */
+std::vector<int> UnionIntersectionMatrix(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& a, const std::vector<Cycle>& b)
+{
+  std::vector<Cycle> both(a);
+  both.insert(both.end(), b.begin(), b.end());
+  return IntersectionMatrix(mesh, both);
+}
+
+/** Block [rows, rows + nr) x [cols, cols + nc) of an n x n matrix. */
+std::vector<int> Block(const std::vector<int>& m, std::size_t n, std::size_t rows,
+  std::size_t nr, std::size_t cols, std::size_t nc)
+{
+  std::vector<int> block(nr * nc);
+  for (std::size_t i = 0; i < nr; ++i)
+  {
+    for (std::size_t j = 0; j < nc; ++j)
+    {
+      block[i * nc + j] = m[(rows + i) * n + cols + j];
+    }
+  }
+  return block;
+}
+
+} // namespace
 
 std::vector<int> CrossIntersectionMatrix(
   const SurfaceMesh& mesh, const std::vector<Cycle>& a, const std::vector<Cycle>& b)
 {
-  std::vector<int> cross(a.size() * b.size(), 0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    for (std::size_t j = 0; j < b.size(); ++j)
-    {
-      cross[i * b.size() + j] = SignedIntersection(mesh, a[i], b[j]);
-    }
-  }
-  return cross;
+  return Block(UnionIntersectionMatrix(mesh, a, b), a.size() + b.size(), 0, a.size(), a.size(),
+    b.size());
 }
 
-CycleMerge MergeCycleSets(
-  const SurfaceMesh& mesh, const std::vector<Cycle>& set0, const std::vector<Cycle>& set1)
+CycleMerge MergeCycleSets(const SurfaceMesh& mesh, const std::vector<Cycle>& set0,
+  const std::vector<Cycle>& set1, const CycleMergeOptions& options)
 {
+  const std::size_t n0 = set0.size();
+  const std::size_t n1 = set1.size();
+  const std::vector<int> all = UnionIntersectionMatrix(mesh, set0, set1);
   CycleSetCrossings crossings[2];
+  crossings[0].Matrix = Block(all, n0 + n1, 0, n0, 0, n0);
+  crossings[1].Matrix = Block(all, n0 + n1, n0, n1, n0, n1);
   const std::vector<Cycle>* sets[2] = { &set0, &set1 };
   for (int s = 0; s < 2; ++s)
   {
-    const Id n = static_cast<Id>(sets[s]->size());
-    crossings[s].Matrix = IntersectionMatrix(mesh, *sets[s]);
     for (const Cycle& cycle : *sets[s])
     {
       crossings[s].Lengths.push_back(cycle.Length);
     }
-    crossings[s].Pairing = PairCycles(crossings[s].Matrix, n);
+    crossings[s].Pairing =
+      PairCycles(crossings[s].Matrix, static_cast<Id>(crossings[s].Lengths.size()));
   }
-  return MergeCycleSets(crossings[0], crossings[1], CrossIntersectionMatrix(mesh, set0, set1));
+  return MergeCycleSets(crossings[0], crossings[1], Block(all, n0 + n1, 0, n0, n0, n1), options);
 }
 
 std::vector<Id> MinimumCostAssignment(

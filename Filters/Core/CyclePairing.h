@@ -14,7 +14,9 @@
  * a cycle of each can be chosen with signed crossing +-1 (weight: the two lengths), and a
  * minimum weight perfect matching of that g x g graph picks one cycle of each set per pair.
  * The result is accepted only if it is a complete basis (zero crossing with every chosen
- * cycle but the partner); otherwise one full set is returned, with the reason.
+ * cycle but the partner). The paper stops there; when that check fails, a small branch and
+ * bound looks for the lightest choice that is complete (CycleMergeOptions), and only when
+ * none exists is one full set returned, with the reason.
  *
  * Everything here works on signed intersection matrices (row-major), so the same code
  * serves the O(1) contour test (ContourCrossing.h) and the general push-off count
@@ -77,6 +79,11 @@ struct CycleMerge
   bool Merged = false;
   /** The returned cycles form a complete basis: partners cross +-1, all others 0. */
   bool Verified = false;
+  /** The paper's choice (minimum weight perfect matching of G^P, lightest +-1 cycles per
+   * matched edge) is itself a complete basis. When not, a search may still merge. */
+  bool MinimumMatchingVerified = false;
+  /** Nodes visited by the search for a verified choice (0 when not needed). */
+  long long SearchNodes = 0;
   /** Empty when merged; otherwise why the fallback set was returned. */
   std::string Reason;
   /** Set returned when not merged (NoId when merged). */
@@ -98,17 +105,28 @@ struct CycleSetCrossings
   CyclePairing Pairing;
 };
 
+struct CycleMergeOptions
+{
+  /**
+   * When the minimum weight matching is not a complete basis, search (branch and bound)
+   * for the lightest choice of one B pair and one +-1 cycle couple per A pair that is;
+   * off: the paper's procedure exactly (verify, else fall back).
+   */
+  bool SearchVerifiedChoice = true;
+  long long SearchNodeLimit = 1000000;
+};
+
 /**
  * Sec. 4.2 on precomputed crossings. cross[i * n1 + j] = I(cycle i of set 0, cycle j of
  * set 1). The fallback is set 0 when its pairing is symplectic, else set 1 when that one
  * is, else set 0.
  */
-CycleMerge MergeCycleSets(
-  const CycleSetCrossings& set0, const CycleSetCrossings& set1, const std::vector<int>& cross);
+CycleMerge MergeCycleSets(const CycleSetCrossings& set0, const CycleSetCrossings& set1,
+  const std::vector<int>& cross, const CycleMergeOptions& options = {});
 
 /** Sec. 4.2 on a mesh: push-off crossings within and across the two sets, then the above. */
-CycleMerge MergeCycleSets(
-  const SurfaceMesh& mesh, const std::vector<Cycle>& set0, const std::vector<Cycle>& set1);
+CycleMerge MergeCycleSets(const SurfaceMesh& mesh, const std::vector<Cycle>& set0,
+  const std::vector<Cycle>& set1, const CycleMergeOptions& options = {});
 
 /** Signed push-off intersections I(a_i, b_j), row-major |a| x |b|. */
 std::vector<int> CrossIntersectionMatrix(
