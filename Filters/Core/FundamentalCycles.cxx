@@ -7,6 +7,7 @@
 #include "TreeLca.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace curvaturecycles
 {
@@ -19,7 +20,7 @@ std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
   for (Id h = 0; h < mesh.NumberOfHalfEdges(); ++h)
   {
     const Id s = mesh.HalfEdgeSource[h];
-    if (s != NoId && s < static_cast<Id>(sideWeights.size()))
+    if (s != NoId && s < static_cast<Id>(sideWeights.size()) && std::isfinite(sideWeights[s]))
     {
       sum[mesh.HalfEdgeEdge[h]] += sideWeights[s];
       ++count[mesh.HalfEdgeEdge[h]];

@@ -75,7 +75,8 @@ struct CycleSet
   std::vector<Id> Generators;     ///< the selected leftover edges, by component then order
 };
 
-/** Per-edge weights from per-corner weights (average of the sides that use the edge). */
+/** Per-edge weights from per-corner weights: the average of the finite values of the
+ * sides that use the edge; an edge without any gets its Euclidean length. */
 std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
   const std::vector<double>& sideWeights);
 

@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.12)
+project(CurvatureCycles VERSION 0.1.0 LANGUAGES C CXX)
+
+# CurvatureCycles: fundamental cycles of surface meshes guided by edge weights
+# (Diaz-Gutierrez, Eppstein, Gopi, "Curvature Aware Fundamental Cycles").
+#
+# Two builds from one source tree:
+#  - default: the VTK module against the system VTK (Debian libvtk9-dev, VTK 9.1), its
+#    Python wrapping (package `curvaturecycles`), the command-line tool and the tests;
+#  - CURVATURECYCLES_PARAVIEW_PLUGIN=ON: the module rebuilt against ParaView's own VTK and
+#    packaged as a ParaView plugin (see Plugin/README.md). Never both in one configure.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(BUILD_SHARED_LIBS "Build shared libraries (needed by the Python wrapping)" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(CURVATURECYCLES_PARAVIEW_PLUGIN "Build the ParaView plugin instead of the system-VTK module" OFF)
+option(CURVATURECYCLES_WARNINGS_AS_ERRORS "Treat compiler warnings in the project's files as errors" OFF)
+option(CURVATURECYCLES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Warnings for the project's own targets only (VTK headers are system headers).
+set(curvaturecycles_warning_flags -Wall -Wextra)
+if (CURVATURECYCLES_WARNINGS_AS_ERRORS)
+  list(APPEND curvaturecycles_warning_flags -Werror)
+endif ()
+if (CURVATURECYCLES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The VTK-free algorithm core (Filters/Core), a static library linked into the module.
+add_subdirectory(Filters/Core)
+
+if (CURVATURECYCLES_PARAVIEW_PLUGIN)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaViewBuild.cmake")
+  return()
+endif ()
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
+  FiltersCore FiltersSources FiltersGeneral
+  IOCore IOXML IOLegacy IOGeometry IOPLY
+  TestingCore
+  WrappingPythonCore)
+
+if (BUILD_TESTING)
+  include(CTest)
+  include("${VTK_DIR}/vtkModuleTesting.cmake")
+endif ()
+
+# `vtk.module` sits at the top of the tree; Filters/vtk.module is a link to it so that the
+# module's own CMakeLists.txt (Filters/) is the directory vtk_module_build enters.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES CurvatureCycles::Filters
+  PROVIDES_MODULES curvaturecycles_modules
+  ENABLE_TESTS "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES ${curvaturecycles_modules}
+  INSTALL_EXPORT CurvatureCycles
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/curvaturecycles"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/CurvatureCycles"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/CurvatureCycles"
+  TEST_DIRECTORY_NAME "NONE"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "1")
+
+# Python wrapping: the package `curvaturecycles` under build/lib/python3/dist-packages.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include("${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/CurvatureCyclesPython.cmake")
+
+add_subdirectory(Filters/CLI)
+
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/CurvatureCyclesPackage.cmake")
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+  add_subdirectory(Examples)
+endif ()

@@ -1,0 +1,11 @@
+# curvature-cycles: the command-line main job (build/bin/curvature-cycles).
+add_executable(curvature-cycles
+  curvature-cycles.cxx
+  CliOptions.cxx
+  CliReport.cxx)
+target_link_libraries(curvature-cycles PRIVATE
+  CurvatureCycles::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY)
+target_compile_options(curvature-cycles PRIVATE ${curvaturecycles_warning_flags})
+vtk_module_autoinit(TARGETS curvature-cycles MODULES CurvatureCycles::Filters VTK::IOXML)
+install(TARGETS curvature-cycles RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

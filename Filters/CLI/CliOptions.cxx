@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CliOptions.h"
+
+#include <cstdlib>
+#include <initializer_list>
+
+namespace curvaturecycles
+{
+namespace cli
+{
+
+std::string Usage()
+{
+  return "usage: curvature-cycles INPUT [options]\n"
+         "\n"
+         "Computes the 2g fundamental cycles of each genus-g component of a surface mesh\n"
+         "(tree-cotree decomposition guided by edge weights, Diaz-Gutierrez, Eppstein and\n"
+         "Gopi, 'Curvature Aware Fundamental Cycles'). INPUT: .vtp .vtk .obj .ply .stl .off\n"
+         "\n"
+         "options:\n"
+         "  -o, --output FILE      cycles as closed polylines (.vtp) [cycles.vtp]\n"
+         "  --edges FILE           tree-cotree decomposition, one line per edge with EdgeRole\n"
+         "  --tree mst|bfs|spt     spanning tree: minimum spanning tree on the weights, breadth\n"
+         "                         first, or shortest paths by length [mst]\n"
+         "  --weights uniform|length\n"
+         "                         edge weights for the minimum spanning tree [length]\n"
+         "  --length hops|geometric\n"
+         "                         how candidate cycles are measured [geometric]\n"
+         "  --selection matroid|paper\n"
+         "                         generator selection: O(n log n) matroid greedy or the\n"
+         "                         paper's O(gn) repeated bridge removal (same result) [matroid]\n"
+         "  --no-tighten           keep the raw tree cycles\n"
+         "  --no-wider-tightening  only the paper's triangle shortcut\n"
+         "  --boundary-generators  also output b-1 boundary loops per bounded component\n"
+         "  --root ID              root the tree of ID's component at point ID\n"
+         "  --json                 print the report as JSON on stdout\n"
+         "  -h, --help             this text\n"
+         "\n"
+         "exit status: 0 success, 1 bad input or usage, 3 some components were skipped\n"
+         "(non-manifold, non-orientable or non-finite; the others were processed).\n";
+}
+
+namespace
+{
+
+bool OneOf(const std::string& value, std::initializer_list<const char*> allowed)
+{
+  for (const char* a : allowed)
+  {
+    if (value == a)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace
+
+bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& target) {
+      if (i + 1 >= argc)
+      {
+        error = "option " + arg + " needs a value";
+        return false;
+      }
+      target = argv[++i];
+      return true;
+    };
+    auto choice = [&](std::string& target, std::initializer_list<const char*> allowed) {
+      if (!value(target))
+      {
+        return false;
+      }
+      if (!OneOf(target, allowed))
+      {
+        error = "bad value '" + target + "' for " + arg;
+        return false;
+      }
+      return true;
+    };
+    bool ok = true;
+    if (arg == "-h" || arg == "--help")
+    {
+      o.Help = true;
+    }
+    else if (arg == "-o" || arg == "--output")
+    {
+      ok = value(o.Output);
+    }
+    else if (arg == "--edges")
+    {
+      ok = value(o.Edges);
+    }
+    else if (arg == "--tree")
+    {
+      ok = choice(o.Tree, { "mst", "bfs", "spt" });
+    }
+    else if (arg == "--weights")
+    {
+      ok = choice(o.Weights, { "uniform", "length" });
+    }
+    else if (arg == "--length")
+    {
+      ok = choice(o.Length, { "hops", "geometric" });
+    }
+    else if (arg == "--selection")
+    {
+      ok = choice(o.Selection, { "matroid", "paper" });
+    }
+    else if (arg == "--no-tighten")
+    {
+      o.Tighten = false;
+    }
+    else if (arg == "--no-wider-tightening")
+    {
+      o.WiderTightening = false;
+    }
+    else if (arg == "--boundary-generators")
+    {
+      o.BoundaryGenerators = true;
+    }
+    else if (arg == "--root")
+    {
+      std::string text;
+      char* end = nullptr;
+      ok = value(text);
+      o.Root = ok ? std::strtoll(text.c_str(), &end, 10) : -1;
+      if (ok && (end == text.c_str() || *end != '\0' || o.Root < 0))
+      {
+        error = "--root needs a non-negative point id";
+        ok = false;
+      }
+    }
+    else if (arg == "--json")
+    {
+      o.Json = true;
+    }
+    else if (!arg.empty() && arg[0] == '-')
+    {
+      error = "unknown option " + arg;
+      ok = false;
+    }
+    else if (o.Input.empty())
+    {
+      o.Input = arg;
+    }
+    else
+    {
+      error = "more than one input file given ('" + o.Input + "', '" + arg + "')";
+      ok = false;
+    }
+    if (!ok)
+    {
+      return false;
+    }
+  }
+  if (!o.Help && o.Input.empty())
+  {
+    error = "no input file given (see --help)";
+    return false;
+  }
+  return true;
+}
+
+} // namespace cli
+} // namespace curvaturecycles

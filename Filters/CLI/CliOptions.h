@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CliOptions.h
+ * @brief Command-line options of curvature-cycles and their parsing.
+ */
+#ifndef curvaturecycles_CliOptions_h
+#define curvaturecycles_CliOptions_h
+
+#include <string>
+
+namespace curvaturecycles
+{
+namespace cli
+{
+
+struct Options
+{
+  std::string Input;
+  std::string Output = "cycles.vtp";
+  std::string Edges;            ///< decomposition output (port 1), empty = none
+  std::string Tree = "mst";     ///< mst | bfs | spt
+  std::string Weights = "length"; ///< uniform | length
+  std::string Length = "geometric"; ///< hops | geometric
+  std::string Selection = "matroid"; ///< matroid | paper
+  bool Tighten = true;
+  bool WiderTightening = true;
+  bool BoundaryGenerators = false;
+  long long Root = -1;
+  bool Json = false;
+  bool Help = false;
+};
+
+/** Parses argv; on error returns false and sets `error` to a one-line reason. */
+bool ParseOptions(int argc, char* argv[], Options& options, std::string& error);
+
+/** The --help text. */
+std::string Usage();
+
+} // namespace cli
+} // namespace curvaturecycles
+
+#endif

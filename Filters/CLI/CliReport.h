@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CliReport.h
+ * @brief What curvature-cycles prints: the topology per component and every cycle, as
+ * text or JSON, read back from the arrays vtkFundamentalCycles writes.
+ */
+#ifndef curvaturecycles_CliReport_h
+#define curvaturecycles_CliReport_h
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace curvaturecycles
+{
+namespace cli
+{
+
+struct Report
+{
+  std::string Input;
+  long long Points = 0;
+  long long Faces = 0;
+  std::vector<std::string> Problems; ///< errors and warnings of the run, one line each
+  std::vector<std::pair<std::string, double>> Seconds; ///< timings by stage
+};
+
+void PrintText(std::ostream& os, const Report& report, vtkPolyData* cycles);
+void PrintJson(std::ostream& os, const Report& report, vtkPolyData* cycles);
+
+} // namespace cli
+} // namespace curvaturecycles
+
+#endif

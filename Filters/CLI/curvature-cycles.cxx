@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// curvature-cycles: read a surface, compute its fundamental cycles, print and write them.
+#include "CliOptions.h"
+#include "CliReport.h"
+
+#include "vtkFundamentalCycles.h"
+#include "vtkOFFReader.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+using namespace curvaturecycles::cli;
+
+namespace
+{
+
+/** Collects VTK error and warning messages as one line each (without file/line noise). */
+struct MessageLog
+{
+  std::vector<std::string> Errors, Warnings;
+  static void Record(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* log = static_cast<MessageLog*>(clientData);
+    std::string text = callData ? static_cast<const char*>(callData) : "";
+    const auto colon = text.find("): ");
+    text = colon == std::string::npos ? text : text.substr(colon + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    (event == vtkCommand::ErrorEvent ? log->Errors : log->Warnings).push_back(text);
+  }
+  void Watch(vtkObject* object)
+  {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetCallback(&MessageLog::Record);
+    cb->SetClientData(this);
+    object->AddObserver(vtkCommand::ErrorEvent, cb);
+    object->AddObserver(vtkCommand::WarningEvent, cb);
+  }
+};
+
+std::string Extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+/** A reader for the file's extension, or null. */
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+{
+  const std::string ext = Extension(path);
+  if (ext == "vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  if (ext == "vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  if (ext == "obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  if (ext == "ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  if (ext == "stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  if (ext == "off")
+  {
+    auto r = vtkSmartPointer<vtkOFFReader>::New();
+    r->SetFileName(path.c_str());
+    return r;
+  }
+  return nullptr;
+}
+
+int Fail(const std::string& reason)
+{
+  std::cerr << "curvature-cycles: error: " << reason << "\n";
+  return 1;
+}
+
+void Configure(vtkFundamentalCycles* f, const Options& o)
+{
+  f->SetTreeType(o.Tree == "bfs" ? vtkFundamentalCycles::BREADTH_FIRST_TREE
+      : o.Tree == "spt"          ? vtkFundamentalCycles::SHORTEST_PATH_TREE
+                                 : vtkFundamentalCycles::MINIMUM_SPANNING_TREE);
+  f->SetWeightMode(o.Weights == "uniform" ? vtkFundamentalCycles::UNIFORM_WEIGHTS
+                                          : vtkFundamentalCycles::EDGE_LENGTH_WEIGHTS);
+  f->SetLengthMeasure(o.Length == "hops" ? vtkFundamentalCycles::HOP_LENGTH
+                                         : vtkFundamentalCycles::GEOMETRIC_LENGTH);
+  f->SetSelectionMethod(o.Selection == "paper" ? vtkFundamentalCycles::REPEATED_BRIDGES_SELECTION
+                                               : vtkFundamentalCycles::MATROID_SELECTION);
+  f->SetTighten(o.Tighten);
+  f->SetWiderTightening(o.WiderTightening);
+  f->SetBoundaryGenerators(o.BoundaryGenerators);
+  f->SetRootPointId(static_cast<vtkIdType>(o.Root));
+}
+
+bool Write(vtkPolyData* data, const std::string& path, MessageLog& log)
+{
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  log.Watch(writer);
+  writer->SetInputData(data);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary();
+  return writer->Write() == 1;
+}
+
+double Since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  std::string error;
+  if (!ParseOptions(argc, argv, o, error))
+  {
+    return Fail(error);
+  }
+  if (o.Help)
+  {
+    std::cout << Usage();
+    return 0;
+  }
+  if (!std::ifstream(o.Input).good())
+  {
+    return Fail("cannot open input file '" + o.Input + "'");
+  }
+  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(o.Input);
+  if (!reader)
+  {
+    return Fail("unknown file type '" + o.Input + "' (use .vtp .vtk .obj .ply .stl .off)");
+  }
+  vtkObject::GlobalWarningDisplayOff(); // messages are reported by this program instead
+  MessageLog log;
+  log.Watch(reader);
+  const auto t0 = std::chrono::steady_clock::now();
+  reader->Update();
+  const double readSeconds = Since(t0);
+  auto* surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!log.Errors.empty() || surface == nullptr)
+  {
+    return Fail(log.Errors.empty() ? "'" + o.Input + "' does not hold polygonal data" : log.Errors.front());
+  }
+  vtkNew<vtkFundamentalCycles> cycles;
+  log.Watch(cycles);
+  Configure(cycles, o);
+  cycles->SetInputData(surface);
+  const auto t1 = std::chrono::steady_clock::now();
+  const int ok = cycles->GetExecutive()->Update();
+  const double cycleSeconds = Since(t1);
+  vtkPolyData* result = cycles->GetOutput(0);
+  const bool anyOutput = result->GetFieldData()->GetArray("Genus") != nullptr;
+  if (!ok && !anyOutput)
+  {
+    return Fail(log.Errors.empty() ? "cycle computation failed" : log.Errors.front());
+  }
+
+  Report report;
+  report.Input = o.Input;
+  report.Points = surface->GetNumberOfPoints();
+  report.Faces = surface->GetNumberOfPolys() + surface->GetNumberOfStrips();
+  report.Problems = log.Errors;
+  report.Problems.insert(report.Problems.end(), log.Warnings.begin(), log.Warnings.end());
+  report.Seconds = { { "read", readSeconds }, { "cycles", cycleSeconds } };
+  for (const std::string& p : report.Problems)
+  {
+    std::cerr << "curvature-cycles: " << (&p - report.Problems.data() < static_cast<long>(log.Errors.size()) ? "error: " : "warning: ") << p << "\n";
+  }
+  if (!Write(result, o.Output, log) || (!o.Edges.empty() && !Write(cycles->GetOutput(1), o.Edges, log)))
+  {
+    return Fail("cannot write output: " + (log.Errors.empty() ? o.Output : log.Errors.back()));
+  }
+  if (o.Json)
+  {
+    PrintJson(std::cout, report, result);
+  }
+  else
+  {
+    PrintText(std::cout, report, result);
+    std::cout << "wrote " << o.Output << " (" << result->GetNumberOfCells() << " cycles)";
+    if (!o.Edges.empty())
+    {
+      std::cout << " and " << o.Edges;
+    }
+    std::cout << "\n";
+  }
+  return log.Errors.empty() ? 0 : 3;
+}

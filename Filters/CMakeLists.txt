@@ -1,0 +1,23 @@
+# The VTK module CurvatureCycles::Filters: thin vtkPolyDataAlgorithm adapters around the
+# VTK-free core in Filters/Core. Each filter converts its input once
+# (vtkCurvatureCyclesConversion), calls the core and writes arrays.
+set(classes
+  vtkCurvatureEdgeWeights
+  vtkCurvatureFrame
+  vtkFundamentalCycles
+  vtkOFFReader
+  )
+
+set(private_headers
+  vtkCurvatureCyclesConversion.h
+  )
+set(sources
+  vtkCurvatureCyclesConversion.cxx
+  )
+
+vtk_module_add_module(CurvatureCycles::Filters
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(CurvatureCycles::Filters PRIVATE "$<BUILD_INTERFACE:CurvatureCyclesCore>")
+vtk_module_compile_options(CurvatureCycles::Filters PRIVATE ${curvaturecycles_warning_flags})

@@ -1,0 +1,28 @@
+# Python wrapping of CurvatureCycles::Filters as the package `curvaturecycles`:
+#   PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 -c \
+#     "from curvaturecycles import vtkFundamentalCycles"
+set(curvaturecycles_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+vtk_module_wrap_python(
+  MODULES ${curvaturecycles_modules}
+  TARGET CurvatureCycles::PythonModules
+  PYTHON_PACKAGE "curvaturecycles"
+  MODULE_DESTINATION "${curvaturecycles_python_destination}"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_EXPORT CurvatureCyclesPython
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF)
+
+# The package imports the wrapped module (and VTK's, which it depends on).
+set(curvaturecycles_package_dir
+  "${CMAKE_BINARY_DIR}/${curvaturecycles_python_destination}/curvaturecycles")
+configure_file("${CMAKE_CURRENT_LIST_DIR}/__init__.py.in" "${curvaturecycles_package_dir}/__init__.py" COPYONLY)
+install(FILES "${curvaturecycles_package_dir}/__init__.py"
+  DESTINATION "${curvaturecycles_python_destination}/curvaturecycles")
+
+# Installed extension modules find the module library through a relative rpath.
+if (TARGET CurvatureCyclesFiltersPython)
+  set_target_properties(CurvatureCyclesFiltersPython PROPERTIES
+    INSTALL_RPATH "$ORIGIN/../../..")
+endif ()
+set(CURVATURECYCLES_PYTHONPATH "${CMAKE_BINARY_DIR}/${curvaturecycles_python_destination}")

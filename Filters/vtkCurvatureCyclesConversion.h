@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkCurvatureCyclesConversion.h
+ * @brief Private helpers shared by the filters: vtkPolyData <-> core arrays.
+ *
+ * The only place where VTK data meets the VTK-free core (STYLE.md 1): polygons and
+ * triangle strips are copied once into a PolygonSoup; per-side cell arrays follow the
+ * EdgeWeights contract (component i of a polygon weights the side from its point i to
+ * point i+1).
+ */
+#ifndef vtkCurvatureCyclesConversion_h
+#define vtkCurvatureCyclesConversion_h
+
+#include "CoreTypes.h"
+#include "SurfaceMesh.h"
+
+#include <vtkType.h>
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPolyData;
+
+namespace curvaturecycles
+{
+
+/** A polydata's surface as the core sees it. */
+struct SoupConversion
+{
+  PolygonSoup Soup;
+  std::vector<vtkIdType> FaceCell;  ///< input cell id of each soup face
+  std::vector<unsigned char> FromStrip; ///< 1 if the face is a triangle of a strip
+  vtkIdType Verts = 0;              ///< vertex cells ignored
+  vtkIdType Lines = 0;              ///< line cells ignored
+  vtkIdType MaxPolygonSize = 0;
+};
+
+/** Copies polygons and strips (as triangles) of input into a soup. */
+SoupConversion PolyDataToSoup(vtkPolyData* input);
+
+/** Per soup corner, the value of a per-side cell array (NaN where it has none). */
+std::vector<double> SideValuesFromCellArray(const SoupConversion& conv, vtkDataArray* array);
+
+/** Every mesh problem as one warning/error sentence, "" if none. */
+std::string DescribeDiagnostics(const MeshDiagnostics& diag);
+
+/** The invalid components, one sentence each, "" if all are valid. */
+std::string DescribeInvalidComponents(const SurfaceMesh& mesh);
+
+} // namespace curvaturecycles
+
+#endif

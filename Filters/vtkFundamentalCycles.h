@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkFundamentalCycles
+ * @brief   compute the 2g non-trivial cycles of a surface, guided by edge weights
+ *
+ * Implements Sec. 3 of Diaz-Gutierrez, Eppstein and Gopi, "Curvature Aware Fundamental
+ * Cycles": a spanning tree T of the mesh (minimum spanning tree on the edge weights,
+ * breadth-first, or shortest-path), the cograph (dual graph minus the duals of T) and its
+ * bridges, the length of every candidate cycle by lowest common ancestors in T, and the
+ * greedy choice of the 2g shortest independent cycles. Cycles are then tightened (a walk
+ * through two edges of a triangle takes the third; optionally shorter arcs around
+ * vertices) without changing their homotopy class.
+ *
+ * Input: a vtkPolyData with polygons of any size (strips are triangulated, verts and lines
+ * ignored). Boundary loops are closed by virtual faces, so bounded surfaces need no
+ * preprocessing; faces oriented inconsistently are reoriented internally. Each connected
+ * component is processed on its own: a component of genus g gives 2g cycles, a sphere
+ * none. Non-manifold, non-orientable or non-finite components are reported with
+ * vtkErrorMacro and skipped; the other components are still processed.
+ *
+ * Edge weights (the contract filled by vtkCurvatureEdgeWeights): a cell-data array,
+ * by default named "EdgeWeights" and selectable with SetInputArrayToProcess(0, ...), with
+ * one component per polygon side: component i of a polygon weights the edge from the
+ * polygon's point i to point i+1 (the last component its closing edge). An edge used by
+ * two polygons takes the average of its two values. Lower weight = preferred by the
+ * minimum spanning tree. Without that array WeightMode decides (Uniform or EdgeLength).
+ *
+ * Output port 0: one closed vtkPolyLine per cycle (first point repeated at the end); point
+ * data vtkOriginalPointIds (input point ids) plus the input point data; cell data CycleId,
+ * Component, EdgeCount, Length (Euclidean), GeneratorEdge (2 input point ids of the
+ * leftover edge; -1 -1 for boundary loops) and BoundaryLoop (0/1). Field data per
+ * component: Genus, BoundaryLoops, EulerCharacteristic, ComponentValid; and the strings
+ * SelectionMethod and TreeType.
+ *
+ * Output port 1: the tree-cotree decomposition, one line per mesh edge over the input
+ * points, with cell data EdgeRole (0 tree, 1 cotree, 2 generator, 3 dangling bridge,
+ * 4 internal bridge, 5 ignored) and CandidateLength, for pictures like the paper's Fig. 2
+ * and 4.
+ *
+ * Cost: O(n log n) for n faces with the default matroid selection (the paper's repeated
+ * bridge removal, O(gn), is kept as SelectionMethod RepeatedBridges).
+ *
+ * @sa vtkCurvatureFrame vtkCurvatureEdgeWeights vtkCyclePairing vtkOFFReader
+ */
+#ifndef vtkFundamentalCycles_h
+#define vtkFundamentalCycles_h
+
+#include "CurvatureCyclesFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class CURVATURECYCLESFILTERS_EXPORT vtkFundamentalCycles : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFundamentalCycles* New();
+  vtkTypeMacro(vtkFundamentalCycles, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum TreeTypes
+  {
+    MINIMUM_SPANNING_TREE = 0,
+    BREADTH_FIRST_TREE = 1,
+    SHORTEST_PATH_TREE = 2
+  };
+  enum WeightModes
+  {
+    UNIFORM_WEIGHTS = 0,
+    EDGE_LENGTH_WEIGHTS = 1
+  };
+  enum LengthMeasures
+  {
+    HOP_LENGTH = 0,
+    GEOMETRIC_LENGTH = 1
+  };
+  enum SelectionMethods
+  {
+    MATROID_SELECTION = 0,
+    REPEATED_BRIDGES_SELECTION = 1
+  };
+  enum EdgeRoles
+  {
+    TREE_EDGE = 0,
+    COTREE_EDGE = 1,
+    GENERATOR_EDGE = 2,
+    DANGLING_BRIDGE = 3,
+    INTERNAL_BRIDGE = 4,
+    IGNORED_EDGE = 5
+  };
+
+  ///@{
+  /**
+   * The spanning tree T (Sec. 3.2): the paper's minimum spanning tree on the edge weights
+   * (default), breadth-first from the root (paper Fig. 1), or shortest paths by Euclidean
+   * length from the root (the greedy basis of Erickson and Whittlesey).
+   */
+  vtkSetClampMacro(TreeType, int, MINIMUM_SPANNING_TREE, SHORTEST_PATH_TREE);
+  vtkGetMacro(TreeType, int);
+  void SetTreeTypeToMinimumSpanningTree() { this->SetTreeType(MINIMUM_SPANNING_TREE); }
+  void SetTreeTypeToBreadthFirst() { this->SetTreeType(BREADTH_FIRST_TREE); }
+  void SetTreeTypeToShortestPath() { this->SetTreeType(SHORTEST_PATH_TREE); }
+  ///@}
+
+  ///@{
+  /**
+   * Edge weights used by the minimum spanning tree when the input has no edge-weight
+   * array: Uniform (ties broken by edge id) or EdgeLength (default: short edges first).
+   */
+  vtkSetClampMacro(WeightMode, int, UNIFORM_WEIGHTS, EDGE_LENGTH_WEIGHTS);
+  vtkGetMacro(WeightMode, int);
+  void SetWeightModeToUniform() { this->SetWeightMode(UNIFORM_WEIGHTS); }
+  void SetWeightModeToEdgeLength() { this->SetWeightMode(EDGE_LENGTH_WEIGHTS); }
+  ///@}
+
+  ///@{
+  /**
+   * How candidate cycles are measured before selection (Sec. 3.3): number of edges
+   * (Hops, the paper's default) or Euclidean length along T (Geometric, default here).
+   */
+  vtkSetClampMacro(LengthMeasure, int, HOP_LENGTH, GEOMETRIC_LENGTH);
+  vtkGetMacro(LengthMeasure, int);
+  void SetLengthMeasureToHops() { this->SetLengthMeasure(HOP_LENGTH); }
+  void SetLengthMeasureToGeometric() { this->SetLengthMeasure(GEOMETRIC_LENGTH); }
+  ///@}
+
+  ///@{
+  /**
+   * How the 2g generators are chosen (Sec. 3.4): Matroid (default, O(n log n): complement
+   * of a maximum spanning tree of the cograph) or RepeatedBridges (the paper's O(gn)
+   * greedy). Both give identical cycles; the second is kept as a reference.
+   */
+  vtkSetClampMacro(SelectionMethod, int, MATROID_SELECTION, REPEATED_BRIDGES_SELECTION);
+  vtkGetMacro(SelectionMethod, int);
+  void SetSelectionMethodToMatroid() { this->SetSelectionMethod(MATROID_SELECTION); }
+  void SetSelectionMethodToRepeatedBridges() { this->SetSelectionMethod(REPEATED_BRIDGES_SELECTION); }
+  ///@}
+
+  ///@{
+  /** Tighten cycles by replacing two edges of a triangle with the third. Default on. */
+  vtkSetMacro(Tighten, bool);
+  vtkGetMacro(Tighten, bool);
+  vtkBooleanMacro(Tighten, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With Tighten, also replace a path u-v-w by a shorter arc of the ring of neighbours of
+   * v (the paper's "wider search"; homotopy preserving). Default on.
+   */
+  vtkSetMacro(WiderTightening, bool);
+  vtkGetMacro(WiderTightening, bool);
+  vtkBooleanMacro(WiderTightening, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Also output b-1 boundary loops of each component with b boundary loops, so that the
+   * cycles span the first homology of the bounded surface (rank 2g + b - 1). Default off:
+   * boundary loops are not generators of the capped surface.
+   */
+  vtkSetMacro(BoundaryGenerators, bool);
+  vtkGetMacro(BoundaryGenerators, bool);
+  vtkBooleanMacro(BoundaryGenerators, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Root of the spanning tree of the component that contains this point id. Default -1:
+   * every component is rooted at its lowest point id (deterministic).
+   */
+  vtkSetMacro(RootPointId, vtkIdType);
+  vtkGetMacro(RootPointId, vtkIdType);
+  ///@}
+
+protected:
+  vtkFundamentalCycles();
+  ~vtkFundamentalCycles() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkFundamentalCycles(const vtkFundamentalCycles&) = delete;
+  void operator=(const vtkFundamentalCycles&) = delete;
+
+  int TreeType = MINIMUM_SPANNING_TREE;
+  int WeightMode = EDGE_LENGTH_WEIGHTS;
+  int LengthMeasure = GEOMETRIC_LENGTH;
+  int SelectionMethod = MATROID_SELECTION;
+  bool Tighten = true;
+  bool WiderTightening = true;
+  bool BoundaryGenerators = false;
+  vtkIdType RootPointId = -1;
+};
+
+#endif

@@ -1,0 +1,18 @@
+# VTK-free unit tests of the algorithm core: each links only CurvatureCyclesCore.
+set(core_tests
+  TestSurfaceMesh
+  TestCographBridges
+  TestTreeLca
+  TestGeneratorSelection
+  TestFundamentalCyclesCore
+  TestContourCrossing
+  TestCyclePairing
+  TestCurvatureFrame
+  TestEdgeWeighting
+  )
+foreach (test IN LISTS core_tests)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE CurvatureCyclesCore)
+  target_compile_options(${test} PRIVATE ${curvaturecycles_warning_flags})
+  add_test(NAME Core-${test} COMMAND ${test})
+endforeach ()
