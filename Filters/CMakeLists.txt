@@ -4,6 +4,7 @@
 set(classes
   vtkCurvatureEdgeWeights
   vtkCurvatureFrame
+  vtkCyclePairing
   vtkFundamentalCycles
   vtkOFFReader
   )

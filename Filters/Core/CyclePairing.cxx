@@ -363,6 +363,7 @@ CycleMerge MergeCycleSets(const CycleSetCrossings& set0, const CycleSetCrossings
   const std::vector<int>& cross, const CycleMergeOptions& options)
 {
   CycleMerge merge;
+  merge.Pairings = { set0.Pairing, set1.Pairing };
   const auto& pairs0 = set0.Pairing.Pairs;
   const auto& pairs1 = set1.Pairing.Pairs;
   if (!set0.Pairing.PerfectMatching || !set1.Pairing.PerfectMatching)

@@ -92,6 +92,8 @@ struct CycleMerge
   /** Signed intersection matrix of the returned cycles, row-major. */
   std::vector<int> Matrix;
   double TotalLength = 0.0;
+  /** The pairing of each input set (Sec. 4.1). */
+  std::array<CyclePairing, 2> Pairings;
   /** The bipartite pair graph G^P: (pair of set 0, pair of set 1) and its weight. */
   std::vector<std::array<Id, 2>> PairGraphEdges;
   std::vector<double> PairGraphWeights;
