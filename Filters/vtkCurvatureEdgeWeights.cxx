@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurvatureEdgeWeights.h"
+
+#include "EdgeWeighting.h"
+#include "vtkCurvatureCyclesConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
+#include <sstream>
+
+vtkStandardNewMacro(vtkCurvatureEdgeWeights);
+
+namespace
+{
+using namespace curvaturecycles;
+
+const char* FieldName(int direction)
+{
+  return direction == vtkCurvatureEdgeWeights::MAXIMUM ? "MaxCurvatureDirection"
+                                                       : "MinCurvatureDirection";
+}
+
+void SMPFor(Id n, const std::function<void(Id, Id)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&body](vtkIdType begin, vtkIdType end)
+    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
+}
+
+std::vector<double> ReadVectors(vtkDataArray* array)
+{
+  std::vector<double> values(3 * static_cast<size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType p = 0; p < array->GetNumberOfTuples(); ++p)
+  {
+    array->GetTuple(p, &values[3 * static_cast<size_t>(p)]);
+  }
+  return values;
+}
+
+std::vector<std::uint8_t> ReadFlags(vtkDataArray* array, vtkIdType numberOfPoints)
+{
+  std::vector<std::uint8_t> flags;
+  if (array != nullptr && array->GetNumberOfTuples() == numberOfPoints)
+  {
+    flags.resize(numberOfPoints);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      flags[p] = array->GetComponent(p, 0) != 0.0;
+    }
+  }
+  return flags;
+}
+
+/** Port 0 contract: component i of cell c weights side i; strips and other cells hold 0. */
+vtkSmartPointer<vtkDoubleArray> MakeCellWeights(
+  const SoupConversion& conv, vtkIdType numberOfCells, const std::vector<double>& weights)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName("EdgeWeights");
+  array->SetNumberOfComponents(static_cast<int>(std::max<vtkIdType>(1, conv.MaxPolygonSize)));
+  array->SetNumberOfTuples(numberOfCells);
+  array->Fill(0.0);
+  for (Id f = 0; f < conv.Soup.NumberOfFaces(); ++f)
+  {
+    if (conv.FromStrip[f])
+    {
+      continue;
+    }
+    for (Id c = conv.Soup.Offsets[f]; c < conv.Soup.Offsets[f + 1]; ++c)
+    {
+      array->SetComponent(conv.FaceCell[f], c - conv.Soup.Offsets[f], weights[c]);
+    }
+  }
+  return array;
+}
+
+/** Port 1: one line per undirected edge with its weight. */
+void MakeEdgeLines(vtkPolyData* input, const SoupConversion& conv,
+  const std::vector<double>& weights, vtkPolyData* lines)
+{
+  const UndirectedEdges edges = ListUndirectedEdges(conv.Soup);
+  const vtkIdType ne = static_cast<vtkIdType>(edges.Side.size());
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(ne + 1);
+  connectivity->SetNumberOfValues(2 * ne);
+  auto weight = vtkSmartPointer<vtkDoubleArray>::New();
+  weight->SetName("EdgeWeight");
+  weight->SetNumberOfValues(ne);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    offsets->SetValue(e, 2 * e);
+    connectivity->SetValue(2 * e, edges.Ends[2 * e]);
+    connectivity->SetValue(2 * e + 1, edges.Ends[2 * e + 1]);
+    weight->SetValue(e, weights[edges.Side[e]]);
+  }
+  offsets->SetValue(ne, 2 * ne);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  lines->SetPoints(input->GetPoints());
+  lines->SetLines(cells);
+  lines->GetPointData()->PassData(input->GetPointData());
+  lines->GetCellData()->AddArray(weight);
+}
+
+void Describe(
+  std::ostringstream& s, const DiagnosticCount& d, const SoupConversion& conv, const char* what)
+{
+  if (d.Count > 0)
+  {
+    const Id face = static_cast<Id>(
+      std::upper_bound(conv.Soup.Offsets.begin(), conv.Soup.Offsets.end(), d.FirstId) -
+      conv.Soup.Offsets.begin() - 1);
+    s << d.Count << " " << what << " (first: cell " << conv.FaceCell[face] << ", side "
+      << d.FirstId - conv.Soup.Offsets[face] << "); ";
+  }
+}
+} // namespace
+
+vtkCurvatureEdgeWeights::vtkCurvatureEdgeWeights()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, FieldName(this->Direction));
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Singular");
+}
+
+vtkCurvatureEdgeWeights::~vtkCurvatureEdgeWeights() = default;
+
+void vtkCurvatureEdgeWeights::SetDirection(int direction)
+{
+  direction = std::min(std::max(direction, static_cast<int>(MINIMUM)), static_cast<int>(MAXIMUM));
+  if (direction != this->Direction)
+  {
+    this->Direction = direction;
+    this->Modified();
+  }
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, FieldName(this->Direction));
+}
+
+const char* vtkCurvatureEdgeWeights::GetDirectionAsString()
+{
+  return this->Direction == MAXIMUM ? "Maximum" : "Minimum";
+}
+
+int vtkCurvatureEdgeWeights::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* lines = vtkPolyData::GetData(outputVector, 1);
+  if (input == nullptr || output == nullptr || lines == nullptr)
+  {
+    vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
+  const vtkIdType np = input->GetNumberOfPoints();
+  if (field == nullptr || field->GetNumberOfComponents() != 3 || field->GetNumberOfTuples() != np)
+  {
+    vtkErrorMacro(
+      << "No 3-component point field to follow (Direction " << this->GetDirectionAsString()
+      << " expects the point array " << FieldName(this->Direction)
+      << "): run vtkCurvatureFrame first or select a field with "
+         "SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).");
+    return 0;
+  }
+  const SoupConversion conv = PolyDataToSoup(input);
+  EdgeWeightOptions options;
+  options.UseHubs = this->UseHubs;
+  options.HubWeight = this->HubWeight;
+  options.LengthWeight = this->LengthWeight;
+  options.For = SMPFor;
+  const EdgeWeights weights = ComputeEdgeWeights(conv.Soup, ReadVectors(field),
+    ReadFlags(this->GetInputArrayToProcess(1, inputVector), np), options);
+  this->UpdateProgress(0.7);
+
+  std::ostringstream bad;
+  Describe(bad, weights.ZeroLengthSides, conv, "zero-length sides");
+  Describe(bad, weights.NonFiniteSides, conv, "sides at non-finite points or field values");
+  if (!bad.str().empty())
+  {
+    vtkWarningMacro(<< "Bad input: " << bad.str() << "those sides get weight pi/2.");
+  }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkWarningMacro(<< input->GetNumberOfStrips()
+                    << " triangle strips: their sides are weighted on output port 1 only "
+                       "(EdgeWeights holds 0 there); run vtkTriangleFilter first.");
+  }
+  output->GetCellData()->AddArray(
+    MakeCellWeights(conv, input->GetNumberOfCells(), weights.Weights));
+  MakeEdgeLines(input, conv, weights.Weights, lines);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkCurvatureEdgeWeights::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Direction: " << this->GetDirectionAsString() << "\n";
+  os << indent << "UseHubs: " << (this->UseHubs ? "On" : "Off") << "\n";
+  os << indent << "HubWeight: " << this->HubWeight << "\n";
+  os << indent << "LengthWeight: " << this->LengthWeight << "\n";
+}

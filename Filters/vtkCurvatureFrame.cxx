@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurvatureFrame.h"
+
+#include "CurvatureFrame.h"
+#include "vtkCurvatureCyclesConversion.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkCurvatureFrame);
+
+namespace
+{
+using namespace curvaturecycles;
+
+/** The core's loops partitioned by vtkSMPTools (the core stays VTK-free). */
+void SMPFor(Id n, const std::function<void(Id, Id)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&body](vtkIdType begin, vtkIdType end)
+    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeArray(
+  const char* name, int components, const std::vector<double>& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> MakeFlags(
+  const char* name, const std::vector<std::uint8_t>& flags, bool binary)
+{
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(flags.size()));
+  for (size_t p = 0; p < flags.size(); ++p)
+  {
+    array->SetValue(static_cast<vtkIdType>(p), binary ? (flags[p] != 0) : flags[p]);
+  }
+  return array;
+}
+
+void Describe(std::ostringstream& s, const DiagnosticCount& d, const char* what, const char* id)
+{
+  if (d.Count > 0)
+  {
+    s << d.Count << " " << what << " (first " << id << " " << d.FirstId << "); ";
+  }
+}
+} // namespace
+
+vtkCurvatureFrame::vtkCurvatureFrame() = default;
+vtkCurvatureFrame::~vtkCurvatureFrame() = default;
+
+const char* vtkCurvatureFrame::GetEstimatorAsString()
+{
+  return this->Estimator == NORMAL_COVARIANCE ? "NormalCovariance" : "CurvatureTensor";
+}
+
+int vtkCurvatureFrame::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (input == nullptr || output == nullptr)
+  {
+    vtkErrorMacro(<< "Input and output must be vtkPolyData.");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  const SoupConversion conv = PolyDataToSoup(input);
+  if (conv.Soup.NumberOfFaces() == 0)
+  {
+    vtkWarningMacro(<< "The input has no polygons or strips (" << conv.Verts << " verts, "
+                    << conv.Lines << " lines): every point gets the default frame.");
+  }
+  this->UpdateProgress(0.1);
+
+  CurvatureFrameOptions options;
+  options.Method = this->Estimator == NORMAL_COVARIANCE
+    ? CurvatureFrameOptions::Estimator::NormalCovariance
+    : CurvatureFrameOptions::Estimator::CurvatureTensor;
+  options.AreaWeighted = this->AreaWeighted;
+  options.NeighborhoodRings = this->NeighborhoodRings;
+  options.SmoothingIterations = this->SmoothingIterations;
+  options.SmoothingSelfWeight = this->SmoothingSelfWeight;
+  options.TurbulenceThreshold = this->TurbulenceThreshold;
+  options.FlatTolerance = this->FlatTolerance;
+  options.UmbilicTolerance = this->UmbilicTolerance;
+  options.MarkFlatAsSingular = this->MarkFlatAsSingular;
+  options.For = SMPFor;
+  const CurvatureField field = ComputeCurvatureFrame(conv.Soup, options);
+  this->UpdateProgress(0.9);
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+
+  std::ostringstream bad;
+  Describe(bad, field.Isolated, "isolated points", "point");
+  Describe(bad, field.NonFinitePoints, "points with non-finite coordinates", "point");
+  if (field.DegenerateFaces.Count > 0)
+  {
+    bad << field.DegenerateFaces.Count
+        << " degenerate faces (fewer than 3 points, zero area or a non-finite point; first cell "
+        << conv.FaceCell[field.DegenerateFaces.FirstId] << "); ";
+  }
+  Describe(bad, field.InvalidPoints, "points without a usable face in all", "point");
+  if (!bad.str().empty())
+  {
+    vtkWarningMacro(<< "Bad input: " << bad.str()
+                    << "those points get the default frame and are marked Singular.");
+  }
+  vtkDebugMacro(<< field.Twirls.Count << " twirls, " << field.FlatOrUmbilic.Count
+                << " flat or umbilic points.");
+
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(MakeArray("MinCurvatureDirection", 3, field.MinDirection));
+  pd->AddArray(MakeArray("MaxCurvatureDirection", 3, field.MaxDirection));
+  pd->SetNormals(MakeArray("Normals", 3, field.Normals));
+  pd->AddArray(MakeArray("MinCurvature", 1, field.MinCurvature));
+  pd->AddArray(MakeArray("MaxCurvature", 1, field.MaxCurvature));
+  pd->AddArray(MakeArray("FieldTurbulence", 1, field.Turbulence));
+  pd->AddArray(MakeFlags("Singular", field.Singular, true));
+  pd->AddArray(MakeFlags("SingularKind", field.Singular, false));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkCurvatureFrame::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Estimator: " << this->GetEstimatorAsString() << "\n";
+  os << indent << "AreaWeighted: " << (this->AreaWeighted ? "On" : "Off") << "\n";
+  os << indent << "NeighborhoodRings: " << this->NeighborhoodRings << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "SmoothingSelfWeight: " << this->SmoothingSelfWeight << "\n";
+  os << indent << "TurbulenceThreshold: " << this->TurbulenceThreshold << "\n";
+  os << indent << "FlatTolerance: " << this->FlatTolerance << "\n";
+  os << indent << "UmbilicTolerance: " << this->UmbilicTolerance << "\n";
+  os << indent << "MarkFlatAsSingular: " << (this->MarkFlatAsSingular ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvatureFrame
+ * @brief   principal curvature line fields, smoothed, with twirls marked (paper Sec. 5)
+ *
+ * Input: a vtkPolyData with polygons of any size (triangle strips are used as triangles,
+ * verts and lines ignored). Output: the input with the point data
+ * - `MinCurvatureDirection`, `MaxCurvatureDirection`: unit, tangent, mutually orthogonal
+ *   3-vectors; "minimum" is the principal direction of smaller |curvature|, so the choice
+ *   does not depend on the orientation of the faces;
+ * - `Normals` (also set as the active normals): unit vertex normals;
+ * - `MinCurvature`, `MaxCurvature`: signed normal curvatures along the two directions,
+ *   from the per-face curvature tensor (1/r on a sphere with outward normals);
+ * - `FieldTurbulence`: mean angle (radians, [0, pi/2]) between a point's minimum line and
+ *   its neighbours' (Sec. 5 "vector field distortion with respect to adjacent vertices");
+ * - `Singular` (unsigned char 0/1): 1 where FieldTurbulence exceeds TurbulenceThreshold
+ *   (twirls), at flat or umbilic points (no preferred direction, if MarkFlatAsSingular)
+ *   and at points with no usable face; vtkCurvatureEdgeWeights turns them into hubs;
+ * - `SingularKind` (unsigned char): why, as bits 1 twirl, 2 flat/umbilic, 4 invalid.
+ *
+ * Estimator:
+ * - NormalCovariance (the paper, after Garland-Heckbert 97): Q = sum over incident faces
+ *   of N N^T (AreaWeighted: times the face area). Its eigenvector of least eigenvalue is
+ *   the direction in which the normals vary least, the minimum curvature direction (on a
+ *   cylinder the axis, where Q is singular); the middle one, of largest variation across
+ *   the tangent plane, the maximum direction; the largest is the normal.
+ * - CurvatureTensor (default; Rusinkiewicz 2004): a least-squares second fundamental
+ *   form per face from the vertex normals, rotated into each vertex frame and averaged.
+ *   On the torus R=2, r=0.7 with 20k faces its median minimum-direction error is under
+ *   0.1 degree, against about 5 for NormalCovariance (Testing/Benchmarks/README.md).
+ * Then SmoothingIterations passes of sign-invariant Laplacian smoothing of the line field,
+ * in the tangent plane, with the maximum direction rebuilt orthogonal after every pass.
+ *
+ * Sharp features, boundaries and flat regions give finite, tangent frames. Bad input
+ * (isolated points, non-finite coordinates, degenerate faces) raises one warning with the
+ * counts and first ids; those points get the normal (0,0,1) and frame (1,0,0), (0,1,0).
+ *
+ * Cost: O(n) for n corners; per-point loops run with vtkSMPTools.
+ * @sa vtkCurvatureEdgeWeights vtkFundamentalCycles vtkCurvatures
+ */
+#ifndef vtkCurvatureFrame_h
+#define vtkCurvatureFrame_h
+
+#include "CurvatureCyclesFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class CURVATURECYCLESFILTERS_EXPORT vtkCurvatureFrame : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCurvatureFrame* New();
+  vtkTypeMacro(vtkCurvatureFrame, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Estimators
+  {
+    NORMAL_COVARIANCE = 0,
+    CURVATURE_TENSOR = 1
+  };
+
+  ///@{
+  /** Principal direction estimator (see the class description). Default CurvatureTensor. */
+  vtkSetClampMacro(Estimator, int, NORMAL_COVARIANCE, CURVATURE_TENSOR);
+  vtkGetMacro(Estimator, int);
+  void SetEstimatorToNormalCovariance() { this->SetEstimator(NORMAL_COVARIANCE); }
+  void SetEstimatorToCurvatureTensor() { this->SetEstimator(CURVATURE_TENSOR); }
+  const char* GetEstimatorAsString();
+  ///@}
+
+  ///@{
+  /** NormalCovariance: weight each face normal by the face area. Default on. */
+  vtkSetMacro(AreaWeighted, bool);
+  vtkGetMacro(AreaWeighted, bool);
+  vtkBooleanMacro(AreaWeighted, bool);
+  ///@}
+
+  ///@{
+  /** NormalCovariance: faces within 1 or 2 vertex rings enter Q. Default 1 (the paper). */
+  vtkSetClampMacro(NeighborhoodRings, int, 1, 2);
+  vtkGetMacro(NeighborhoodRings, int);
+  ///@}
+
+  ///@{
+  /** Sec. 5 Laplacian smoothing passes of the line field; 0 keeps the raw estimate.
+   * Default 3. */
+  vtkSetClampMacro(SmoothingIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /** Weight of a point's own direction against each neighbour's in a pass. Default 1. */
+  vtkSetClampMacro(SmoothingSelfWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SmoothingSelfWeight, double);
+  ///@}
+
+  ///@{
+  /** FieldTurbulence (radians) above which a point is a twirl and Singular. Default 0.4
+   * (about 23 degrees). */
+  vtkSetClampMacro(TurbulenceThreshold, double, 0.0, 1.5707963267948966);
+  vtkGetMacro(TurbulenceThreshold, double);
+  ///@}
+
+  ///@{
+  /** A point is flat when its normal turns by less than this (radians) across its ring.
+   * Default 1e-4. */
+  vtkSetClampMacro(FlatTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FlatTolerance, double);
+  ///@}
+
+  ///@{
+  /** A point is umbilic when (|k_max| - |k_min|) <= UmbilicTolerance |k_max|. Default 0.02. */
+  vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
+  vtkGetMacro(UmbilicTolerance, double);
+  ///@}
+
+  ///@{
+  /** Mark flat and umbilic points Singular, so they become hubs. Default on. */
+  vtkSetMacro(MarkFlatAsSingular, bool);
+  vtkGetMacro(MarkFlatAsSingular, bool);
+  vtkBooleanMacro(MarkFlatAsSingular, bool);
+  ///@}
+
+protected:
+  vtkCurvatureFrame();
+  ~vtkCurvatureFrame() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkCurvatureFrame(const vtkCurvatureFrame&) = delete;
+  void operator=(const vtkCurvatureFrame&) = delete;
+
+  int Estimator = CURVATURE_TENSOR;
+  bool AreaWeighted = true;
+  int NeighborhoodRings = 1;
+  int SmoothingIterations = 3;
+  double SmoothingSelfWeight = 1.0;
+  double TurbulenceThreshold = 0.4;
+  double FlatTolerance = 1e-4;
+  double UmbilicTolerance = 0.02;
+  bool MarkFlatAsSingular = true;
+};
+
+#endif

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurvatureEdgeWeights on a torus of quads after vtkCurvatureFrame: the EdgeWeights
+// contract (component i of cell c weights side i, recomputed here by brute force), weights
+// in [0, pi/2], parallels preferred by Minimum and meridians by Maximum, port 1 with one
+// line per edge, a custom field chosen by SetInputArrayToProcess, hubs, and a clear error
+// without a field.
+#include "CurvatureTestPolyData.h"
+#include "vtkCurvatureEdgeWeights.h"
+#include "vtkCurvatureFrame.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTestErrorObserver.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cstdio>
+#include <sstream>
+
+using namespace curvaturetest;
+
+namespace
+{
+int Failures = 0;
+constexpr double Deg = Pi / 180;
+
+void Check(bool ok, const char* what, double value = 0.0)
+{
+  if (!ok && ++Failures <= 20)
+  {
+    std::printf("FAIL: %s (value %g)\n", what, value);
+  }
+}
+
+double SideAngle(vtkPolyData* mesh, vtkDataArray* field, vtkIdType a, vtkIdType b)
+{
+  double pa[3], pb[3], angle = 0;
+  mesh->GetPoint(a, pa);
+  mesh->GetPoint(b, pb);
+  const double e[3] = { pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2] };
+  for (vtkIdType p : { a, b })
+  {
+    double d[3];
+    field->GetTuple(p, d);
+    const double c = std::abs(e[0] * d[0] + e[1] * d[1] + e[2] * d[2]) /
+      std::sqrt(
+        (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    angle += 0.5 * std::acos(std::min(1.0, c));
+  }
+  return angle;
+}
+
+void TestTorus()
+{
+  const int nu = 60, nv = 24;
+  auto torus = MakeQuadTorus(2.0, 0.7, nu, nv);
+  vtkNew<vtkCurvatureFrame> frame;
+  frame->SetInputData(torus);
+  vtkNew<vtkCurvatureEdgeWeights> weights;
+  weights->SetInputConnection(frame->GetOutputPort());
+  for (int direction : { vtkCurvatureEdgeWeights::MINIMUM, vtkCurvatureEdgeWeights::MAXIMUM })
+  {
+    weights->SetDirection(direction);
+    weights->Update();
+    vtkPolyData* out = weights->GetOutput(0);
+    vtkDataArray* w = out->GetCellData()->GetArray("EdgeWeights");
+    Check(w != nullptr && w->GetNumberOfComponents() == 4 &&
+        w->GetNumberOfTuples() == out->GetNumberOfCells(),
+      "EdgeWeights: 4 components per quad");
+    if (w == nullptr)
+    {
+      return;
+    }
+    vtkDataArray* field = out->GetPointData()->GetArray(
+      direction == vtkCurvatureEdgeWeights::MINIMUM ? "MinCurvatureDirection"
+                                                    : "MaxCurvatureDirection");
+    std::vector<double> along, across;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      out->GetCellPoints(c, n, ids);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const double value = w->GetComponent(c, static_cast<int>(i));
+        Check(value >= 0 && value <= 0.5 * Pi, "weight in [0, pi/2]", value);
+        Check(std::abs(value - SideAngle(out, field, ids[i], ids[(i + 1) % n])) < 1e-9,
+          "component i weights side i -> i+1");
+        // Sides 0 and 2 of quad (i, j) run along the parallel, 1 and 3 along the meridian.
+        ((i % 2 == 0) == (direction == vtkCurvatureEdgeWeights::MINIMUM) ? along : across)
+          .push_back(value);
+      }
+    }
+    // Chords turn by half their arc: 3 degrees for parallels, 7.5 for meridians.
+    Check(
+      Quantile(along, 1.0) < 8 * Deg, "sides along the field small", Quantile(along, 1.0) / Deg);
+    Check(Quantile(across, 0.0) > 80 * Deg, "sides across the field large",
+      Quantile(across, 0.0) / Deg);
+    vtkPolyData* lines = weights->GetOutput(1);
+    Check(lines->GetNumberOfLines() == 2 * nu * nv, "port 1: one line per edge (E = 2 V)",
+      lines->GetNumberOfLines());
+    vtkDataArray* lw = lines->GetCellData()->GetArray("EdgeWeight");
+    Check(lw != nullptr && lw->GetNumberOfTuples() == lines->GetNumberOfLines(), "EdgeWeight");
+    for (vtkIdType e = 0; lw && e < lines->GetNumberOfLines(); e += 37)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      lines->GetCellPoints(e, n, ids);
+      Check(
+        n == 2 && std::abs(lw->GetComponent(e, 0) - SideAngle(out, field, ids[0], ids[1])) < 1e-9,
+        "port 1 weight of its edge");
+    }
+  }
+}
+
+void TestCustomFieldAndHubs()
+{
+  auto torus = MakeQuadTorus(2.0, 0.7, 30, 12);
+  // A field along z: every parallel side is orthogonal to it.
+  vtkNew<vtkDoubleArray> up;
+  up->SetName("Up");
+  up->SetNumberOfComponents(3);
+  up->SetNumberOfTuples(torus->GetNumberOfPoints());
+  vtkNew<vtkUnsignedCharArray> singular;
+  singular->SetName("Singular");
+  singular->SetNumberOfTuples(torus->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < torus->GetNumberOfPoints(); ++p)
+  {
+    up->SetTuple3(p, 0, 0, 1);
+    singular->SetValue(p, p == 0);
+  }
+  torus->GetPointData()->AddArray(up);
+  torus->GetPointData()->AddArray(singular);
+  vtkNew<vtkCurvatureEdgeWeights> weights;
+  weights->SetInputData(torus);
+  weights->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Up");
+  weights->Update();
+  vtkDataArray* w = weights->GetOutput()->GetCellData()->GetArray("EdgeWeights");
+  // Quad 0 touches the hub point 0 with its sides 0 and 3; side 1, 2 do not.
+  Check(w->GetComponent(0, 0) == 0 && w->GetComponent(0, 3) == 0, "hub sides weigh 0");
+  Check(std::abs(w->GetComponent(1, 0) - 0.5 * Pi) < 1e-9, "parallel side across Up",
+    w->GetComponent(1, 0));
+  weights->UseHubsOff();
+  weights->Update();
+  w = weights->GetOutput()->GetCellData()->GetArray("EdgeWeights");
+  Check(w->GetComponent(0, 0) > 1.0, "UseHubsOff measures hub sides", w->GetComponent(0, 0));
+  std::ostringstream print;
+  weights->Print(print);
+  for (const char* name : { "Direction: Minimum", "UseHubs: Off", "HubWeight", "LengthWeight" })
+  {
+    Check(print.str().find(name) != std::string::npos, "PrintSelf lists every parameter");
+  }
+  // No field at all: an error, not a crash.
+  vtkNew<vtkTest::ErrorObserver> observer;
+  vtkNew<vtkCurvatureEdgeWeights> missing;
+  missing->AddObserver(vtkCommand::ErrorEvent, observer);
+  missing->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  missing->SetInputData(MakeQuadTorus(2.0, 0.7, 8, 4));
+  missing->Update();
+  Check(observer->GetError(), "missing field is an error");
+  Check(observer->GetErrorMessage().find("MinCurvatureDirection") != std::string::npos,
+    "error names the expected array");
+}
+} // namespace
+
+int TestCurvatureEdgeWeights(int, char*[])
+{
+  TestTorus();
+  TestCustomFieldAndHubs();
+  std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
+  return Failures ? 1 : 0;
+}
