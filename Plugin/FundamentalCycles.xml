@@ -1,0 +1,189 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="FundamentalCycles" class="vtkFundamentalCycles" label="Fundamental Cycles">
+      <Documentation
+        long_help="Compute the 2g non-trivial cycles of every genus-g component of a surface, guided by edge weights (Sec. 3 of Curvature Aware Fundamental Cycles)."
+        short_help="2g fundamental cycles of a surface by tree-cotree decomposition.">
+        A spanning tree T of the mesh (minimum spanning tree on the edge weights,
+        breadth-first or shortest-path), the cograph (dual graph minus the duals of T) and its
+        bridges, the length of every candidate cycle by lowest common ancestors in T, and the
+        greedy choice of the 2g shortest independent cycles, then tightened without changing
+        their homotopy class. Boundary loops are closed by virtual faces; each connected
+        component is processed on its own (a sphere gives no cycle). Output port Cycles: one
+        closed polyline per cycle with point data vtkOriginalPointIds and cell data CycleId,
+        Component, EdgeCount, Length, GeneratorEdge and BoundaryLoop; field data Genus,
+        BoundaryLoops, EulerCharacteristic and ComponentValid per component. Output port
+        Decomposition: one line per mesh edge with cell data EdgeRole (0 tree, 1 cotree,
+        2 generator, 3 dangling bridge, 4 internal bridge, 5 ignored) and CandidateLength.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" optional="1"/>
+        <Documentation>
+          A surface made of polygons (vtkPolyData). Apply Extract Surface first to other data
+          sets.
+        </Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="EdgeWeightsArray"
+                            label="Edge Weights"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values="EdgeWeights">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars"
+                         input_domain_name="input_array"
+                         none_string="None (use Weight Mode)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Cell array of edge weights with one component per polygon side (component i weights
+          the side from the polygon's point i to point i+1), as written by Curvature Edge
+          Weights. An edge shared by two polygons takes the average of its two values; lower
+          weights are preferred by the minimum spanning tree. With None, Weight Mode decides.
+          Used only by the Minimum Spanning Tree.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="TreeType"
+                         command="SetTreeType"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Minimum Spanning Tree"/>
+          <Entry value="1" text="Breadth First"/>
+          <Entry value="2" text="Shortest Path"/>
+        </EnumerationDomain>
+        <Documentation>
+          The spanning tree T (Sec. 3.2): the paper's minimum spanning tree on the edge weights
+          (default), breadth-first from the root (paper Fig. 1), or shortest paths by Euclidean
+          length from the root (the greedy basis of Erickson and Whittlesey).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="WeightMode"
+                         command="SetWeightMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Edge Length"/>
+        </EnumerationDomain>
+        <Documentation>
+          Edge weights of the minimum spanning tree when no Edge Weights array is used:
+          Uniform (ties broken by edge id) or Edge Length (default: short edges first).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="LengthMeasure"
+                         command="SetLengthMeasure"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Hops"/>
+          <Entry value="1" text="Geometric"/>
+        </EnumerationDomain>
+        <Documentation>
+          How candidate cycles are measured before selection (Sec. 3.3): number of edges
+          (Hops, the paper's choice) or Euclidean length along the tree (Geometric, default).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SelectionMethod"
+                         command="SetSelectionMethod"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Matroid"/>
+          <Entry value="1" text="Repeated Bridges"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the 2g generators are chosen (Sec. 3.4): Matroid (default, O(n log n): the
+          complement of a maximum spanning tree of the cograph) or Repeated Bridges (the
+          paper's O(gn) greedy). Both give identical cycles; the second is a reference.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Tighten"
+                         command="SetTighten"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Tighten the cycles: a walk through two edges of a triangle takes the third, to a
+          fixed point (Sec. 3.3). The homotopy class of each cycle does not change.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="WiderTightening"
+                         command="SetWiderTightening"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="enabled_state"
+                                   property="Tighten"
+                                   value="1"/>
+        </Hints>
+        <Documentation>
+          With Tighten, also replace a path u-v-w by a shorter arc of the ring of neighbours of
+          v (the paper's wider search; homotopy preserving).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryGenerators"
+                         command="SetBoundaryGenerators"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output b-1 boundary loops of each component with b boundary loops, so that the
+          cycles span the first homology of the bounded surface (rank 2g + b - 1). Off by
+          default: boundary loops are not generators of the capped surface.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IdTypeVectorProperty name="RootPointId"
+                            command="SetRootPointId"
+                            number_of_elements="1"
+                            default_values="-1"
+                            panel_visibility="advanced">
+        <Documentation>
+          Root of the spanning tree of the component that contains this point id. -1
+          (default): every component is rooted at its lowest point id, which is
+          deterministic.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <OutputPort name="Cycles" index="0" id="port0">
+        <Documentation>
+          One closed polyline per cycle (first point repeated at the end).
+        </Documentation>
+      </OutputPort>
+      <OutputPort name="Decomposition" index="1" id="port1">
+        <Documentation>
+          The tree-cotree decomposition: one line per mesh edge, cell data EdgeRole and
+          CandidateLength.
+        </Documentation>
+      </OutputPort>
+
+      <Hints>
+        <ShowInMenu category="Curvature Cycles"/>
+        <!-- The cycles are lines on the surface: keep the surface visible. -->
+        <Visibility replace_input="0"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
