@@ -11,6 +11,8 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -169,7 +171,10 @@ int main(int argc, char* argv[])
   {
     return Fail("unknown file type '" + o.Input + "' (use .vtp .vtk .obj .ply .stl .off)");
   }
-  vtkObject::GlobalWarningDisplayOff(); // messages are reported by this program instead
+  // Messages of the watched objects reach MessageLog; the pipeline's own "returned failure"
+  // lines are not for users: this program reports every problem in one line.
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   MessageLog log;
   log.Watch(reader);
   const auto t0 = std::chrono::steady_clock::now();
