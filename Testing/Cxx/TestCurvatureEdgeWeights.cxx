@@ -95,10 +95,10 @@ void TestTorus()
       }
     }
     // Chords turn by half their arc: 3 degrees for parallels, 7.5 for meridians.
-    Check(
-      Quantile(along, 1.0) < 8 * Deg, "sides along the field small", Quantile(along, 1.0) / Deg);
-    Check(Quantile(across, 0.0) > 80 * Deg, "sides across the field large",
-      Quantile(across, 0.0) / Deg);
+    const double worstAlong = *std::max_element(along.begin(), along.end());
+    const double bestAcross = *std::min_element(across.begin(), across.end());
+    Check(worstAlong < 8 * Deg, "sides along the field small", worstAlong / Deg);
+    Check(bestAcross > 80 * Deg, "sides across the field large", bestAcross / Deg);
     vtkPolyData* lines = weights->GetOutput(1);
     Check(lines->GetNumberOfLines() == 2 * nu * nv, "port 1: one line per edge (E = 2 V)",
       lines->GetNumberOfLines());

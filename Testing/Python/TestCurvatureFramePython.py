@@ -1,0 +1,139 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""vtkCurvatureFrame -> vtkCurvatureEdgeWeights -> vtkFundamentalCycles from Python (Sec. 5).
+
+On a triangulated torus (R=2, r=0.7) whose principal directions are the parallels and the
+meridians: the frame arrays are unit, tangent and orthogonal with the minimum direction along
+the parallels; the weights follow the EdgeWeights contract; and the cycles
+weighted by the minimum (maximum) field contain a cycle along the parallels (meridians).
+Run: PYTHONPATH=<build>/lib/python3/dist-packages /usr/bin/python3 TestCurvatureFramePython.py
+"""
+import math
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+from curvaturecycles import vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkFundamentalCycles
+
+FAILURES = []
+
+
+def check(ok, what):
+    if not ok:
+        FAILURES.append(what)
+        print("FAIL:", what)
+
+
+def make_torus(R=2.0, r=0.7, nu=72, nv=26, jitter=0.0):
+    """Triangulated torus with alternating diagonals; point (i, j) has id j * nu + i. Points
+    move along the surface by up to jitter / 2 grid steps (fixed seed)."""
+    rng = np.random.default_rng(7)
+    i, j = np.meshgrid(np.arange(nu, dtype=float), np.arange(nv, dtype=float))
+    p = 2 * np.pi * (i + jitter * (rng.random(i.shape) - 0.5)) / nu
+    t = 2 * np.pi * (j + jitter * (rng.random(j.shape) - 0.5)) / nv
+    rho = R + r * np.cos(t)
+    xyz = np.stack([rho * np.cos(p), rho * np.sin(p), r * np.sin(t)], axis=-1).reshape(-1, 3)
+    tris = []
+    for j in range(nv):
+        for i in range(nu):
+            a, b = j * nu + i, j * nu + (i + 1) % nu
+            c, d = ((j + 1) % nv) * nu + (i + 1) % nu, ((j + 1) % nv) * nu + i
+            tris += [(a, b, c), (a, c, d)] if (i + j) % 2 == 0 else [(a, b, d), (b, c, d)]
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(xyz, deep=True))
+    tris = np.asarray(tris, dtype=np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(tris) + 1, 3), deep=True),
+                  numpy_to_vtkIdTypeArray(tris.ravel(), deep=True))
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(cells)
+    return mesh, xyz, tris
+
+
+def line_angle(a, b):
+    """Sign-free angle between rows of a and b."""
+    c = np.abs(np.sum(a * b, axis=-1)) / (np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1))
+    return np.arccos(np.clip(c, 0.0, 1.0))
+
+
+def cycle_angles(cycles, xyz, field):
+    """Per cycle, the mean over its edges of the edge's Sec. 5 weight against field
+    (mean of the sign-free angles at the two ends), in degrees."""
+    ids = vtk_to_numpy(cycles.GetPointData().GetArray("vtkOriginalPointIds"))
+    means = []
+    for c in range(cycles.GetNumberOfCells()):
+        cell = cycles.GetCell(c)
+        walk = np.array([ids[cell.GetPointId(k)] for k in range(cell.GetNumberOfPoints())])
+        a, b = walk[:-1], walk[1:]
+        e = xyz[b] - xyz[a]
+        means.append(math.degrees(np.mean(0.5 * (line_angle(e, field[a]) + line_angle(e, field[b])))))
+    return means
+
+
+def main():
+    mesh, xyz, tris = make_torus(jitter=0.3)
+    parallels = np.stack([-xyz[:, 1], xyz[:, 0], 0 * xyz[:, 0]], axis=-1)
+    rho = np.hypot(xyz[:, 0], xyz[:, 1])
+    meridians = np.stack([-xyz[:, 2] * xyz[:, 0] / rho, -xyz[:, 2] * xyz[:, 1] / rho, rho - 2.0],
+                         axis=-1)
+
+    frame = vtkCurvatureFrame()
+    frame.SetInputData(mesh)
+    frame.SetEstimatorToCurvatureTensor()
+    frame.Update()
+    pd = frame.GetOutput().GetPointData()
+    mn = vtk_to_numpy(pd.GetArray("MinCurvatureDirection"))
+    mx = vtk_to_numpy(pd.GetArray("MaxCurvatureDirection"))
+    nn = vtk_to_numpy(pd.GetArray("Normals"))
+    for name, v in (("min", mn), ("max", mx), ("normal", nn)):
+        check(np.allclose(np.linalg.norm(v, axis=1), 1.0), name + " unit")
+    check(np.abs(np.sum(mn * nn, axis=1)).max() < 1e-9, "min tangent")
+    check(np.abs(np.sum(mn * mx, axis=1)).max() < 1e-9, "min orthogonal to max")
+    error = np.degrees(np.median(line_angle(mn, parallels)))
+    check(error < 1.0, "min direction along the parallels (%.3f deg)" % error)
+    check(vtk_to_numpy(pd.GetArray("Singular")).max() == 0, "no hubs on a torus")
+
+    weights = vtkCurvatureEdgeWeights()
+    weights.SetInputConnection(frame.GetOutputPort())
+    weights.SetDirectionToMinimum()
+    weights.Update()
+    w = vtk_to_numpy(weights.GetOutput().GetCellData().GetArray("EdgeWeights"))
+    check(w.shape == (len(tris), 3), "EdgeWeights: 3 components per triangle")
+    check(w.min() >= 0 and w.max() <= math.pi / 2, "weights in [0, pi/2]")
+    # Component i weights the side tris[:, i] -> tris[:, i + 1]; recompute it.
+    for i in range(3):
+        a, b = tris[:, i], tris[:, (i + 1) % 3]
+        e = xyz[b] - xyz[a]
+        expected = 0.5 * (line_angle(e, mn[a]) + line_angle(e, mn[b]))
+        check(np.abs(w[:, i] - expected).max() < 1e-9, "contract, component %d" % i)
+    lines = weights.GetOutput(1)
+    check(lines.GetNumberOfLines() == 3 * len(xyz), "port 1: E = 3 V lines")
+
+    # Sec. 5: each weighting yields a set of cycles; the min set must contain a cycle along
+    # the parallels, the max set one along the meridians (the paper merges the two sets).
+    for label, field in (("min", parallels), ("max", meridians), ("uniform", parallels)):
+        cycles = vtkFundamentalCycles()
+        if label == "uniform":
+            cycles.SetInputData(mesh)
+            cycles.SetWeightModeToUniform()
+        else:
+            weights.SetDirectionToMinimum() if label == "min" else weights.SetDirectionToMaximum()
+            cycles.SetInputConnection(weights.GetOutputPort())
+        cycles.Update()
+        angles = cycle_angles(cycles.GetOutput(), xyz, field)
+        print("weights %-7s: mean angle of each cycle's edges to the %s: %s deg" % (
+            label, "parallels" if field is parallels else "meridians",
+            ", ".join("%.2f" % a for a in angles)))
+        check(len(angles) == 2, "%s: 2 cycles on a torus" % label)
+        if label != "uniform":
+            # Chords of the jittered grid deviate by a few degrees from the exact directions.
+            check(min(angles) < 10.0, "%s-weighted set has a cycle along its field" % label)
+    print("passed" if not FAILURES else "FAILED: %d failure(s)" % len(FAILURES))
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
