@@ -49,6 +49,10 @@ if (CURVATURECYCLES_PARAVIEW_PLUGIN)
   return()
 endif ()
 
+# VTK's Python bindings live in Debian's /usr/bin/python3, not in the python3 first on PATH.
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with VTK's bindings")
+endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersSources FiltersGeneral

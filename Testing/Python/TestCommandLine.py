@@ -1,0 +1,96 @@
+"""curvature-cycles as a user runs it: every bundled format, --json, --edges, options,
+and bad input (missing file, malformed OFF, unknown option, a non-orientable component)."""
+import json
+import os
+import subprocess
+import sys
+
+DATA = os.environ["CURVATURECYCLES_DATA"]
+CLI = os.environ["CURVATURECYCLES_CLI"]
+TMP = os.environ["CURVATURECYCLES_TMP"]
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+def run(*args):
+    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+EXPECTED = {"torus.off": [1], "genus3.off": [3], "eight.obj": [2], "bounded.ply": [1],
+            "sphere.stl": [0], "quads.vtp": [1], "multi.vtp": [1, 0, 2]}
+for name, genus in EXPECTED.items():
+    out = os.path.join(TMP, name + ".cycles.vtp")
+    rc, stdout, stderr = run(os.path.join(DATA, name), "-o", out, "--json")
+    check(rc == 0 and stderr == "", "%s: exit 0 and quiet stderr (rc %d, %r)" % (name, rc, stderr))
+    report = json.loads(stdout)
+    check([c["genus"] for c in report["components"]] == genus, name + ": genus per component")
+    check(len(report["cycles"]) == 2 * sum(genus), name + ": 2g cycles")
+    check(all(c["edges"] >= 3 and c["length"] > 0 for c in report["cycles"]), name + ": cycle sizes")
+    check(os.path.getsize(out) > 0, name + ": output written")
+
+# Text report, decomposition output, and every tree / selection option.
+edges = os.path.join(TMP, "edges.vtp")
+rc, stdout, _ = run(os.path.join(DATA, "genus3.off"), "-o", os.path.join(TMP, "g3.vtp"), "--edges", edges)
+check(rc == 0 and "genus 3" in stdout and "6 cycles" in stdout and os.path.exists(edges), "text report")
+gens = {}
+for tree in ("mst", "bfs", "spt"):
+    for sel in ("matroid", "paper"):
+        rc, stdout, _ = run(os.path.join(DATA, "eight.obj"), "-o", os.path.join(TMP, "e.vtp"), "--json",
+                            "--tree", tree, "--selection", sel, "--length", "hops")
+        cycles = json.loads(stdout)["cycles"]
+        check(rc == 0 and len(cycles) == 4, "eight.obj --tree %s --selection %s" % (tree, sel))
+        gens[(tree, sel)] = sorted(tuple(c["generator_edge"]) for c in cycles)
+    check(gens[(tree, "matroid")] == gens[(tree, "paper")], "matroid == paper selection, tree " + tree)
+rc, stdout, _ = run(os.path.join(DATA, "bounded.ply"), "-o", os.path.join(TMP, "b.vtp"), "--json", "--boundary-generators")
+check(rc == 0 and len(json.loads(stdout)["cycles"]) == 3, "bounded: 2g + b - 1 = 3 with --boundary-generators")
+rc, stdout, _ = run(os.path.join(DATA, "torus.off"), "-o", os.path.join(TMP, "t.vtp"), "--json", "--no-tighten")
+raw = sum(c["length"] for c in json.loads(stdout)["cycles"])
+rc, stdout, _ = run(os.path.join(DATA, "torus.off"), "-o", os.path.join(TMP, "t.vtp"), "--json")
+check(sum(c["length"] for c in json.loads(stdout)["cycles"]) <= raw + 1e-9, "tightening never lengthens")
+
+# Bad input: non-zero exit and a one-line reason.
+bad_off = os.path.join(TMP, "truncated.off")
+with open(bad_off, "w") as f:
+    f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+for args, reason in (((os.path.join(TMP, "missing.off"),), "cannot open"),
+                     ((bad_off,), "file ends after 2 of 3 vertices"),
+                     ((os.path.join(DATA, "torus.off"), "--bogus"), "unknown option"),
+                     ((os.path.join(DATA, "torus.off"), "--tree", "dfs"), "bad value"),
+                     ((os.path.join(DATA, "make_test_meshes.py"),), "unknown file type")):
+    rc, stdout, stderr = run(*args)
+    check(rc == 1 and len(stderr.strip().splitlines()) == 1 and reason in stderr,
+          "%s: exit 1 with one line naming '%s' (rc %d, %r)" % (args, reason, rc, stderr))
+
+# A Moebius band next to a torus: the band is reported, the torus still processed, exit 3.
+band = os.path.join(TMP, "band_and_torus.off")
+with open(os.path.join(DATA, "torus.off")) as f:
+    lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
+nv, nf, _ = map(int, lines[1].split())
+verts, faces = lines[2:2 + nv], lines[2 + nv:2 + nv + nf]
+import math
+n = 12
+for i in range(n):
+    u = 2 * math.pi * i / n
+    for t in (-0.4, 0.4):
+        verts.append("%g %g %g" % ((1 + t * math.cos(u / 2)) * math.cos(u) + 10, (1 + t * math.cos(u / 2)) * math.sin(u), t * math.sin(u / 2)))
+for i in range(n):
+    a, b = nv + 2 * i, nv + 2 * i + 1
+    c, d = (nv + 1, nv) if i == n - 1 else (nv + 2 * i + 2, nv + 2 * i + 3)
+    faces.append("4 %d %d %d %d" % (a, c, d, b))
+with open(band, "w") as f:
+    f.write("OFF\n%d %d 0\n%s\n%s\n" % (len(verts), len(faces), "\n".join(verts), "\n".join(faces)))
+rc, stdout, stderr = run(band, "-o", os.path.join(TMP, "bt.vtp"), "--json")
+report = json.loads(stdout)
+check(rc == 3, "partial result exits 3 (got %d)" % rc)
+check("non-orientable" in stderr, "the band is named non-orientable on stderr")
+check([c["valid"] for c in report["components"]] == [True, False] and len(report["cycles"]) == 2,
+      "torus cycles kept, band skipped")
+
+print("TestCommandLine.py: %d failures" % len(failures))
+sys.exit(1 if failures else 0)
