@@ -11,3 +11,4 @@ endfunction ()
 
 curvaturecycles_add_python_test(FundamentalCycles TestFundamentalCycles.py)
 curvaturecycles_add_python_test(CommandLine TestCommandLine.py)
+curvaturecycles_add_python_test(CurvatureFrame TestCurvatureFramePython.py)
