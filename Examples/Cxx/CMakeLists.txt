@@ -1,0 +1,12 @@
+# A standalone project using an installed CurvatureCycles, as a user's own code would:
+#   cmake -S Examples/Cxx -B example-build -DCurvatureCycles_DIR=<prefix>/lib/cmake/CurvatureCycles
+#   cmake --build example-build && example-build/FundamentalCyclesExample mesh.off
+cmake_minimum_required(VERSION 3.12)
+project(CurvatureCyclesExample LANGUAGES CXX)
+
+find_package(CurvatureCycles REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore IOXML)
+
+add_executable(FundamentalCyclesExample FundamentalCyclesExample.cxx)
+target_link_libraries(FundamentalCyclesExample PRIVATE CurvatureCycles::Filters VTK::IOXML)
+vtk_module_autoinit(TARGETS FundamentalCyclesExample MODULES CurvatureCycles::Filters VTK::IOXML)
