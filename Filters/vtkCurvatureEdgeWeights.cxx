@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkCurvatureEdgeWeights);
 
@@ -127,6 +128,14 @@ void Describe(
       << d.FirstId - conv.Soup.Offsets[face] << "); ";
   }
 }
+
+std::string DescribeBadSides(const EdgeWeights& weights, const SoupConversion& conv)
+{
+  std::ostringstream bad;
+  Describe(bad, weights.ZeroLengthSides, conv, "zero-length sides");
+  Describe(bad, weights.NonFiniteSides, conv, "sides at non-finite points or field values");
+  return bad.str();
+}
 } // namespace
 
 vtkCurvatureEdgeWeights::vtkCurvatureEdgeWeights()
@@ -189,12 +198,10 @@ int vtkCurvatureEdgeWeights::RequestData(
     ReadFlags(this->GetInputArrayToProcess(1, inputVector), np), options);
   this->UpdateProgress(0.7);
 
-  std::ostringstream bad;
-  Describe(bad, weights.ZeroLengthSides, conv, "zero-length sides");
-  Describe(bad, weights.NonFiniteSides, conv, "sides at non-finite points or field values");
-  if (!bad.str().empty())
+  const std::string bad = DescribeBadSides(weights, conv);
+  if (!bad.empty())
   {
-    vtkWarningMacro(<< "Bad input: " << bad.str() << "those sides get weight pi/2.");
+    vtkWarningMacro(<< "Bad input: " << bad << "those sides get weight pi/2.");
   }
   if (input->GetNumberOfStrips() > 0)
   {

@@ -15,6 +15,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkCurvatureFrame);
 
@@ -61,6 +62,52 @@ void Describe(std::ostringstream& s, const DiagnosticCount& d, const char* what,
     s << d.Count << " " << what << " (first " << id << " " << d.FirstId << "); ";
   }
 }
+
+CurvatureFrameOptions MakeOptions(vtkCurvatureFrame* self)
+{
+  CurvatureFrameOptions options;
+  options.Method = self->GetEstimator() == vtkCurvatureFrame::NORMAL_COVARIANCE
+    ? CurvatureFrameOptions::Estimator::NormalCovariance
+    : CurvatureFrameOptions::Estimator::CurvatureTensor;
+  options.AreaWeighted = self->GetAreaWeighted();
+  options.NeighborhoodRings = self->GetNeighborhoodRings();
+  options.SmoothingIterations = self->GetSmoothingIterations();
+  options.SmoothingSelfWeight = self->GetSmoothingSelfWeight();
+  options.TurbulenceThreshold = self->GetTurbulenceThreshold();
+  options.FlatTolerance = self->GetFlatTolerance();
+  options.UmbilicTolerance = self->GetUmbilicTolerance();
+  options.MarkFlatAsSingular = self->GetMarkFlatAsSingular();
+  options.For = SMPFor;
+  return options;
+}
+
+/** One sentence per kind of bad input with counts and first ids; "" if none. */
+std::string DescribeBadInput(const CurvatureField& field, const SoupConversion& conv)
+{
+  std::ostringstream bad;
+  Describe(bad, field.Isolated, "isolated points", "point");
+  Describe(bad, field.NonFinitePoints, "points with non-finite coordinates", "point");
+  if (field.DegenerateFaces.Count > 0)
+  {
+    bad << field.DegenerateFaces.Count
+        << " degenerate faces (fewer than 3 points, zero area or a non-finite point; first cell "
+        << conv.FaceCell[field.DegenerateFaces.FirstId] << "); ";
+  }
+  Describe(bad, field.InvalidPoints, "points without a usable face in all", "point");
+  return bad.str();
+}
+
+void WriteArrays(const CurvatureField& field, vtkPointData* pd)
+{
+  pd->AddArray(MakeArray("MinCurvatureDirection", 3, field.MinDirection));
+  pd->AddArray(MakeArray("MaxCurvatureDirection", 3, field.MaxDirection));
+  pd->SetNormals(MakeArray("Normals", 3, field.Normals));
+  pd->AddArray(MakeArray("MinCurvature", 1, field.MinCurvature));
+  pd->AddArray(MakeArray("MaxCurvature", 1, field.MaxCurvature));
+  pd->AddArray(MakeArray("FieldTurbulence", 1, field.Turbulence));
+  pd->AddArray(MakeFlags("Singular", field.Singular, true));
+  pd->AddArray(MakeFlags("SingularKind", field.Singular, false));
+}
 } // namespace
 
 vtkCurvatureFrame::vtkCurvatureFrame() = default;
@@ -93,54 +140,21 @@ int vtkCurvatureFrame::RequestData(
                     << conv.Lines << " lines): every point gets the default frame.");
   }
   this->UpdateProgress(0.1);
-
-  CurvatureFrameOptions options;
-  options.Method = this->Estimator == NORMAL_COVARIANCE
-    ? CurvatureFrameOptions::Estimator::NormalCovariance
-    : CurvatureFrameOptions::Estimator::CurvatureTensor;
-  options.AreaWeighted = this->AreaWeighted;
-  options.NeighborhoodRings = this->NeighborhoodRings;
-  options.SmoothingIterations = this->SmoothingIterations;
-  options.SmoothingSelfWeight = this->SmoothingSelfWeight;
-  options.TurbulenceThreshold = this->TurbulenceThreshold;
-  options.FlatTolerance = this->FlatTolerance;
-  options.UmbilicTolerance = this->UmbilicTolerance;
-  options.MarkFlatAsSingular = this->MarkFlatAsSingular;
-  options.For = SMPFor;
-  const CurvatureField field = ComputeCurvatureFrame(conv.Soup, options);
+  const CurvatureField field = ComputeCurvatureFrame(conv.Soup, MakeOptions(this));
   this->UpdateProgress(0.9);
   if (this->GetAbortExecute())
   {
     return 1;
   }
-
-  std::ostringstream bad;
-  Describe(bad, field.Isolated, "isolated points", "point");
-  Describe(bad, field.NonFinitePoints, "points with non-finite coordinates", "point");
-  if (field.DegenerateFaces.Count > 0)
+  const std::string bad = DescribeBadInput(field, conv);
+  if (!bad.empty())
   {
-    bad << field.DegenerateFaces.Count
-        << " degenerate faces (fewer than 3 points, zero area or a non-finite point; first cell "
-        << conv.FaceCell[field.DegenerateFaces.FirstId] << "); ";
-  }
-  Describe(bad, field.InvalidPoints, "points without a usable face in all", "point");
-  if (!bad.str().empty())
-  {
-    vtkWarningMacro(<< "Bad input: " << bad.str()
+    vtkWarningMacro(<< "Bad input: " << bad
                     << "those points get the default frame and are marked Singular.");
   }
   vtkDebugMacro(<< field.Twirls.Count << " twirls, " << field.FlatOrUmbilic.Count
                 << " flat or umbilic points.");
-
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray("MinCurvatureDirection", 3, field.MinDirection));
-  pd->AddArray(MakeArray("MaxCurvatureDirection", 3, field.MaxDirection));
-  pd->SetNormals(MakeArray("Normals", 3, field.Normals));
-  pd->AddArray(MakeArray("MinCurvature", 1, field.MinCurvature));
-  pd->AddArray(MakeArray("MaxCurvature", 1, field.MaxCurvature));
-  pd->AddArray(MakeArray("FieldTurbulence", 1, field.Turbulence));
-  pd->AddArray(MakeFlags("Singular", field.Singular, true));
-  pd->AddArray(MakeFlags("SingularKind", field.Singular, false));
+  WriteArrays(field, output->GetPointData());
   this->UpdateProgress(1.0);
   return 1;
 }

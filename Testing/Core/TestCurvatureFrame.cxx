@@ -258,6 +258,25 @@ void TestBadInput()
   }
 }
 
+void TestNonManifold()
+{
+  // A fin (a third face on an edge of the torus) and a bow tie (two faces meeting at one
+  // new point only, out of the surface): finite, valid frames everywhere.
+  PolygonSoup soup = MakeTorus(2.0, 0.7, 20, 10).Soup;
+  const Id tip = soup.AddPoint(2.7, 0.0, 1.5);
+  soup.AddFace(std::vector<Id>{ 0, 1, tip });
+  const Id c = soup.AddPoint(0, 0, 3), a0 = soup.AddPoint(1, 0, 3.5), a1 = soup.AddPoint(1, 1, 3.5),
+           b0 = soup.AddPoint(-1, 0, 2.5), b1 = soup.AddPoint(-1, -1, 2.5);
+  soup.AddFace(std::vector<Id>{ c, a0, a1 });
+  soup.AddFace(std::vector<Id>{ c, b0, b1 });
+  for (Estimator method : { Estimator::NormalCovariance, Estimator::CurvatureTensor })
+  {
+    const CurvatureField f = Frame(soup, method);
+    Check(FrameDefect(f) < 1e-9, "non-manifold: frame valid", FrameDefect(f));
+    Check(f.InvalidPoints.Count == 0, "non-manifold points are usable", f.InvalidPoints.Count);
+  }
+}
+
 void TestAdjacency()
 {
   const PolygonSoup soup = MakeCube(2);
@@ -301,6 +320,7 @@ int main()
   TestSharpFeaturesAndFlat();
   TestBoundary();
   TestBadInput();
+  TestNonManifold();
   TestAdjacency();
   std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
   return Failures ? 1 : 0;
