@@ -2,8 +2,11 @@
 # ParaView's VTK, plus one server-manager XML per filter (the proxies ParaView shows).
 # Entered through paraview_plugin_build() in Plugin/ParaViewBuild.cmake.
 
-# One XML per VTK class of the module; a class gets its XML when its header lands in Filters/.
+# One XML per VTK class of the module (Filters/CMakeLists.txt lists the classes).
 set(curvaturecycles_plugin_xmls
+  CurvatureEdgeWeights.xml
+  CurvatureFrame.xml
+  CyclePairing.xml
   FundamentalCycles.xml
   OFFReader.xml
   )

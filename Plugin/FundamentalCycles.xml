@@ -37,7 +37,8 @@
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
-                            default_values="EdgeWeights">
+                            default_values_delimiter=";"
+                            default_values="0;0;0;1;EdgeWeights">
         <ArrayListDomain name="array_list"
                          attribute_type="Scalars"
                          input_domain_name="input_array"

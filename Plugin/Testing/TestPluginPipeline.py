@@ -171,7 +171,84 @@ def test_defaults():
     Delete(source)
 
 
+def create(name, **inputs):
+    """A plugin filter, created the way the GUI does it: its inputs are up to date, so the
+    array-selection domains see the arrays and pick their XML defaults."""
+    for proxy in inputs.values():
+        proxy.UpdatePipeline()
+    return getattr(paraview.simple, name)(**inputs)
+
+
+def check_frame(name, frame):
+    names = array_names(sm.Fetch(frame).GetPointData())
+    check(FRAME_POINT_ARRAYS <= names, "%s: Curvature Frame point data %s lacks %s"
+          % (name, sorted(names), sorted(FRAME_POINT_ARRAYS - names)))
+
+
+def check_weights(name, weights, surface, edges):
+    check(weights.DirectionField[1] == "MinCurvatureDirection" and weights.HubFlags[1] == "Singular",
+          "%s: Curvature Edge Weights defaults to the fields %s and %s"
+          % (name, weights.DirectionField, weights.HubFlags))
+    weighted = sm.Fetch(weights, idx=0)
+    array = weighted.GetCellData().GetArray("EdgeWeights")
+    check(array is not None and array.GetNumberOfTuples() == surface.GetNumberOfCells()
+          and array.GetNumberOfComponents() >= 3,
+          "%s: no EdgeWeights cell array with one tuple per cell and a component per side" % name)
+    ranges = [array.GetRange(k) for k in range(array.GetNumberOfComponents())]
+    lo, hi = min(r[0] for r in ranges), max(r[1] for r in ranges)
+    check(0.0 <= lo and hi <= 1.5707963267948966 + 1e-12,
+          "%s: EdgeWeights outside [0, pi/2]: [%g, %g]" % (name, lo, hi))
+    lines = sm.Fetch(weights, idx=1)
+    check(lines.GetNumberOfCells() == len(edges) and
+          lines.GetCellData().GetArray("EdgeWeight") is not None,
+          "%s: Edge Lines has %d cells (mesh edges: %d) or no EdgeWeight"
+          % (name, lines.GetNumberOfCells(), len(edges)))
+
+
+def intersection_matrix(output):
+    array = output.GetFieldData().GetArray("IntersectionMatrix")
+    n = output.GetNumberOfCells()
+    check(array is not None and array.GetNumberOfTuples() == n and
+          array.GetNumberOfComponents() == n,
+          "IntersectionMatrix is not %d x %d" % (n, n))
+    return [[int(round(array.GetComponent(i, j))) for j in range(n)] for i in range(n)]
+
+
+def check_pairs(name, output, expected_cycles, complete_basis):
+    """Sec. 4: partners cross an odd number of times, the crossing form is antisymmetric;
+    for a complete basis partners cross +-1 and all other pairs 0."""
+    n = output.GetNumberOfCells()
+    check(n == expected_cycles, "%s: %d cycles after pairing, expected %d"
+          % (name, n, expected_cycles))
+    names = array_names(output.GetCellData())
+    check({"PairId", "PairedCycleId", "SourceSet"} <= names,
+          "%s: pairing cell data %s" % (name, sorted(names)))
+    partner = [int(v) for v in values(output.GetCellData().GetArray("PairedCycleId"))]
+    pair = [int(v) for v in values(output.GetCellData().GetArray("PairId"))]
+    m = intersection_matrix(output)
+    for i in range(n):
+        j = partner[i]
+        check(0 <= j < n and partner[j] == i and pair[i] == pair[j] and j != i,
+              "%s: cycle %d has partner %d (whose partner is %s)"
+              % (name, i, j, partner[j] if 0 <= j < n else None))
+        check(m[i][j] % 2 == 1, "%s: partners %d, %d cross %d times" % (name, i, j, m[i][j]))
+        for k in range(n):
+            check(m[i][k] == -m[k][i], "%s: crossings not antisymmetric at %d, %d" % (name, i, k))
+            if complete_basis and k != j:
+                check(m[i][k] == 0, "%s: non-partners %d, %d cross %d" % (name, i, k, m[i][k]))
+        if complete_basis:
+            check(abs(m[i][j]) == 1, "%s: partners %d, %d cross %d" % (name, i, j, m[i][j]))
+
+
+def flag(output, name, index=0):
+    array = output.GetFieldData().GetArray(name)
+    check(array is not None, "no field data %s" % name)
+    return array.GetTuple1(index) != 0  # char arrays: GetValue would give a character
+
+
 def test_pipeline(data, name, genera, bounded):
+    """reader -> Curvature Frame -> Curvature Edge Weights -> Fundamental Cycles ->
+    Cycle Pairing, as a user builds it in ParaView."""
     path = os.path.join(data, name)
     reader = OpenDataFile(path)
     check(reader is not None, "no reader for %s" % path)
@@ -180,7 +257,13 @@ def test_pipeline(data, name, genera, bounded):
     check(bool(boundary) == bounded, "%s: %d boundary edges, but bounded=%s"
           % (name, len(boundary), bounded))
 
-    cycles = paraview.simple.FundamentalCycles(Input=reader)
+    frame = create("CurvatureFrame", Input=reader)
+    check_frame(name, frame)
+    weights = create("CurvatureEdgeWeights", Input=frame)
+    check_weights(name, weights, surface, edges)
+    cycles = create("FundamentalCycles", Input=weights)
+    check(cycles.EdgeWeights == ["CELLS", "EdgeWeights"],
+          "%s: Fundamental Cycles defaults to the weights %s" % (name, cycles.EdgeWeights))
     cycles.UpdatePipeline()
     check_cycles(name, sm.Fetch(cycles, idx=0), edges, genera)
     check_decomposition(name, sm.Fetch(cycles, idx=1), edges, genera)
@@ -200,14 +283,34 @@ def test_pipeline(data, name, genera, bounded):
         check_cycles("%s (%s)" % (name, tree), sm.Fetch(cycles, idx=0), edges, genera)
     cycles.TreeType = "Minimum Spanning Tree"
 
+    # Sec. 4.1: pair one set; Sec. 4.2: merge the minimum and maximum curvature sets.
+    n = 2 * sum(genera)
+    pairing = create("CyclePairing", Surface=reader, Cycles=cycles)
+    paired = sm.Fetch(pairing)
+    check(flag(paired, "PerfectMatching"), "%s: no perfect matching of the cycles" % name)
+    check_pairs(name, paired, n, flag(paired, "CompleteBasis"))
+    weights_max = create("CurvatureEdgeWeights", Input=frame)
+    weights_max.DirectionField = ["POINTS", "MaxCurvatureDirection"]
+    cycles_max = create("FundamentalCycles", Input=weights_max)
+    check_cycles("%s (max)" % name, sm.Fetch(cycles_max, idx=0), edges, genera)
+    merge = create("CyclePairing", Surface=reader, Cycles=cycles, SecondCycles=cycles_max)
+    merged = sm.Fetch(merge)
+    if flag(merged, "Merged"):
+        check(flag(merged, "MergeVerified"), "%s: merged set not verified" % name)
+        check_pairs("%s (merged)" % name, merged, n, True)
+    else:
+        reason = merged.GetFieldData().GetAbstractArray("MergeReason").GetValue(0)
+        check(reason != "", "%s: not merged and no MergeReason" % name)
+        check_pairs("%s (fallback)" % name, merged, n, False)
+
     if bounded:
         loops = boundary_loop_count(boundary)
         cycles.BoundaryGenerators = 1
         cycles.UpdatePipeline()
         check_cycles("%s (BoundaryGenerators)" % name, sm.Fetch(cycles, idx=0), edges, genera,
                      boundary_generators=loops - 1)
-    Delete(cycles)
-    Delete(reader)
+    for proxy in (merge, cycles_max, weights_max, pairing, cycles, weights, frame, reader):
+        Delete(proxy)
 
 
 def main():
@@ -218,7 +321,8 @@ def main():
 
     # Without ns, LoadPlugin adds the plugin's proxies to paraview.simple itself.
     LoadPlugin(args.plugin, remote=False)
-    for proxy in ("OFFReader", "FundamentalCycles"):
+    for proxy in ("OFFReader", "CurvatureFrame", "CurvatureEdgeWeights", "FundamentalCycles",
+                  "CyclePairing"):
         check(hasattr(paraview.simple, proxy),
               "paraview.simple has no %s after loading %s" % (proxy, args.plugin))
 
@@ -226,7 +330,7 @@ def main():
     test_defaults()
     for name, genera, bounded in MESHES:
         test_pipeline(args.data, name, genera, bounded)
-        print("ok %s: %d cycles" % (name, 2 * sum(genera)))
+        print("ok %s: %d cycles, paired" % (name, 2 * sum(genera)))
     return 0
 
 
