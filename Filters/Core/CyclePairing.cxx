@@ -385,6 +385,11 @@ CycleMerge MergeCycleSets(const CycleSetCrossings& set0, const CycleSetCrossings
 
   // Sec. 4.2: the bipartite graph G^P of pairs, weighted by the two cycles' lengths.
   const Id g = static_cast<Id>(pairs0.size());
+  if (g == 0)
+  {
+    merge.Merged = merge.Verified = merge.MinimumMatchingVerified = true; // genus 0
+    return merge;
+  }
   std::vector<std::vector<PairChoice>> choices(static_cast<std::size_t>(g) * g);
   std::vector<double> cost(choices.size(), 0.0);
   std::vector<unsigned char> allowed(choices.size(), 0);

@@ -221,6 +221,9 @@ void TestExplicitMerges(Checker& check)
       "torus (1,0),(0,1) + (1,1),(0,1): merged into a verified mixed basis");
   }
 
+  const CycleMerge none = MergeCycleSets(torus, {}, {});
+  check(none.Merged && none.Verified && none.Cycles.empty(), "two empty sets (genus 0) merge");
+
   // Sec. 4.2 counterexample: (1,0),(0,1) with (2,3),(3,4): every cross determinant is too big.
   const std::vector<Cycle> spiral = { walk(2, 3), walk(3, 4) };
   const std::vector<int> cross = CrossIntersectionMatrix(torus, standard, spiral);
