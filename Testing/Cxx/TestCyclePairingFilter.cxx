@@ -4,13 +4,13 @@
 // schema of explicit hole rims and meridians, merging two weightings into a verified mixed
 // basis, the Sec. 4.2 torus counterexample falling back with a warning, and bad inputs
 // (no vtkOriginalPointIds, a cycle off the surface, a non-orientable surface).
+#include "CurvatureCyclesTestUtilities.h"
 #include "CyclePairing.h"
 #include "Intersection.h"
 #include "PairingTestMeshes.h"
 #include "vtkCyclePairing.h"
 #include "vtkFundamentalCycles.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
@@ -32,30 +32,10 @@
 #include <vector>
 
 using namespace curvaturecycles;
+using vtktesting::EventCounter;
 
 namespace
 {
-
-struct Events
-{
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Last;
-  static void Record(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<Events*>(clientData);
-    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
-    self->Last = callData ? static_cast<const char*>(callData) : "";
-  }
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetCallback(&Events::Record);
-    cb->SetClientData(this);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-    o->AddObserver(vtkCommand::WarningEvent, cb);
-  }
-};
 
 int failures = 0;
 void Check(bool ok, const std::string& what)
@@ -273,7 +253,7 @@ void TestExplicitSets()
   const SurfaceMesh torus = BuildSurfaceMesh(torusSoup);
   auto walk = [&](int a, int b) { return testing::TorusClassWalk(torus, n, m, a, b); };
   vtkNew<vtkCyclePairing> merge;
-  Events events;
+  EventCounter events;
   events.Watch(merge);
   merge->SetInputData(0, ToPolyData(torusSoup));
   merge->SetInputData(1, CyclesPolyData(torus, { walk(1, 0), walk(0, 1) }));
@@ -296,14 +276,14 @@ void TestBadInput()
   auto expectError = [](vtkPolyData* surface, vtkPolyData* cycles, const char* words,
                        const std::string& what) {
     vtkNew<vtkCyclePairing> f;
-    Events events, executive; // the executive reports the failed request once more
+    EventCounter events, executive; // the executive reports the failed request once more
     events.Watch(f);
     executive.Watch(f->GetExecutive());
     f->SetInputData(0, surface);
     f->SetInputData(1, cycles);
     f->Update();
-    Check(events.Errors == 1 && events.Last.find(words) != std::string::npos,
-      what + " (got: " + events.Last + ")");
+    Check(events.Errors == 1 && events.LastError.find(words) != std::string::npos,
+      what + " (got: " + events.LastError + ")");
   };
   vtkSmartPointer<vtkPolyData> surface = ToPolyData(torusSoup);
   vtkSmartPointer<vtkPolyData> noIds = CyclesPolyData(torus, { testing::TorusClassWalk(torus, 8, 6, 1, 0) });
