@@ -98,6 +98,18 @@ std::string ReadCycles(const SurfaceMesh& mesh, vtkPolyData* set, int port, std:
       error << "Cycle " << c << " on input port " << port << " is not a closed walk along "
             << "edges of the surface on port 0; compute it with vtkFundamentalCycles on that "
             << "same surface.";
+      // vtkFundamentalCycles may have glued or split points before computing the cycles.
+      auto* repairs = vtkStringArray::SafeDownCast(set->GetFieldData()->GetAbstractArray("Repairs"));
+      for (vtkIdType r = 0; repairs != nullptr && r < repairs->GetNumberOfValues(); ++r)
+      {
+        error << (r == 0 ? " The cycles were computed on a repaired mesh (" : "; ")
+              << repairs->GetValue(r) << (r + 1 == repairs->GetNumberOfValues() ? ")" : "");
+      }
+      if (repairs != nullptr && repairs->GetNumberOfValues() > 0)
+      {
+        error << ": repair the surface itself (for example with vtkCleanPolyData) and connect "
+              << "the repaired surface to both filters.";
+      }
       return error.str();
     }
     cycles.push_back(std::move(cycle));

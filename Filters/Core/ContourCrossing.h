@@ -64,7 +64,8 @@ int ContourCrossing(const SurfaceMesh& mesh, const TreeContour& contour, Id e, I
  * The paper's Sec. 4.1 parity test, for comparison only (wrong in ancestor cases): true
  * when the four endpoints are distinct, appear in the same order in preorder and
  * postorder, and that order interleaves the two edges. Shared endpoints, for which the
- * paper gives no rule, answer false.
+ * paper gives no rule, answer false. The paper visits children clockwise, TreeContour
+ * counter-clockwise: a mirror image, which changes no interleaving.
  */
 bool PaperPrePostOddCrossing(const SurfaceMesh& mesh, const TreeContour& contour, Id e, Id f);
 

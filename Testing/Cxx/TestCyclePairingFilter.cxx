@@ -294,6 +294,12 @@ void TestBadInput()
   jump.Vertices = { 0, 2, 4 }; // not adjacent on the grid
   vtkSmartPointer<vtkPolyData> off = CyclesPolyData(torus, { jump });
   expectError(surface, off, "not a closed walk", "a cycle off the mesh edges is an error");
+  vtkNew<vtkStringArray> repairs;
+  repairs->SetName("Repairs");
+  repairs->InsertNextValue("merged 12 coincident points");
+  off->GetFieldData()->AddArray(repairs);
+  expectError(surface, off, "repaired mesh (merged 12 coincident points)",
+    "cycles of a repaired mesh: the error names the repair");
 
   // Moebius band: the walk along one side and back across the twist.
   const PolygonSoup band = testing::MoebiusBand(12);
