@@ -378,6 +378,29 @@ void TestProjectCycleSets(Checker& check)
         merge.TotalLength, merge.Merged ? "" : " fallback: ", merge.Reason.c_str());
     }
   }
+  // Every other tree and selection the project offers: still unimodular and paired.
+  for (const auto& test : testing::PairingMeshes())
+  {
+    const SurfaceMesh mesh = BuildSurfaceMesh(test.Soup);
+    FundamentalCycleOptions variants[4];
+    variants[0].Tree = TreeKind::BreadthFirst;
+    variants[1].Tree = TreeKind::ShortestPath;
+    variants[2].Selection = SelectionMethod::RepeatedBridges;
+    variants[2].Length = CycleLength::Geometric;
+    variants[3].Tighten = false;
+    for (int v = 0; v < 4; ++v)
+    {
+      const std::string label = test.Name + "/variant " + std::to_string(v);
+      const CycleSet set = ComputeFundamentalCycles(mesh, DirectionWeights(mesh, 2), variants[v]);
+      const Id n = static_cast<Id>(set.Cycles.size());
+      const std::vector<int> m = IntersectionMatrix(mesh, set.Cycles);
+      const CyclePairing p = PairCycles(m, n);
+      check(n == 2 * test.Genus && IsAntisymmetric(m, n) && IntegerDeterminant(m, n) == 1 &&
+          p.PerfectMatching && PairsAreOdd(p, m),
+        label + ": 2g cycles, determinant 1, perfect odd pairing");
+      ++sets;
+    }
+  }
   std::printf("%d cycle sets checked, %d of %zu merges mixed\n", sets, merged,
     2 * testing::PairingMeshes().size());
   check(merged > 0, "some of the project's set pairs merge into mixed bases");
