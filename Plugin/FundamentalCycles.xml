@@ -12,9 +12,11 @@
         component is processed on its own (a sphere gives no cycle). Output port Cycles: one
         closed polyline per cycle with point data vtkOriginalPointIds and cell data CycleId,
         Component, EdgeCount, Length, GeneratorEdge and BoundaryLoop; field data Genus,
-        BoundaryLoops, EulerCharacteristic and ComponentValid per component. Output port
-        Decomposition: one line per mesh edge with cell data EdgeRole (0 tree, 1 cotree,
-        2 generator, 3 dangling bridge, 4 internal bridge, 5 ignored) and CandidateLength.
+        BoundaryLoops, EulerCharacteristic, GeneratorCount and ComponentValid per component,
+        and what the repairs changed (Repairs, MergedPoints, SplitPoints, DroppedFaces,
+        FlippedFaces). Output port Decomposition: one line per mesh edge with cell data
+        EdgeRole (0 tree, 1 cotree, 2 generator, 3 dangling bridge, 4 internal bridge,
+        5 ignored) and CandidateLength.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -167,6 +169,54 @@
           deterministic.
         </Documentation>
       </IdTypeVectorProperty>
+
+      <IntVectorProperty name="MergeDuplicatePoints"
+                         command="SetMergeDuplicatePoints"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Repair: glue points closer than Merge Tolerance before anything else. An unmerged
+          seam makes a closed surface look bounded; with this off such seams are reported with
+          a warning. vtkOriginalPointIds then name one representative point per group.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="MergeTolerance"
+                            command="SetMergeTolerance"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="enabled_state"
+                                   property="MergeDuplicatePoints"
+                                   value="1"/>
+        </Hints>
+        <Documentation>
+          Distance below which Merge Duplicate Points glues points. 0 (default): only
+          identical points.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SplitNonManifold"
+                         command="SetSplitNonManifold"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Repair: give every fan of faces around a point its own copy of the point, so that
+          sheets meeting at an edge or touching at a vertex become separate manifold pieces
+          instead of an invalid component. Copies keep their input id in
+          vtkOriginalPointIds. Off by default: it changes the topology of the input.
+        </Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Repair">
+        <Property name="MergeDuplicatePoints"/>
+        <Property name="MergeTolerance"/>
+        <Property name="SplitNonManifold"/>
+      </PropertyGroup>
 
       <OutputPort name="Cycles" index="0" id="port0">
         <Documentation>

@@ -160,7 +160,8 @@ def test_defaults():
     cycles = paraview.simple.FundamentalCycles(Input=source)
     expected = {"TreeType": "Minimum Spanning Tree", "WeightMode": "Edge Length",
                 "LengthMeasure": "Geometric", "SelectionMethod": "Matroid", "Tighten": 1,
-                "WiderTightening": 1, "BoundaryGenerators": 0, "RootPointId": -1}
+                "WiderTightening": 1, "BoundaryGenerators": 0, "RootPointId": -1,
+                "MergeDuplicatePoints": 0, "MergeTolerance": 0.0, "SplitNonManifold": 0}
     for prop, value in expected.items():
         got = cycles.GetPropertyValue(prop)
         check(got == value, "FundamentalCycles.%s defaults to %r, expected %r" % (prop, got, value))

@@ -1,0 +1,116 @@
+"""Checks the server-manager XMLs of the plugin against the filter headers, so that a
+parameter added to a filter cannot be forgotten in ParaView:
+
+- every class of the module (Filters/vtk*.h with a vtkStandardNewMacro) has a proxy;
+- every setter a header declares (vtkSet...Macro, or `void SetX(arg)`) is the command of
+  a property of that class's proxy, except those listed in NOT_PROPERTIES with the reason;
+- every property and every proxy carries Documentation; every filter is in the menu
+  category "Curvature Cycles" and every reader has a ReaderFactory hint;
+- every enumeration entry and every boolean default is a value the setter accepts.
+
+    python3 Plugin/Testing/TestServerManagerXML.py <source dir>
+
+Plain Python (no VTK, no ParaView), so it runs in either build.
+"""
+
+import glob
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+# Setters that are deliberately not properties, with the reason.
+NOT_PROPERTIES = {
+    # Selects input array 0; the proxy exposes that array selection itself (DirectionField),
+    # and two properties writing one selection would depend on the order they are pushed.
+    ("vtkCurvatureEdgeWeights", "SetDirection"),
+    # Convenience spellings of SetInputConnection(port, ...), which the input properties use.
+    ("vtkCyclePairing", "SetSurfaceConnection"),
+    ("vtkCyclePairing", "SetCyclesConnection"),
+    ("vtkCyclePairing", "SetSecondCyclesConnection"),
+}
+
+PROPERTY_TAGS = {"IntVectorProperty", "DoubleVectorProperty", "IdTypeVectorProperty",
+                 "StringVectorProperty", "InputProperty", "ProxyProperty"}
+
+SETTER_MACRO = re.compile(r"\bvtkSet\w*Macro\(\s*(\w+)")
+SETTER_METHOD = re.compile(r"\bvoid\s+(Set\w+)\(\s*(?!\))[^)]")
+
+
+def header_setters(header):
+    with open(header) as f:
+        text = f.read()
+    setters = {"Set" + name for name in SETTER_MACRO.findall(text)}
+    setters |= set(SETTER_METHOD.findall(text))
+    return setters
+
+
+def module_classes(source):
+    classes = []
+    for header in sorted(glob.glob(os.path.join(source, "Filters", "vtk*.h"))):
+        name = os.path.splitext(os.path.basename(header))[0]
+        cxx = os.path.join(source, "Filters", name + ".cxx")
+        if os.path.exists(cxx) and "vtkStandardNewMacro(%s)" % name in open(cxx).read():
+            classes.append((name, header))
+    return classes
+
+
+def proxies(source):
+    found = {}
+    for path in sorted(glob.glob(os.path.join(source, "Plugin", "*.xml"))):
+        for group in ET.parse(path).getroot().iter("ProxyGroup"):
+            for proxy in group:
+                if proxy.get("class"):
+                    found[proxy.get("class")] = (os.path.basename(path), group.get("name"), proxy)
+    return found
+
+
+def main(source):
+    failures = []
+    xml = proxies(source)
+    classes = module_classes(source)
+    if not classes:
+        failures.append("no filter classes found under %s/Filters" % source)
+    for name, header in classes:
+        if name not in xml:
+            failures.append("%s has no proxy in Plugin/*.xml" % name)
+            continue
+        path, group, proxy = xml[name]
+        where = "%s (%s)" % (path, proxy.get("name"))
+        properties = [p for p in proxy if p.tag in PROPERTY_TAGS]
+        commands = {p.get("command") for p in properties}
+        for setter in sorted(header_setters(header)):
+            if setter not in commands and (name, setter) not in NOT_PROPERTIES:
+                failures.append("%s: %s::%s has no property" % (where, name, setter))
+        if proxy.find("Documentation") is None:
+            failures.append("%s: the proxy has no Documentation" % where)
+        for p in properties:
+            doc = p.find("Documentation")
+            if doc is None or not (doc.text or "").strip():
+                failures.append("%s: property %s has no Documentation" % (where, p.get("name")))
+            if p.find("BooleanDomain") is not None and p.get("default_values") not in ("0", "1"):
+                failures.append("%s: boolean %s defaults to %r"
+                                % (where, p.get("name"), p.get("default_values")))
+            enum = p.find("EnumerationDomain")
+            if enum is not None:
+                values = [e.get("value") for e in enum.findall("Entry")]
+                if p.get("default_values") not in values:
+                    failures.append("%s: %s defaults to %s, not an entry of %s"
+                                    % (where, p.get("name"), p.get("default_values"), values))
+        hints = proxy.find("Hints")
+        if group == "sources":
+            if hints is None or hints.find("ReaderFactory") is None:
+                failures.append("%s: a reader without a ReaderFactory hint" % where)
+        else:
+            menu = None if hints is None else hints.find("ShowInMenu")
+            if menu is None or menu.get("category") != "Curvature Cycles":
+                failures.append("%s: not in the menu category Curvature Cycles" % where)
+    for failure in failures:
+        print("FAIL " + failure)
+    print("%d classes, %d proxies checked, %d failures" % (len(classes), len(xml), len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else
+                  os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")))
