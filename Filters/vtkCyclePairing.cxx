@@ -32,7 +32,7 @@ namespace
 {
 using namespace curvaturecycles;
 
-template <typename ArrayT>
+template<typename ArrayT>
 vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
 {
   vtkNew<ArrayT> a;
@@ -45,7 +45,8 @@ vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
  * The polylines of a vtkFundamentalCycles output as closed edge walks of the mesh.
  * Returns an error sentence, empty on success.
  */
-std::string ReadCycles(const SurfaceMesh& mesh, vtkPolyData* set, int port, std::vector<Cycle>& cycles)
+std::string ReadCycles(
+  const SurfaceMesh& mesh, vtkPolyData* set, int port, std::vector<Cycle>& cycles)
 {
   std::ostringstream error;
   vtkDataArray* ids = set->GetPointData()->GetArray("vtkOriginalPointIds");
@@ -99,7 +100,8 @@ std::string ReadCycles(const SurfaceMesh& mesh, vtkPolyData* set, int port, std:
             << "edges of the surface on port 0; compute it with vtkFundamentalCycles on that "
             << "same surface.";
       // vtkFundamentalCycles may have glued or split points before computing the cycles.
-      auto* repairs = vtkStringArray::SafeDownCast(set->GetFieldData()->GetAbstractArray("Repairs"));
+      auto* repairs =
+        vtkStringArray::SafeDownCast(set->GetFieldData()->GetAbstractArray("Repairs"));
       for (vtkIdType r = 0; repairs != nullptr && r < repairs->GetNumberOfValues(); ++r)
       {
         error << (r == 0 ? " The cycles were computed on a repaired mesh (" : "; ")
@@ -202,7 +204,8 @@ void WriteMerge(vtkPolyData* sets[2], const CycleMerge& merge, vtkPolyData* outp
       outPd->CopyData(pointFields, set->GetPointData(), c.SourceSet, pts[k], p);
       lines->InsertCellPoint(p);
     }
-    outCd->CopyData(cellFields, set->GetCellData(), c.SourceSet, c.SourceCycle, static_cast<vtkIdType>(i));
+    outCd->CopyData(
+      cellFields, set->GetCellData(), c.SourceSet, c.SourceCycle, static_cast<vtkIdType>(i));
     source->InsertNextValue(c.SourceSet);
     sourceCycle->InsertNextValue(c.SourceCycle);
     pairId->InsertNextValue(c.PairId);

@@ -47,30 +47,9 @@ bool IsPerfect(const std::vector<Id>& mate)
   return std::find(mate.begin(), mate.end(), NoId) == mate.end();
 }
 
-/** Partners cross +-1 and every other pair 0 (mate may name NoId: then false). */
-bool IsSymplectic(const std::vector<int>& matrix, const std::vector<Id>& mate)
-{
-  const std::size_t n = mate.size();
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (mate[i] == NoId)
-    {
-      return false;
-    }
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      const int value = matrix[i * n + j];
-      if (static_cast<Id>(j) == mate[i] ? std::abs(value) != 1 : value != 0)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-/** First violation of IsSymplectic, for messages: (i, j), or (NoId, NoId). */
-std::array<Id, 2> FirstSymplecticViolation(const std::vector<int>& matrix, const std::vector<Id>& mate)
+/** First entry (i, j) breaking "partners +-1, all else 0", or (NoId, NoId). */
+std::array<Id, 2> FirstSymplecticViolation(
+  const std::vector<int>& matrix, const std::vector<Id>& mate)
 {
   const Id n = static_cast<Id>(mate.size());
   for (Id i = 0; i < n; ++i)
@@ -87,7 +66,13 @@ std::array<Id, 2> FirstSymplecticViolation(const std::vector<int>& matrix, const
   return { NoId, NoId };
 }
 
-/** The best choice of one cycle in each of two pairs crossing +-1. */
+/** Perfect, partners cross +-1 and every other pair 0. */
+bool IsSymplectic(const std::vector<int>& matrix, const std::vector<Id>& mate)
+{
+  return IsPerfect(mate) && FirstSymplecticViolation(matrix, mate)[0] == NoId;
+}
+
+/** One cycle of a pair of set 0 and one of a pair of set 1 crossing +-1. */
 struct PairChoice
 {
   Id Cycle0 = NoId;
@@ -475,8 +460,8 @@ std::vector<int> UnionIntersectionMatrix(
 }
 
 /** Block [rows, rows + nr) x [cols, cols + nc) of an n x n matrix. */
-std::vector<int> Block(const std::vector<int>& m, std::size_t n, std::size_t rows,
-  std::size_t nr, std::size_t cols, std::size_t nc)
+std::vector<int> Block(const std::vector<int>& m, std::size_t n, std::size_t rows, std::size_t nr,
+  std::size_t cols, std::size_t nc)
 {
   std::vector<int> block(nr * nc);
   for (std::size_t i = 0; i < nr; ++i)
@@ -494,8 +479,8 @@ std::vector<int> Block(const std::vector<int>& m, std::size_t n, std::size_t row
 std::vector<int> CrossIntersectionMatrix(
   const SurfaceMesh& mesh, const std::vector<Cycle>& a, const std::vector<Cycle>& b)
 {
-  return Block(UnionIntersectionMatrix(mesh, a, b), a.size() + b.size(), 0, a.size(), a.size(),
-    b.size());
+  return Block(
+    UnionIntersectionMatrix(mesh, a, b), a.size() + b.size(), 0, a.size(), a.size(), b.size());
 }
 
 CycleMerge MergeCycleSets(const SurfaceMesh& mesh, const std::vector<Cycle>& set0,

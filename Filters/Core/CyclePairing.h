@@ -66,7 +66,7 @@ CyclePairing PairCycles(const std::vector<int>& matrix, Id n);
 /** Which set a merged cycle comes from and where. */
 struct MergedCycle
 {
-  Id SourceSet = NoId; ///< 0 or 1
+  Id SourceSet = NoId;   ///< 0 or 1
   Id SourceCycle = NoId; ///< index in its set
   Id PairId = NoId;
   Id PairedCycle = NoId; ///< index of the partner in CycleMerge::Cycles
@@ -147,8 +147,8 @@ long long IntegerDeterminant(const std::vector<int>& matrix, Id n);
 
 /**
  * The closed edge walk through the given vertices (a trailing copy of the first vertex is
- * ignored), edges found by FindEdge (CycleTightening.h). Returns false, leaving cycle partly filled, when two consecutive vertices are
- * not adjacent in the mesh.
+ * ignored), edges found by FindEdge (CycleTightening.h). Returns false, leaving cycle partly
+ * filled, when two consecutive vertices are not adjacent in the mesh.
  */
 bool CycleFromVertexLoop(const SurfaceMesh& mesh, const std::vector<Id>& vertices, Cycle& cycle);
 

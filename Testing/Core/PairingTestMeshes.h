@@ -52,9 +52,8 @@ inline PlateIds SpacedGenusPlateIds(int g)
   PlateIds ids;
   ids.W = 3 * g + 2;
   ids.H = 5;
-  auto open = [&](int i, int j) {
-    return i < 0 || j < 0 || i >= ids.W || j >= ids.H || (j == 2 && i >= 2 && (i - 2) % 3 == 0);
-  };
+  auto open = [&](int i, int j)
+  { return i < 0 || j < 0 || i >= ids.W || j >= ids.H || (j == 2 && i >= 2 && (i - 2) % 3 == 0); };
   Id next = 0;
   for (int j = 0; j <= ids.H; ++j)
   {
@@ -92,10 +91,10 @@ inline std::vector<Cycle> PlateCanonicalSchema(const SurfaceMesh& mesh, int g)
   for (int k = 0; k < g; ++k)
   {
     const int x = 2 + 3 * k;
-    cycles.push_back(WalkOrDie(mesh,
-      { p.TopAt(x, 2), p.TopAt(x + 1, 2), p.TopAt(x + 1, 3), p.TopAt(x, 3) }, "hole rim"));
-    cycles.push_back(WalkOrDie(mesh,
-      { p.TopAt(x, 2), p.TopAt(x, 1), p.TopAt(x, 0), p.BottomAt(x, 1) }, "meridian"));
+    cycles.push_back(WalkOrDie(
+      mesh, { p.TopAt(x, 2), p.TopAt(x + 1, 2), p.TopAt(x + 1, 3), p.TopAt(x, 3) }, "hole rim"));
+    cycles.push_back(WalkOrDie(
+      mesh, { p.TopAt(x, 2), p.TopAt(x, 1), p.TopAt(x, 0), p.BottomAt(x, 1) }, "meridian"));
   }
   return cycles;
 }
@@ -169,8 +168,8 @@ inline std::vector<PairingMesh> PairingMeshes()
   meshes.push_back({ "genus2", SpacedGenusPlate(2, true), 2, true });
   meshes.push_back({ "genus3-quads", SpacedGenusPlate(3, false), 3, true });
   meshes.push_back({ "genus3", SpacedGenusPlate(3, true), 3, true });
-  meshes.push_back({ "genus2-bounded", DropFaces(SpacedGenusPlate(2, true), { 36, 60, 114 }), 2,
-    false });
+  meshes.push_back(
+    { "genus2-bounded", DropFaces(SpacedGenusPlate(2, true), { 36, 60, 114 }), 2, false });
   meshes.push_back({ "torus-bounded", DropFaces(Torus(12, 8, true), { 5, 60 }), 1, false });
   meshes.push_back({ "multi-component",
     Concatenate({ Torus(8, 6, true), SpacedGenusPlate(2, false), SpacedGenusPlate(3, true) }), 6,

@@ -49,8 +49,8 @@ struct Tally
             PaperWrongOther = 0;
 };
 
-Tally CheckAllTreeCycles(const SurfaceMesh& mesh, const RootedTree& tree, Checker& check,
-  const std::string& label)
+Tally CheckAllTreeCycles(
+  const SurfaceMesh& mesh, const RootedTree& tree, Checker& check, const std::string& label)
 {
   Tally t;
   const TreeContour contour = BuildTreeContour(mesh, tree);
@@ -118,8 +118,8 @@ Tally CheckAllTreeCycles(const SurfaceMesh& mesh, const RootedTree& tree, Checke
       {
         if (t.Mismatches++ < 5)
         {
-          std::fprintf(stderr, "%s: edges %d %d contour %d push-off %d\n", label.c_str(), e, f,
-            fast, exact);
+          std::fprintf(
+            stderr, "%s: edges %d %d contour %d push-off %d\n", label.c_str(), e, f, fast, exact);
         }
       }
       const bool paperOdd = PaperPrePostOddCrossing(mesh, contour, e, f);
@@ -149,8 +149,8 @@ Tally CheckAllTreeCycles(const SurfaceMesh& mesh, const RootedTree& tree, Checke
 }
 
 /** The 2g selected cycles: contour matrix equals push-off; tightening keeps the matrix. */
-void CheckSelectedCycles(const SurfaceMesh& mesh, const std::vector<double>& weights,
-  TreeKind kind, int genus, Checker& check, const std::string& label)
+void CheckSelectedCycles(const SurfaceMesh& mesh, const std::vector<double>& weights, TreeKind kind,
+  int genus, Checker& check, const std::string& label)
 {
   FundamentalCycleOptions options;
   options.Tree = kind;
@@ -165,7 +165,8 @@ void CheckSelectedCycles(const SurfaceMesh& mesh, const std::vector<double>& wei
   const std::vector<int> fast = ContourIntersectionMatrix(mesh, loose.Tree, contour, loose.Cycles);
   const std::vector<int> exact = IntersectionMatrix(mesh, loose.Cycles);
   check(!fast.empty() && fast == exact, label + ": contour matrix of the 2g cycles");
-  check(tight.Cycles.size() == loose.Cycles.size() && IntersectionMatrix(mesh, tight.Cycles) == exact,
+  check(
+    tight.Cycles.size() == loose.Cycles.size() && IntersectionMatrix(mesh, tight.Cycles) == exact,
     label + ": tightening keeps every crossing number (homotopy invariance)");
 }
 

@@ -161,7 +161,8 @@ void TestCanonicalSchema(Checker& check)
 
       // Not a basis: rim 0 twice, meridian 0, rim 1: the matching leaves two unmatched.
       const std::vector<Cycle> canonical = testing::PlateCanonicalSchema(mesh, g);
-      const std::vector<Cycle> dependent = { canonical[0], canonical[1], canonical[0], canonical[2] };
+      const std::vector<Cycle> dependent = { canonical[0], canonical[1], canonical[0],
+        canonical[2] };
       const CyclePairing r = PairCycles(IntersectionMatrix(mesh, dependent), 4);
       check(!r.PerfectMatching && r.UnmatchedCycles == 2 &&
           std::count(r.PairId.begin(), r.PairId.end(), NoId) == 2,
@@ -266,10 +267,10 @@ void TestExplicitMerges(Checker& check)
 void TestMergeVerificationFailure(Checker& check)
 {
   using V = std::array<int, 4>;
-  auto omega = [](const V& u, const V& v) {
-    return u[0] * v[1] - u[1] * v[0] + u[2] * v[3] - u[3] * v[2];
-  };
-  auto makeSet = [&](const std::vector<V>& vs, const std::vector<double>& lengths) {
+  auto omega = [](const V& u, const V& v)
+  { return u[0] * v[1] - u[1] * v[0] + u[2] * v[3] - u[3] * v[2]; };
+  auto makeSet = [&](const std::vector<V>& vs, const std::vector<double>& lengths)
+  {
     CycleSetCrossings s;
     const Id n = static_cast<Id>(vs.size());
     for (const V& u : vs)
@@ -356,7 +357,8 @@ void TestProjectCycleSets(Checker& check)
       options.Tighten = false;
       const CycleSet loose = ComputeFundamentalCycles(mesh, weights[w], options);
       const TreeContour contour = BuildTreeContour(mesh, loose.Tree);
-      const std::vector<int> fast = ContourIntersectionMatrix(mesh, loose.Tree, contour, loose.Cycles);
+      const std::vector<int> fast =
+        ContourIntersectionMatrix(mesh, loose.Tree, contour, loose.Cycles);
       check(fast == m && PairCycles(fast, n).Pairs == p.Pairs,
         label + ": contour matrix of the untightened cycles equals the push-off matrix");
       std::printf("%-32s 2g=%2d pairs %2zu canonical %d symplectic %d\n", label.c_str(), n,
@@ -365,7 +367,8 @@ void TestProjectCycleSets(Checker& check)
     }
     for (int first : { 0, 2 })
     {
-      const std::vector<Cycle>* both[2] = { &cycleSets[first].Cycles, &cycleSets[first + 1].Cycles };
+      const std::vector<Cycle>* both[2] = { &cycleSets[first].Cycles,
+        &cycleSets[first + 1].Cycles };
       const CycleMerge merge = MergeCycleSets(mesh, *both[0], *both[1]);
       const std::string label = test.Name + "/merge " + names[first] + "+" + names[first + 1];
       check(merge.Verified && MergeIsCompleteBasis(mesh, both, merge, merge.Merged),

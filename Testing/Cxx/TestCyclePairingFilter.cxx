@@ -96,7 +96,8 @@ void AddAxisWeights(vtkPolyData* pd, int axis)
 }
 
 /** Explicit cycles as a vtkFundamentalCycles-like polyline set. */
-vtkSmartPointer<vtkPolyData> CyclesPolyData(const SurfaceMesh& mesh, const std::vector<Cycle>& cycles)
+vtkSmartPointer<vtkPolyData> CyclesPolyData(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& cycles)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -174,17 +175,19 @@ void CheckPairedOutput(const SurfaceMesh& mesh, vtkPolyData* out, const std::str
   for (vtkIdType i = 0; pairId != nullptr && paired != nullptr && i < n; ++i)
   {
     const vtkIdType j = static_cast<vtkIdType>(paired->GetTuple1(i));
-    Check(j >= 0 && j < n && paired->GetTuple1(j) == i && pairId->GetTuple1(j) == pairId->GetTuple1(i) &&
-        exact[i * n + j] % 2 != 0,
+    Check(j >= 0 && j < n && paired->GetTuple1(j) == i &&
+        pairId->GetTuple1(j) == pairId->GetTuple1(i) && exact[i * n + j] % 2 != 0,
       name + ": partners are mutual and cross oddly");
   }
 }
 
 void TestComputedSets()
 {
-  const std::pair<std::string, PolygonSoup> surfaces[] = { { "torus", testing::Torus(12, 8, false) },
-    { "genus2", testing::SpacedGenusPlate(2, true) }, { "genus3", testing::SpacedGenusPlate(3, false) },
-    { "genus2-bounded", testing::DropFaces(testing::SpacedGenusPlate(2, true), { 36, 60, 114 }) } };
+  const std::pair<std::string, PolygonSoup> surfaces[] = {
+    { "torus", testing::Torus(12, 8, false) }, { "genus2", testing::SpacedGenusPlate(2, true) },
+    { "genus3", testing::SpacedGenusPlate(3, false) },
+    { "genus2-bounded", testing::DropFaces(testing::SpacedGenusPlate(2, true), { 36, 60, 114 }) }
+  };
   for (const auto& s : surfaces)
   {
     const SurfaceMesh mesh = BuildSurfaceMesh(s.second);
@@ -219,7 +222,8 @@ void TestComputedSets()
     bool mixed = source != nullptr && paired != nullptr;
     for (vtkIdType i = 0; mixed && i < merged->GetNumberOfCells(); ++i)
     {
-      mixed = source->GetTuple1(i) != source->GetTuple1(static_cast<vtkIdType>(paired->GetTuple1(i)));
+      mixed =
+        source->GetTuple1(i) != source->GetTuple1(static_cast<vtkIdType>(paired->GetTuple1(i)));
     }
     Check(FieldValue(merged, "Merged") == 1 && FieldValue(merged, "MergeVerified") == 1 && mixed &&
         merged->GetNumberOfCells() == cycles[0]->GetOutput()->GetNumberOfCells() &&
@@ -260,7 +264,8 @@ void TestExplicitSets()
   merge->SetInputData(2, CyclesPolyData(torus, { walk(2, 3), walk(3, 4) }));
   merge->Update();
   vtkPolyData* fallback = merge->GetOutput();
-  auto* reason = vtkStringArray::SafeDownCast(fallback->GetFieldData()->GetAbstractArray("MergeReason"));
+  auto* reason =
+    vtkStringArray::SafeDownCast(fallback->GetFieldData()->GetAbstractArray("MergeReason"));
   Check(FieldValue(fallback, "Merged") == 0 && FieldValue(fallback, "FallbackSet") == 0 &&
       FieldValue(fallback, "MergeVerified") == 1 && fallback->GetNumberOfCells() == 2 &&
       events.Warnings == 1 && events.Errors == 0 && reason != nullptr &&
@@ -273,8 +278,9 @@ void TestBadInput()
 {
   const PolygonSoup torusSoup = testing::Torus(8, 6, false);
   const SurfaceMesh torus = BuildSurfaceMesh(torusSoup);
-  auto expectError = [](vtkPolyData* surface, vtkPolyData* cycles, const char* words,
-                       const std::string& what) {
+  auto expectError =
+    [](vtkPolyData* surface, vtkPolyData* cycles, const char* words, const std::string& what)
+  {
     vtkNew<vtkCyclePairing> f;
     EventCounter events, executive; // the executive reports the failed request once more
     events.Watch(f);
@@ -286,7 +292,8 @@ void TestBadInput()
       what + " (got: " + events.LastError + ")");
   };
   vtkSmartPointer<vtkPolyData> surface = ToPolyData(torusSoup);
-  vtkSmartPointer<vtkPolyData> noIds = CyclesPolyData(torus, { testing::TorusClassWalk(torus, 8, 6, 1, 0) });
+  vtkSmartPointer<vtkPolyData> noIds =
+    CyclesPolyData(torus, { testing::TorusClassWalk(torus, 8, 6, 1, 0) });
   noIds->GetPointData()->RemoveArray("vtkOriginalPointIds");
   expectError(surface, noIds, "vtkOriginalPointIds", "missing vtkOriginalPointIds is an error");
 
@@ -321,6 +328,7 @@ int TestCyclePairingFilter(int, char*[])
   TestComputedSets();
   TestExplicitSets();
   TestBadInput();
-  std::printf("TestCyclePairingFilter: %s (%d failures)\n", failures ? "FAILED" : "passed", failures);
+  std::printf(
+    "TestCyclePairingFilter: %s (%d failures)\n", failures ? "FAILED" : "passed", failures);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
