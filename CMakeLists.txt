@@ -54,7 +54,7 @@ if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with VTK's bindings")
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem CommonComputationalGeometry
   FiltersCore FiltersSources FiltersGeneral
   IOCore IOXML IOLegacy IOGeometry IOPLY
   TestingCore

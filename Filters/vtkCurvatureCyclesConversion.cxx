@@ -4,9 +4,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
+#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStaticPointLocator.h>
 
 #include <limits>
 #include <sstream>
@@ -56,6 +58,33 @@ SoupConversion PolyDataToSoup(vtkPolyData* input)
   return conv;
 }
 
+vtkIdType MergeCoincidentPoints(vtkPolyData* input, double tol, PolygonSoup& soup)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
+  if (np == 0)
+  {
+    return 0;
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(input);
+  locator->BuildLocator();
+  std::vector<vtkIdType> map(np);
+  locator->MergePoints(tol, map.data());
+  vtkIdType merged = 0;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    merged += map[i] != i ? 1 : 0;
+  }
+  for (Id& p : soup.Connectivity)
+  {
+    if (p >= 0 && p < np)
+    {
+      p = static_cast<Id>(map[p]);
+    }
+  }
+  return merged;
+}
+
 std::vector<double> SideValuesFromCellArray(const SoupConversion& conv, vtkDataArray* array)
 {
   std::vector<double> values(conv.Soup.Connectivity.size(), std::numeric_limits<double>::quiet_NaN());
@@ -99,7 +128,13 @@ std::string DescribeInvalidComponents(const SurfaceMesh& mesh)
     if (!ci.Valid())
     {
       s << "component " << c << " (" << ci.Faces << " faces, first point " << ci.FirstVertex
-        << ") is " << ci.Problem << "; ";
+        << ") is " << ci.Problem;
+      if (!ci.Orientable && ci.Manifold)
+      {
+        s << " (by Euler's formula its first homology mod 2 has rank " << ci.GeneratorCount
+          << ", but oriented cycles and crossings are undefined)";
+      }
+      s << "; ";
     }
   }
   std::string text = s.str();

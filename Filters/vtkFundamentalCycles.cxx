@@ -2,6 +2,7 @@
 #include "vtkFundamentalCycles.h"
 
 #include "FundamentalCycles.h"
+#include "MeshRepair.h"
 #include "SurfaceMesh.h"
 #include "vtkCurvatureCyclesConversion.h"
 
@@ -24,6 +25,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <numeric>
+#include <string>
 
 vtkStandardNewMacro(vtkFundamentalCycles);
 
@@ -54,29 +57,79 @@ bool ReportProgress(void* self, double fraction)
   return !filter->GetAbortExecute();
 }
 
-/** Per-component topology as field data. */
-void WriteComponentFieldData(const SurfaceMesh& mesh, vtkFieldData* fd)
+/** The surface as the core sees it, after the optional repairs. */
+struct PreparedMesh
 {
-  auto genus = NamedArray<vtkIntArray>("Genus");
-  auto loops = NamedArray<vtkIntArray>("BoundaryLoops");
-  auto chi = NamedArray<vtkIntArray>("EulerCharacteristic");
-  auto valid = NamedArray<vtkCharArray>("ComponentValid");
-  for (const ComponentInfo& ci : mesh.Components)
+  SoupConversion Conversion;
+  std::vector<Id> Origin; ///< input point of each mesh point (copies from splitting)
+  SurfaceMesh Mesh;
+  vtkIdType MergedPoints = 0;
+  vtkIdType SplitPoints = 0;
+  std::vector<std::string> Repairs;
+};
+
+void AddIntArray(vtkFieldData* fd, const char* name, const std::vector<int>& values)
+{
+  auto a = NamedArray<vtkIntArray>(name);
+  for (int v : values)
   {
-    genus->InsertNextValue(ci.Genus);
-    loops->InsertNextValue(ci.BoundaryLoops);
-    chi->InsertNextValue(ci.EulerCharacteristic);
-    valid->InsertNextValue(ci.Valid() ? 1 : 0);
+    a->InsertNextValue(v);
   }
-  fd->AddArray(genus);
-  fd->AddArray(loops);
-  fd->AddArray(chi);
-  fd->AddArray(valid);
+  fd->AddArray(a);
+}
+
+/** Per-component topology, options and repairs as field data. */
+void WriteFieldData(const PreparedMesh& pm, const char* selection, const char* tree, vtkFieldData* fd)
+{
+  std::vector<int> genus, loops, chi, gens, valid;
+  for (const ComponentInfo& ci : pm.Mesh.Components)
+  {
+    genus.push_back(ci.Genus);
+    loops.push_back(ci.BoundaryLoops);
+    chi.push_back(ci.EulerCharacteristic);
+    gens.push_back(ci.GeneratorCount);
+    valid.push_back(ci.Valid() ? 1 : 0);
+  }
+  AddIntArray(fd, "Genus", genus);
+  AddIntArray(fd, "BoundaryLoops", loops);
+  AddIntArray(fd, "EulerCharacteristic", chi);
+  AddIntArray(fd, "GeneratorCount", gens);
+  AddIntArray(fd, "ComponentValid", valid);
+  const MeshDiagnostics& d = pm.Mesh.Diagnostics;
+  AddIntArray(fd, "MergedPoints", { static_cast<int>(pm.MergedPoints) });
+  AddIntArray(fd, "SplitPoints", { static_cast<int>(pm.SplitPoints) });
+  AddIntArray(fd, "DroppedFaces", { static_cast<int>(d.DegenerateFaces + d.InvalidPointIds) });
+  AddIntArray(fd, "FlippedFaces", { static_cast<int>(d.FlippedFaces) });
+  vtkNew<vtkStringArray> repairs;
+  repairs->SetName("Repairs");
+  for (const std::string& r : pm.Repairs)
+  {
+    repairs->InsertNextValue(r);
+  }
+  fd->AddArray(repairs);
+  vtkNew<vtkStringArray> method;
+  method->SetName("SelectionMethod");
+  method->InsertNextValue(selection);
+  fd->AddArray(method);
+  vtkNew<vtkStringArray> treeName;
+  treeName->SetName("TreeType");
+  treeName->InsertNextValue(tree);
+  fd->AddArray(treeName);
+}
+
+/** Points of the mesh (copies included) with vtkOriginalPointIds and the input point data. */
+void WriteMeshPoint(const PreparedMesh& pm, Id v, vtkPolyData* input, vtkPoints* points,
+  vtkIdTypeArray* origIds, vtkPointData* outPd)
+{
+  const vtkIdType p = points->InsertNextPoint(&pm.Mesh.Points[3 * static_cast<size_t>(v)]);
+  outPd->CopyData(input->GetPointData(), pm.Origin[v], p);
+  origIds->InsertNextValue(pm.Origin[v]);
 }
 
 /** Port 0: one closed polyline per cycle, with its own points. */
-void WriteCycles(const SurfaceMesh& mesh, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
+void WriteCycles(const PreparedMesh& pm, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
 {
+  const SurfaceMesh& mesh = pm.Mesh;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -96,10 +149,8 @@ void WriteCycles(const SurfaceMesh& mesh, const CycleSet& set, vtkPolyData* inpu
     lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
     for (Id v : c.Vertices)
     {
-      const vtkIdType p = points->InsertNextPoint(&mesh.Points[3 * static_cast<size_t>(v)]);
-      outPd->CopyData(input->GetPointData(), v, p);
-      origIds->InsertNextValue(v);
-      lines->InsertCellPoint(p);
+      lines->InsertCellPoint(points->GetNumberOfPoints());
+      WriteMeshPoint(pm, v, input, points, origIds, outPd);
     }
     lines->InsertCellPoint(first);
     cycleId->InsertNextValue(static_cast<int>(i));
@@ -107,26 +158,34 @@ void WriteCycles(const SurfaceMesh& mesh, const CycleSet& set, vtkPolyData* inpu
     count->InsertNextValue(static_cast<int>(c.Edges.size()));
     length->InsertNextValue(c.Length);
     const Id e = c.GeneratorEdge;
-    gen->InsertNextTuple2(e == NoId ? -1 : mesh.EdgeVertices[e][0], e == NoId ? -1 : mesh.EdgeVertices[e][1]);
+    gen->InsertNextTuple2(e == NoId ? -1 : pm.Origin[mesh.EdgeVertices[e][0]],
+      e == NoId ? -1 : pm.Origin[mesh.EdgeVertices[e][1]]);
     boundary->InsertNextValue(c.IsBoundaryLoop ? 1 : 0);
   }
   out->SetPoints(points);
   out->SetLines(lines);
   outPd->AddArray(origIds);
   vtkCellData* cd = out->GetCellData();
-  cd->AddArray(cycleId);
-  cd->AddArray(comp);
-  cd->AddArray(count);
-  cd->AddArray(length);
-  cd->AddArray(gen);
-  cd->AddArray(boundary);
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ cycleId, comp, count, length, gen, boundary })
+  {
+    cd->AddArray(a);
+  }
 }
 
 /** Port 1: one line per mesh edge with its role in the decomposition. */
-void WriteDecomposition(const SurfaceMesh& mesh, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
+void WriteDecomposition(const PreparedMesh& pm, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
 {
-  out->SetPoints(input->GetPoints());
-  out->GetPointData()->PassData(input->GetPointData());
+  const SurfaceMesh& mesh = pm.Mesh;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  auto origIds = NamedArray<vtkIdTypeArray>("vtkOriginalPointIds");
+  out->GetPointData()->CopyAllocate(input->GetPointData(), mesh.NumberOfPoints);
+  for (Id v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    WriteMeshPoint(pm, v, input, points, origIds, out->GetPointData());
+  }
+  out->SetPoints(points);
+  out->GetPointData()->AddArray(origIds);
   vtkNew<vtkCellArray> lines;
   lines->AllocateExact(mesh.NumberOfEdges(), 2 * mesh.NumberOfEdges());
   auto role = NamedArray<vtkUnsignedCharArray>("EdgeRole");
@@ -156,6 +215,145 @@ vtkFundamentalCycles::vtkFundamentalCycles()
 
 vtkFundamentalCycles::~vtkFundamentalCycles() = default;
 
+namespace
+{
+
+/** Converts, repairs (as asked) and builds the half-edge mesh. */
+PreparedMesh PrepareMesh(vtkPolyData* input, bool merge, double tol, bool split)
+{
+  PreparedMesh pm;
+  pm.Conversion = PolyDataToSoup(input);
+  PolygonSoup& soup = pm.Conversion.Soup;
+  if (merge)
+  {
+    pm.MergedPoints = MergeCoincidentPoints(input, tol * input->GetLength(), soup);
+    if (pm.MergedPoints > 0)
+    {
+      pm.Repairs.push_back("merged " + std::to_string(pm.MergedPoints) + " coincident points");
+    }
+  }
+  pm.Origin.resize(soup.NumberOfPoints());
+  std::iota(pm.Origin.begin(), pm.Origin.end(), 0);
+  if (split)
+  {
+    RepairedSoup r = SplitNonManifold(soup);
+    pm.SplitPoints = r.SplitPoints;
+    if (r.SplitPoints > 0)
+    {
+      pm.Repairs.push_back("split " + std::to_string(r.SplitPoints) + " non-manifold points");
+    }
+    soup = std::move(r.Soup);
+    pm.Origin = std::move(r.Origin);
+  }
+  pm.Mesh = BuildSurfaceMesh(soup);
+  const MeshDiagnostics& d = pm.Mesh.Diagnostics;
+  if (d.DegenerateFaces + d.InvalidPointIds > 0)
+  {
+    pm.Repairs.push_back("dropped " + std::to_string(d.DegenerateFaces + d.InvalidPointIds) +
+      " faces with repeated or out-of-range points");
+  }
+  if (d.FlippedFaces > 0)
+  {
+    pm.Repairs.push_back("reoriented " + std::to_string(d.FlippedFaces) + " faces");
+  }
+  return pm;
+}
+
+/** Errors for invalid components, warnings for repairs and suspected seams. */
+void ReportProblems(vtkFundamentalCycles* self, vtkPolyData* input, const PreparedMesh& pm)
+{
+  MeshDiagnostics diag = pm.Mesh.Diagnostics;
+  // Points merged away are unreferenced by construction, not a defect of the input.
+  diag.UnreferencedPoints -= std::min<Id>(diag.UnreferencedPoints, static_cast<Id>(pm.MergedPoints));
+  const std::string problems = DescribeDiagnostics(diag);
+  const std::string invalid = DescribeInvalidComponents(pm.Mesh);
+  if (!invalid.empty())
+  {
+    vtkErrorWithObjectMacro(self, << "Skipping components that have no well-defined genus: " << invalid
+                  << ". Mesh diagnostics: " << problems
+                  << ". The other components are processed"
+                  << (self->GetSplitNonManifold() ? "." : "; SplitNonManifold may repair non-manifold ones."));
+  }
+  else if (!problems.empty())
+  {
+    vtkWarningWithObjectMacro(self, << "Input repaired or partly ignored: " << problems << ".");
+  }
+  std::vector<Id> first;
+  const Id seam = self->GetMergeDuplicatePoints() ? 0 : CoincidentBoundaryPoints(pm.Mesh, self->GetMergeTolerance() * input->GetLength(), first);
+  if (seam > 0)
+  {
+    std::string ids;
+    for (Id v : first)
+    {
+      ids += (ids.empty() ? "" : ", ") + std::to_string(v);
+    }
+    vtkWarningWithObjectMacro(self, << seam << " boundary points coincide (within MergeTolerance) with other boundary points (first: "
+                    << ids << "): probably an unmerged seam, which makes boundaries and lowers the genus. "
+                    << "Turn on MergeDuplicatePoints to glue them.");
+  }
+}
+
+/** The EdgeWeights contract if the array is present, else the WeightMode. */
+std::vector<double> EdgeWeights(vtkFundamentalCycles* self, vtkDataArray* array, const PreparedMesh& pm)
+{
+  std::vector<double> weights;
+  if (self->GetTreeType() != vtkFundamentalCycles::MINIMUM_SPANNING_TREE)
+  {
+    return weights;
+  }
+  if (array != nullptr)
+  {
+    if (array->GetNumberOfComponents() < pm.Conversion.MaxPolygonSize)
+    {
+      vtkWarningWithObjectMacro(self, << "Edge weight array '" << array->GetName() << "' has "
+                      << array->GetNumberOfComponents() << " components but polygons have up to "
+                      << pm.Conversion.MaxPolygonSize << " sides; sides without a weight use their length.");
+    }
+    return EdgeWeightsFromSides(pm.Mesh, SideValuesFromCellArray(pm.Conversion, array));
+  }
+  if (self->GetWeightMode() == vtkFundamentalCycles::EDGE_LENGTH_WEIGHTS)
+  {
+    weights.resize(pm.Mesh.NumberOfEdges());
+    for (Id e = 0; e < pm.Mesh.NumberOfEdges(); ++e)
+    {
+      weights[e] = pm.Mesh.EdgeLength(e);
+    }
+  }
+  return weights;
+}
+
+FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self, const PreparedMesh& pm)
+{
+  FundamentalCycleOptions options;
+  options.Tree = static_cast<TreeKind>(self->GetTreeType());
+  options.Length = self->GetLengthMeasure() == vtkFundamentalCycles::HOP_LENGTH ? CycleLength::Hops
+                                                                               : CycleLength::Geometric;
+  options.Selection = self->GetSelectionMethod() == vtkFundamentalCycles::MATROID_SELECTION
+    ? SelectionMethod::Matroid
+    : SelectionMethod::RepeatedBridges;
+  options.Tighten = self->GetTighten();
+  options.WiderTightening = self->GetWiderTightening();
+  options.BoundaryGenerators = self->GetBoundaryGenerators();
+  if (self->GetRootPointId() >= 0)
+  {
+    // The root names an input point; after splitting, its first copy is the point itself.
+    const Id root = static_cast<Id>(self->GetRootPointId());
+    if (root >= pm.Mesh.NumberOfPoints || pm.Mesh.VertexComponent[root] == NoId)
+    {
+      vtkWarningWithObjectMacro(self, << "RootPointId " << self->GetRootPointId()
+                      << " is not a point of any face; using the default roots.");
+    }
+    else
+    {
+      options.Roots.assign(pm.Mesh.Components.size(), NoId);
+      options.Roots[pm.Mesh.VertexComponent[root]] = root;
+    }
+  }
+  return options;
+}
+
+} // namespace
+
 int vtkFundamentalCycles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -167,97 +365,38 @@ int vtkFundamentalCycles::RequestData(
     vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
-  const SoupConversion conv = PolyDataToSoup(input);
-  if (conv.Soup.NumberOfFaces() == 0)
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
     vtkErrorMacro(<< "The input has no polygons (" << input->GetNumberOfPoints() << " points, "
-                  << conv.Lines << " lines, " << conv.Verts
+                  << input->GetNumberOfLines() << " lines, " << input->GetNumberOfVerts()
                   << " verts): fundamental cycles need a surface made of polygons.");
     return 0;
   }
-  const SurfaceMesh mesh = BuildSurfaceMesh(conv.Soup);
+  const PreparedMesh pm =
+    PrepareMesh(input, this->MergeDuplicatePoints, this->MergeTolerance, this->SplitNonManifold);
   this->UpdateProgress(0.2);
-  const std::string problems = DescribeDiagnostics(mesh.Diagnostics);
-  const std::string invalid = DescribeInvalidComponents(mesh);
-  if (!invalid.empty())
+  if (pm.Mesh.Components.empty())
   {
-    vtkErrorMacro(<< "Skipping components that have no well-defined genus: " << invalid
-                  << ". Mesh diagnostics: " << problems
-                  << ". The other components are processed.");
+    vtkErrorMacro(<< "No usable faces: every polygon was dropped ("
+                  << DescribeDiagnostics(pm.Mesh.Diagnostics) << ").");
+    return 0;
   }
-  else if (!problems.empty())
-  {
-    vtkWarningMacro(<< "Input repaired or partly ignored: " << problems << ".");
-  }
-
-  // Edge weights: the EdgeWeights contract if present, else the WeightMode.
-  std::vector<double> weights;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
-  if (this->TreeType == MINIMUM_SPANNING_TREE)
-  {
-    if (array != nullptr)
-    {
-      if (array->GetNumberOfComponents() < conv.MaxPolygonSize)
-      {
-        vtkWarningMacro(<< "Edge weight array '" << array->GetName() << "' has "
-                        << array->GetNumberOfComponents() << " components but polygons have up to "
-                        << conv.MaxPolygonSize << " sides; sides without a weight use their length.");
-      }
-      weights = EdgeWeightsFromSides(mesh, SideValuesFromCellArray(conv, array));
-    }
-    else if (this->WeightMode == EDGE_LENGTH_WEIGHTS)
-    {
-      weights.resize(mesh.NumberOfEdges());
-      for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
-      {
-        weights[e] = mesh.EdgeLength(e);
-      }
-    }
-  }
-
-  FundamentalCycleOptions options;
-  options.Tree = static_cast<TreeKind>(this->TreeType);
-  options.Length = this->LengthMeasure == HOP_LENGTH ? CycleLength::Hops : CycleLength::Geometric;
-  options.Selection = this->SelectionMethod == MATROID_SELECTION ? SelectionMethod::Matroid
-                                                                 : SelectionMethod::RepeatedBridges;
-  options.Tighten = this->Tighten;
-  options.WiderTightening = this->WiderTightening;
-  options.BoundaryGenerators = this->BoundaryGenerators;
-  if (this->RootPointId >= 0)
-  {
-    if (this->RootPointId >= input->GetNumberOfPoints() ||
-      mesh.VertexComponent[this->RootPointId] == NoId)
-    {
-      vtkWarningMacro(<< "RootPointId " << this->RootPointId
-                      << " is not a point of any face; using the default roots.");
-    }
-    else
-    {
-      options.Roots.assign(mesh.Components.size(), NoId);
-      options.Roots[mesh.VertexComponent[this->RootPointId]] = static_cast<Id>(this->RootPointId);
-    }
-  }
-  const CycleSet set = ComputeFundamentalCycles(mesh, weights, options, &ReportProgress, this);
+  ReportProblems(this, input, pm);
+  const std::vector<double> weights = EdgeWeights(this, this->GetInputArrayToProcess(0, inputVector), pm);
+  const CycleSet set = ComputeFundamentalCycles(pm.Mesh, weights, CycleOptions(this, pm), &ReportProgress, this);
   if (this->GetAbortExecute())
   {
     return 1;
   }
-  WriteCycles(mesh, set, input, cycles);
-  WriteDecomposition(mesh, set, input, decomposition);
+  WriteCycles(pm, set, input, cycles);
+  WriteDecomposition(pm, set, input, decomposition);
+  const char* selection = this->SelectionMethod == MATROID_SELECTION ? "Matroid" : "RepeatedBridges";
   for (vtkPolyData* out : { cycles, decomposition })
   {
-    WriteComponentFieldData(mesh, out->GetFieldData());
-    vtkNew<vtkStringArray> method;
-    method->SetName("SelectionMethod");
-    method->InsertNextValue(this->SelectionMethod == MATROID_SELECTION ? "Matroid" : "RepeatedBridges");
-    out->GetFieldData()->AddArray(method);
-    vtkNew<vtkStringArray> tree;
-    tree->SetName("TreeType");
-    tree->InsertNextValue(TreeTypeName(this->TreeType));
-    out->GetFieldData()->AddArray(tree);
+    WriteFieldData(pm, selection, TreeTypeName(this->TreeType), out->GetFieldData());
   }
   bool anyValid = false;
-  for (const ComponentInfo& ci : mesh.Components)
+  for (const ComponentInfo& ci : pm.Mesh.Components)
   {
     anyValid = anyValid || ci.Valid();
   }
@@ -278,4 +417,7 @@ void vtkFundamentalCycles::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WiderTightening: " << this->WiderTightening << "\n";
   os << indent << "BoundaryGenerators: " << this->BoundaryGenerators << "\n";
   os << indent << "RootPointId: " << this->RootPointId << "\n";
+  os << indent << "MergeDuplicatePoints: " << this->MergeDuplicatePoints << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "SplitNonManifold: " << this->SplitNonManifold << "\n";
 }

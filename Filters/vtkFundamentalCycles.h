@@ -29,13 +29,15 @@
  * data vtkOriginalPointIds (input point ids) plus the input point data; cell data CycleId,
  * Component, EdgeCount, Length (Euclidean), GeneratorEdge (2 input point ids of the
  * leftover edge; -1 -1 for boundary loops) and BoundaryLoop (0/1). Field data per
- * component: Genus, BoundaryLoops, EulerCharacteristic, ComponentValid; and the strings
- * SelectionMethod and TreeType.
+ * component: Genus, BoundaryLoops, EulerCharacteristic, GeneratorCount (2 - chi - b, the
+ * rank of H1 of the capped surface, also for non-orientable components), ComponentValid;
+ * the strings SelectionMethod and TreeType; and what was repaired: Repairs (one sentence
+ * each), MergedPoints, SplitPoints, DroppedFaces, FlippedFaces.
  *
- * Output port 1: the tree-cotree decomposition, one line per mesh edge over the input
- * points, with cell data EdgeRole (0 tree, 1 cotree, 2 generator, 3 dangling bridge,
- * 4 internal bridge, 5 ignored) and CandidateLength, for pictures like the paper's Fig. 2
- * and 4.
+ * Output port 1: the tree-cotree decomposition, one line per mesh edge (points with
+ * vtkOriginalPointIds), with cell data EdgeRole (0 tree, 1 cotree, 2 generator, 3 dangling
+ * bridge, 4 internal bridge, 5 ignored) and CandidateLength, for pictures like the paper's
+ * Fig. 2 and 4.
  *
  * Cost: O(n log n) for n faces with the default matroid selection (the paper's repeated
  * bridge removal, O(gn), is kept as SelectionMethod RepeatedBridges).
@@ -170,6 +172,40 @@ public:
   vtkGetMacro(RootPointId, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Repair: glue points closer than MergeTolerance before anything else (an unmerged seam
+   * makes a closed surface look bounded; such seams are reported with a warning when this
+   * is off). vtkOriginalPointIds then name one representative point per group. Default off.
+   */
+  vtkSetMacro(MergeDuplicatePoints, bool);
+  vtkGetMacro(MergeDuplicatePoints, bool);
+  vtkBooleanMacro(MergeDuplicatePoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Distance below which MergeDuplicatePoints glues points, as a fraction of the bounding
+   * box diagonal (like vtkCleanPolyData's Tolerance). Default 1e-9: points equal up to
+   * rounding, as on the seams of parametric surfaces; 0 glues identical points only. The
+   * same tolerance finds the seams reported when merging is off.
+   */
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 1.0);
+  vtkGetMacro(MergeTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Repair: give every fan of faces around a point its own copy of the point, so that
+   * sheets meeting at an edge or touching at a vertex become separate manifold pieces
+   * (instead of an invalid component). Copies keep their input id in vtkOriginalPointIds.
+   * Default off: it changes the topology the user gave.
+   */
+  vtkSetMacro(SplitNonManifold, bool);
+  vtkGetMacro(SplitNonManifold, bool);
+  vtkBooleanMacro(SplitNonManifold, bool);
+  ///@}
+
 protected:
   vtkFundamentalCycles();
   ~vtkFundamentalCycles() override;
@@ -187,6 +223,9 @@ private:
   bool WiderTightening = true;
   bool BoundaryGenerators = false;
   vtkIdType RootPointId = -1;
+  bool MergeDuplicatePoints = false;
+  double MergeTolerance = 1e-9;
+  bool SplitNonManifold = false;
 };
 
 #endif

@@ -2,7 +2,8 @@
 add_executable(curvature-cycles
   curvature-cycles.cxx
   CliOptions.cxx
-  CliReport.cxx)
+  CliReport.cxx
+  InputChecks.cxx)
 target_link_libraries(curvature-cycles PRIVATE
   CurvatureCycles::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY)

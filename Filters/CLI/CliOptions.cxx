@@ -33,6 +33,11 @@ std::string Usage()
          "  --no-wider-tightening  only the paper's triangle shortcut\n"
          "  --boundary-generators  also output b-1 boundary loops per bounded component\n"
          "  --root ID              root the tree of ID's component at point ID\n"
+         "  --merge-points [TOL]   repair: glue points closer than TOL times the bounding-box\n"
+         "                         diagonal (default 1e-9; 0: identical points only), e.g. the\n"
+         "                         unmerged seams of parametric surfaces\n"
+         "  --split-non-manifold   repair: give each fan of faces at a point its own copy, so\n"
+         "                         non-manifold components become manifold pieces\n"
          "  --json                 print the report as JSON on stdout\n"
          "  -h, --help             this text\n"
          "\n"
@@ -135,6 +140,29 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         error = "--root needs a non-negative point id";
         ok = false;
       }
+    }
+    else if (arg == "--merge-points")
+    {
+      o.MergePoints = true;
+      if (i + 1 < argc && argv[i + 1][0] != '-')
+      {
+        char* end = nullptr;
+        const double tol = std::strtod(argv[i + 1], &end);
+        if (end != argv[i + 1] && *end == '\0')
+        {
+          if (!(tol >= 0.0))
+          {
+            error = "--merge-points needs a non-negative tolerance";
+            return false;
+          }
+          o.MergeTolerance = tol;
+          ++i;
+        }
+      }
+    }
+    else if (arg == "--split-non-manifold")
+    {
+      o.SplitNonManifold = true;
     }
     else if (arg == "--json")
     {

@@ -26,6 +26,9 @@ struct Options
   bool WiderTightening = true;
   bool BoundaryGenerators = false;
   long long Root = -1;
+  bool MergePoints = false;
+  double MergeTolerance = 1e-9; ///< fraction of the bounding-box diagonal
+  bool SplitNonManifold = false;
   bool Json = false;
   bool Help = false;
 };

@@ -5,6 +5,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <iomanip>
 #include <sstream>
@@ -125,6 +126,13 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
       os << "\n";
     }
   }
+  if (auto* repairs = vtkStringArray::SafeDownCast(cycles->GetFieldData()->GetAbstractArray("Repairs")))
+  {
+    for (vtkIdType i = 0; i < repairs->GetNumberOfValues(); ++i)
+    {
+      os << "repaired: " << repairs->GetValue(i) << "\n";
+    }
+  }
   if (!r.Seconds.empty())
   {
     os << "time:";
@@ -166,6 +174,14 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
   for (size_t i = 0; i < r.Problems.size(); ++i)
   {
     os << (i ? ", " : "") << JsonString(r.Problems[i]);
+  }
+  os << "],\n  \"repairs\": [";
+  if (auto* repairs = vtkStringArray::SafeDownCast(cycles->GetFieldData()->GetAbstractArray("Repairs")))
+  {
+    for (vtkIdType i = 0; i < repairs->GetNumberOfValues(); ++i)
+    {
+      os << (i ? ", " : "") << JsonString(repairs->GetValue(i));
+    }
   }
   os << "],\n  \"seconds\": {";
   for (size_t i = 0; i < r.Seconds.size(); ++i)

@@ -2,6 +2,7 @@
 // curvature-cycles: read a surface, compute its fundamental cycles, print and write them.
 #include "CliOptions.h"
 #include "CliReport.h"
+#include "InputChecks.h"
 
 #include "vtkFundamentalCycles.h"
 #include "vtkOFFReader.h"
@@ -130,6 +131,9 @@ void Configure(vtkFundamentalCycles* f, const Options& o)
   f->SetWiderTightening(o.WiderTightening);
   f->SetBoundaryGenerators(o.BoundaryGenerators);
   f->SetRootPointId(static_cast<vtkIdType>(o.Root));
+  f->SetMergeDuplicatePoints(o.MergePoints);
+  f->SetMergeTolerance(o.MergeTolerance);
+  f->SetSplitNonManifold(o.SplitNonManifold);
 }
 
 bool Write(vtkPolyData* data, const std::string& path, MessageLog& log)
@@ -170,6 +174,11 @@ int main(int argc, char* argv[])
   if (!reader)
   {
     return Fail("unknown file type '" + o.Input + "' (use .vtp .vtk .obj .ply .stl .off)");
+  }
+  const std::string ext = Extension(o.Input);
+  if ((ext == "ply" && !CheckPlyFile(o.Input, error)) || (ext == "stl" && !CheckStlFile(o.Input, error)))
+  {
+    return Fail(error);
   }
   // Messages of the watched objects reach MessageLog; the pipeline's own "returned failure"
   // lines are not for users: this program reports every problem in one line.

@@ -9,6 +9,7 @@ set(curvaturecycles_core_sources
   CycleTightening.cxx
   FundamentalCycles.cxx
   Intersection.cxx
+  MeshRepair.cxx
   # Curvature frame and edge weights (paper Sec. 5)
   CurvatureFrame.cxx
   EdgeWeighting.cxx
