@@ -3,10 +3,9 @@
  * @file PairingTestMeshes.h
  * @brief Test surfaces and explicit cycles with known homology for the Sec. 4 tests.
  *
- * Built on TestMeshes.h. The plates here space the holes three cells apart and two from
- * the border (HolePlate's top and bottom sheets share every rim vertex, so closer holes
- * make non-manifold edges), and come with hand-made edge walks whose crossings are known:
- * a loop around each hole and a meridian through it form a canonical schema.
+ * Built on TestMeshes.h: hand-made edge walks on its GenusPlate and Torus whose crossings
+ * are known (a loop around each hole and a meridian through it form a canonical schema;
+ * staircase walks of any homology class on the torus).
  */
 #ifndef curvaturecycles_PairingTestMeshes_h
 #define curvaturecycles_PairingTestMeshes_h
@@ -25,18 +24,7 @@ namespace curvaturecycles
 namespace testing
 {
 
-/** Genus-g closed plate: (3g + 2) x 5 cells, hole k at cell (2 + 3k, 2). */
-inline PolygonSoup SpacedGenusPlate(int g, bool triangles)
-{
-  std::vector<std::array<int, 2>> holes;
-  for (int k = 0; k < g; ++k)
-  {
-    holes.push_back({ 2 + 3 * k, 2 });
-  }
-  return HolePlate(3 * g + 2, 5, holes, triangles, 0);
-}
-
-/** Point ids of SpacedGenusPlate / HolePlate, recomputed the way HolePlate numbers them. */
+/** Point ids of GenusPlate(g), recomputed the way HolePlate numbers them. */
 struct PlateIds
 {
   int W = 0;
@@ -47,7 +35,7 @@ struct PlateIds
   Id BottomAt(int i, int j) const { return this->Bottom[static_cast<size_t>(j) * (W + 1) + i]; }
 };
 
-inline PlateIds SpacedGenusPlateIds(int g)
+inline PlateIds GenusPlateIds(int g)
 {
   PlateIds ids;
   ids.W = 3 * g + 2;
@@ -80,13 +68,13 @@ inline Cycle WalkOrDie(const SurfaceMesh& mesh, const std::vector<Id>& vertices,
 }
 
 /**
- * Canonical schema of SpacedGenusPlate(g): for each hole k, the loop along its rim
+ * Canonical schema of GenusPlate(g): for each hole k, the loop along its rim
  * (cycle 2k) and the meridian from its rim over the top sheet to the outer border and back
  * under the bottom sheet (cycle 2k + 1). Only cycles 2k and 2k + 1 meet, once.
  */
 inline std::vector<Cycle> PlateCanonicalSchema(const SurfaceMesh& mesh, int g)
 {
-  const PlateIds p = SpacedGenusPlateIds(g);
+  const PlateIds p = GenusPlateIds(g);
   std::vector<Cycle> cycles;
   for (int k = 0; k < g; ++k)
   {
@@ -99,10 +87,10 @@ inline std::vector<Cycle> PlateCanonicalSchema(const SurfaceMesh& mesh, int g)
   return cycles;
 }
 
-/** A top-sheet loop around holes 0 and 1 of SpacedGenusPlate(g >= 2): rim 0 + rim 1. */
+/** A top-sheet loop around holes 0 and 1 of GenusPlate(g >= 2): rim 0 + rim 1. */
 inline Cycle PlateLoopAroundTwoHoles(const SurfaceMesh& mesh, int g)
 {
-  const PlateIds p = SpacedGenusPlateIds(g);
+  const PlateIds p = GenusPlateIds(g);
   std::vector<Id> loop;
   for (int i = 1; i < 7; ++i)
   {
@@ -165,16 +153,14 @@ inline std::vector<PairingMesh> PairingMeshes()
   std::vector<PairingMesh> meshes;
   meshes.push_back({ "torus-quads", Torus(12, 8, false), 1, true });
   meshes.push_back({ "torus-triangles", Torus(9, 7, true), 1, true });
-  meshes.push_back({ "genus2", SpacedGenusPlate(2, true), 2, true });
-  meshes.push_back({ "genus3-quads", SpacedGenusPlate(3, false), 3, true });
-  meshes.push_back({ "genus3", SpacedGenusPlate(3, true), 3, true });
-  meshes.push_back(
-    { "genus2-bounded", DropFaces(SpacedGenusPlate(2, true), { 36, 60, 114 }), 2, false });
+  meshes.push_back({ "genus2", GenusPlate(2, true), 2, true });
+  meshes.push_back({ "genus3-quads", GenusPlate(3, false), 3, true });
+  meshes.push_back({ "genus3", GenusPlate(3, true), 3, true });
+  meshes.push_back({ "genus2-bounded", DropFaces(GenusPlate(2, true), { 36, 60, 114 }), 2, false });
   meshes.push_back({ "torus-bounded", DropFaces(Torus(12, 8, true), { 5, 60 }), 1, false });
   meshes.push_back({ "multi-component",
-    Concatenate({ Torus(8, 6, true), SpacedGenusPlate(2, false), SpacedGenusPlate(3, true) }), 6,
-    true });
-  meshes.push_back({ "genus3-shuffled", Shuffle(SpacedGenusPlate(3, true), 11, true), 3, true });
+    Concatenate({ Torus(8, 6, true), GenusPlate(2, false), GenusPlate(3, true) }), 6, true });
+  meshes.push_back({ "genus3-shuffled", Shuffle(GenusPlate(3, true), 11, true), 3, true });
   return meshes;
 }
 

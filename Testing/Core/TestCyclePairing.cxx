@@ -134,7 +134,7 @@ void TestCanonicalSchema(Checker& check)
     for (bool triangles : { false, true })
     {
       const std::string name = "plate g=" + std::to_string(g) + (triangles ? " tri" : " quad");
-      const SurfaceMesh mesh = BuildSurfaceMesh(testing::SpacedGenusPlate(g, triangles));
+      const SurfaceMesh mesh = BuildSurfaceMesh(testing::GenusPlate(g, triangles));
       std::vector<Cycle> cycles = testing::PlateCanonicalSchema(mesh, g);
       const Id n = static_cast<Id>(cycles.size());
       std::vector<int> m = IntersectionMatrix(mesh, cycles);
@@ -244,10 +244,10 @@ void TestExplicitMerges(Checker& check)
 
   // Genus-3 plate: meridians to the front border (set 0) and to the back border (set 1).
   const int g = 3;
-  const SurfaceMesh plate = BuildSurfaceMesh(testing::SpacedGenusPlate(g, true));
+  const SurfaceMesh plate = BuildSurfaceMesh(testing::GenusPlate(g, true));
   const std::vector<Cycle> front = testing::PlateCanonicalSchema(plate, g);
   std::vector<Cycle> back = front;
-  const testing::PlateIds ids = testing::SpacedGenusPlateIds(g);
+  const testing::PlateIds ids = testing::GenusPlateIds(g);
   for (int k = 0; k < g; ++k)
   {
     const int x = 3 + 3 * k;

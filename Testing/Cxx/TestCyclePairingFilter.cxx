@@ -183,11 +183,10 @@ void CheckPairedOutput(const SurfaceMesh& mesh, vtkPolyData* out, const std::str
 
 void TestComputedSets()
 {
-  const std::pair<std::string, PolygonSoup> surfaces[] = {
-    { "torus", testing::Torus(12, 8, false) }, { "genus2", testing::SpacedGenusPlate(2, true) },
-    { "genus3", testing::SpacedGenusPlate(3, false) },
-    { "genus2-bounded", testing::DropFaces(testing::SpacedGenusPlate(2, true), { 36, 60, 114 }) }
-  };
+  const std::pair<std::string, PolygonSoup> surfaces[] = { { "torus",
+                                                             testing::Torus(12, 8, false) },
+    { "genus2", testing::GenusPlate(2, true) }, { "genus3", testing::GenusPlate(3, false) },
+    { "genus2-bounded", testing::DropFaces(testing::GenusPlate(2, true), { 36, 60, 114 }) } };
   for (const auto& s : surfaces)
   {
     const SurfaceMesh mesh = BuildSurfaceMesh(s.second);
@@ -237,7 +236,7 @@ void TestComputedSets()
 void TestExplicitSets()
 {
   // Canonical schema of the genus-3 plate, given as polylines.
-  const PolygonSoup plateSoup = testing::SpacedGenusPlate(3, true);
+  const PolygonSoup plateSoup = testing::GenusPlate(3, true);
   const SurfaceMesh plate = BuildSurfaceMesh(plateSoup);
   vtkSmartPointer<vtkPolyData> surface = ToPolyData(plateSoup);
   vtkNew<vtkCyclePairing> pairing;
