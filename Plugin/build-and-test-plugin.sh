@@ -14,6 +14,7 @@
 #   CURVATURECYCLES_CACHE   cache of the ParaView prefix (default: ~/.cache/curvaturecycles)
 #   CMAKE, CTEST            programs to use (default: cmake, ctest from PATH)
 #   JOBS                    parallel build jobs (default: 2)
+#   CI=true                 warnings in the project's own files become errors
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -36,9 +37,14 @@ case "${pv_line}" in
 esac
 t_setup=$(date +%s)
 
+# As in Utilities/setup.sh: in CI, warnings in the project's own files are errors.
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+
 step "configure ${build_dir} against ${paraview_dir}"
 "${cmake}" -S "${source_dir}" -B "${build_dir}" \
   -DCURVATURECYCLES_PARAVIEW_PLUGIN=ON \
+  -DCURVATURECYCLES_WARNINGS_AS_ERRORS="${werror}" \
   -DParaView_DIR="${paraview_dir}" \
   -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DBUILD_TESTING=ON
