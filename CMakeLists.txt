@@ -56,7 +56,8 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem CommonComputationalGeometry
   FiltersCore FiltersSources FiltersGeneral
-  IOCore IOXML IOLegacy IOGeometry IOPLY
+  IOCore IOXML IOLegacy IOGeometry IOPLY IOImage
+  RenderingCore RenderingOpenGL2
   TestingCore
   WrappingPythonCore)
 

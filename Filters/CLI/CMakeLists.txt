@@ -3,10 +3,12 @@ add_executable(curvature-cycles
   curvature-cycles.cxx
   CliOptions.cxx
   CliReport.cxx
-  InputChecks.cxx)
+  InputChecks.cxx
+  CliRender.cxx)
 target_link_libraries(curvature-cycles PRIVATE
   CurvatureCycles::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY
+  VTK::FiltersCore VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2)
 target_compile_options(curvature-cycles PRIVATE ${curvaturecycles_warning_flags})
-vtk_module_autoinit(TARGETS curvature-cycles MODULES CurvatureCycles::Filters VTK::IOXML)
+vtk_module_autoinit(TARGETS curvature-cycles MODULES CurvatureCycles::Filters VTK::IOXML VTK::RenderingOpenGL2)
 install(TARGETS curvature-cycles RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -22,8 +22,18 @@ std::string Usage()
          "  --edges FILE           tree-cotree decomposition, one line per edge with EdgeRole\n"
          "  --tree mst|bfs|spt     spanning tree: minimum spanning tree on the weights, breadth\n"
          "                         first, or shortest paths by length [mst]\n"
-         "  --weights uniform|length\n"
-         "                         edge weights for the minimum spanning tree [length]\n"
+         "  --weights uniform|length|min|max\n"
+         "                         edge weights for the minimum spanning tree: none, edge\n"
+         "                         length, or the angle to the minimum / maximum principal\n"
+         "                         curvature direction (paper Sec. 5) [length]\n"
+         "  --estimator tensor|covariance\n"
+         "                         principal directions for min|max: per-face curvature tensor\n"
+         "                         or the paper's normal covariance [tensor]\n"
+         "  --smoothing N          line-field smoothing iterations for min|max [3]\n"
+         "  --pair                 pair complementary cycles (paper Sec. 4.1): PairId, matrix\n"
+         "  --merge                compute min and max cycle sets and merge them into one basis\n"
+         "                         of complementary pairs (paper Sec. 4.2)\n"
+         "  --png FILE             render the surface and the cycles (tubes, colored by pair)\n"
          "  --length hops|geometric\n"
          "                         how candidate cycles are measured [geometric]\n"
          "  --selection matroid|paper\n"
@@ -107,7 +117,36 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     }
     else if (arg == "--weights")
     {
-      ok = choice(o.Weights, { "uniform", "length" });
+      ok = choice(o.Weights, { "uniform", "length", "min", "max" });
+    }
+    else if (arg == "--estimator")
+    {
+      ok = choice(o.Estimator, { "tensor", "covariance" });
+    }
+    else if (arg == "--smoothing")
+    {
+      std::string text;
+      char* end = nullptr;
+      ok = value(text);
+      const long n = ok ? std::strtol(text.c_str(), &end, 10) : -1;
+      if (ok && (end == text.c_str() || *end != '\0' || n < 0 || n > 100000))
+      {
+        error = "--smoothing needs a number of iterations (0 to 100000)";
+        ok = false;
+      }
+      o.Smoothing = static_cast<int>(n);
+    }
+    else if (arg == "--pair")
+    {
+      o.Pair = true;
+    }
+    else if (arg == "--merge")
+    {
+      o.Merge = true;
+    }
+    else if (arg == "--png")
+    {
+      ok = value(o.Png);
     }
     else if (arg == "--length")
     {
@@ -190,6 +229,12 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
   if (!o.Help && o.Input.empty())
   {
     error = "no input file given (see --help)";
+    return false;
+  }
+  if ((o.Pair || o.Merge) && (o.MergePoints || o.SplitNonManifold))
+  {
+    // The pairing works on the surface as read; repaired point ids would not match it.
+    error = "--pair and --merge work on the surface as read: repair it first (or drop --merge-points / --split-non-manifold)";
     return false;
   }
   return true;

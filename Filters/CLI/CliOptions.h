@@ -19,7 +19,12 @@ struct Options
   std::string Output = "cycles.vtp";
   std::string Edges;            ///< decomposition output (port 1), empty = none
   std::string Tree = "mst";     ///< mst | bfs | spt
-  std::string Weights = "length"; ///< uniform | length
+  std::string Weights = "length"; ///< uniform | length | min | max (curvature directions)
+  std::string Estimator = "tensor"; ///< tensor | covariance (with min | max)
+  int Smoothing = -1;               ///< frame smoothing iterations (-1: the filter's default)
+  bool Pair = false;                ///< pair complementary cycles (Sec. 4.1)
+  bool Merge = false;               ///< min and max cycle sets merged into one basis (Sec. 4.2)
+  std::string Png;                  ///< picture of the surface and cycles, empty = none
   std::string Length = "geometric"; ///< hops | geometric
   std::string Selection = "matroid"; ///< matroid | paper
   bool Tighten = true;

@@ -18,26 +18,33 @@ namespace cli
 namespace
 {
 
+/** The arrays the report reads; any may be missing (then it is not printed). */
 struct Tables
 {
-  vtkDataArray* Genus;
-  vtkDataArray* Loops;
-  vtkDataArray* Chi;
-  vtkDataArray* Valid;
-  vtkDataArray* Component;
-  vtkDataArray* EdgeCount;
-  vtkDataArray* Length;
-  vtkDataArray* Generator;
-  vtkDataArray* Boundary;
+  vtkDataArray *Genus, *Loops, *Chi, *Valid;
+  vtkDataArray *Component, *EdgeCount, *Length, *Generator, *Boundary;
+  vtkDataArray *PairId, *Partner, *Source;
+  vtkDataArray *Matrix, *Canonical, *Merged;
+  vtkStringArray *Repairs, *MergeReason;
 };
 
-Tables GetTables(vtkPolyData* c)
+Tables GetTables(const Report& r, vtkPolyData* c)
 {
-  vtkFieldData* fd = c->GetFieldData();
+  vtkFieldData* fd = (r.Topology ? r.Topology : c)->GetFieldData();
   vtkCellData* cd = c->GetCellData();
+  vtkFieldData* pd = c->GetFieldData();
   return { fd->GetArray("Genus"), fd->GetArray("BoundaryLoops"), fd->GetArray("EulerCharacteristic"),
     fd->GetArray("ComponentValid"), cd->GetArray("Component"), cd->GetArray("EdgeCount"),
-    cd->GetArray("Length"), cd->GetArray("GeneratorEdge"), cd->GetArray("BoundaryLoop") };
+    cd->GetArray("Length"), cd->GetArray("GeneratorEdge"), cd->GetArray("BoundaryLoop"),
+    cd->GetArray("PairId"), cd->GetArray("PairedCycleId"), cd->GetArray("SourceSet"),
+    pd->GetArray("IntersectionMatrix"), pd->GetArray("CanonicalSchema"), pd->GetArray("Merged"),
+    vtkStringArray::SafeDownCast(fd->GetAbstractArray("Repairs")),
+    vtkStringArray::SafeDownCast(pd->GetAbstractArray("MergeReason")) };
+}
+
+double Value(vtkDataArray* a, vtkIdType i, double fallback = -1)
+{
+  return a && i < a->GetNumberOfTuples() ? a->GetTuple1(i) : fallback;
 }
 
 std::string JsonString(const std::string& s)
@@ -46,30 +53,17 @@ std::string JsonString(const std::string& s)
   o << '"';
   for (char ch : s)
   {
-    switch (ch)
+    if (ch == '"' || ch == '\\')
     {
-      case '"':
-        o << "\\\"";
-        break;
-      case '\\':
-        o << "\\\\";
-        break;
-      case '\n':
-        o << "\\n";
-        break;
-      case '\t':
-        o << "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20)
-        {
-          o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(ch)
-            << std::dec;
-        }
-        else
-        {
-          o << ch;
-        }
+      o << '\\' << ch;
+    }
+    else if (static_cast<unsigned char>(ch) < 0x20)
+    {
+      o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(ch) << std::dec;
+    }
+    else
+    {
+      o << ch;
     }
   }
   o << '"';
@@ -81,16 +75,40 @@ vtkIdType CyclesOf(const Tables& t, vtkIdType comp, vtkIdType ncells)
   vtkIdType n = 0;
   for (vtkIdType i = 0; i < ncells; ++i)
   {
-    n += static_cast<vtkIdType>(t.Component->GetTuple1(i)) == comp ? 1 : 0;
+    n += static_cast<vtkIdType>(Value(t.Component, i)) == comp ? 1 : 0;
   }
   return n;
+}
+
+void PrintCycle(std::ostream& os, const Tables& t, vtkIdType i)
+{
+  os << "  cycle " << i << ": " << Value(t.EdgeCount, i) << " edges, length " << std::setprecision(6)
+     << Value(t.Length, i);
+  if (Value(t.Boundary, i, 0) != 0)
+  {
+    os << " (boundary loop)";
+  }
+  else if (t.Generator)
+  {
+    const double* g = t.Generator->GetTuple2(i);
+    os << ", generator edge " << static_cast<long long>(g[0]) << "-" << static_cast<long long>(g[1]);
+  }
+  if (t.PairId)
+  {
+    os << ", pair " << Value(t.PairId, i) << " with cycle " << Value(t.Partner, i);
+  }
+  if (t.Source && t.Merged)
+  {
+    os << ", from the " << (Value(t.Source, i) == 0 ? "min" : "max") << " set";
+  }
+  os << "\n";
 }
 
 } // namespace
 
 void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
 {
-  const Tables t = GetTables(cycles);
+  const Tables t = GetTables(r, cycles);
   const vtkIdType ncomp = t.Genus ? t.Genus->GetNumberOfTuples() : 0;
   const vtkIdType ncells = cycles->GetNumberOfCells();
   os << r.Input << ": " << r.Points << " points, " << r.Faces << " faces, " << ncomp
@@ -98,40 +116,37 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
   for (vtkIdType c = 0; c < ncomp; ++c)
   {
     os << "component " << c << ": ";
-    if (t.Valid->GetTuple1(c) == 0)
+    if (Value(t.Valid, c) == 0)
     {
       os << "skipped (not a valid surface, see the errors above)\n";
       continue;
     }
-    os << "genus " << t.Genus->GetTuple1(c) << ", " << t.Loops->GetTuple1(c)
-       << " boundary loops, Euler characteristic " << t.Chi->GetTuple1(c) << ", "
-       << CyclesOf(t, c, ncells) << " cycles\n";
+    os << "genus " << Value(t.Genus, c) << ", " << Value(t.Loops, c) << " boundary loops, Euler characteristic "
+       << Value(t.Chi, c) << ", " << CyclesOf(t, c, ncells) << " cycles\n";
     for (vtkIdType i = 0; i < ncells; ++i)
     {
-      if (static_cast<vtkIdType>(t.Component->GetTuple1(i)) != c)
+      if (static_cast<vtkIdType>(Value(t.Component, i)) == c)
       {
-        continue;
+        PrintCycle(os, t, i);
       }
-      os << "  cycle " << i << ": " << t.EdgeCount->GetTuple1(i) << " edges, length "
-         << std::setprecision(6) << t.Length->GetTuple1(i);
-      if (t.Boundary->GetTuple1(i) != 0)
-      {
-        os << " (boundary loop)";
-      }
-      else
-      {
-        const double* g = t.Generator->GetTuple2(i);
-        os << ", generator edge " << static_cast<long long>(g[0]) << "-" << static_cast<long long>(g[1]);
-      }
-      os << "\n";
     }
   }
-  if (auto* repairs = vtkStringArray::SafeDownCast(cycles->GetFieldData()->GetAbstractArray("Repairs")))
+  if (t.Canonical)
   {
-    for (vtkIdType i = 0; i < repairs->GetNumberOfValues(); ++i)
+    os << "pairing: " << (Value(t.Canonical, 0) != 0 ? "canonical schema" : "perfect matching") << "\n";
+  }
+  if (t.Merged)
+  {
+    os << "merge: " << (Value(t.Merged, 0) != 0 ? "min and max sets merged into one basis" : "not merged");
+    if (t.MergeReason && t.MergeReason->GetNumberOfValues() > 0 && !t.MergeReason->GetValue(0).empty())
     {
-      os << "repaired: " << repairs->GetValue(i) << "\n";
+      os << " (" << t.MergeReason->GetValue(0) << ")";
     }
+    os << "\n";
+  }
+  for (vtkIdType i = 0; t.Repairs && i < t.Repairs->GetNumberOfValues(); ++i)
+  {
+    os << "repaired: " << t.Repairs->GetValue(i) << "\n";
   }
   if (!r.Seconds.empty())
   {
@@ -146,7 +161,7 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
 
 void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
 {
-  const Tables t = GetTables(cycles);
+  const Tables t = GetTables(r, cycles);
   const vtkIdType ncomp = t.Genus ? t.Genus->GetNumberOfTuples() : 0;
   const vtkIdType ncells = cycles->GetNumberOfCells();
   os << std::setprecision(10);
@@ -154,34 +169,61 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
      << ",\n  \"faces\": " << r.Faces << ",\n  \"components\": [";
   for (vtkIdType c = 0; c < ncomp; ++c)
   {
-    os << (c ? ",\n" : "\n") << "    {\"id\": " << c
-       << ", \"valid\": " << (t.Valid->GetTuple1(c) != 0 ? "true" : "false")
-       << ", \"genus\": " << t.Genus->GetTuple1(c) << ", \"boundary_loops\": " << t.Loops->GetTuple1(c)
-       << ", \"euler_characteristic\": " << t.Chi->GetTuple1(c)
-       << ", \"cycles\": " << CyclesOf(t, c, ncells) << "}";
+    os << (c ? ",\n" : "\n") << "    {\"id\": " << c << ", \"valid\": " << (Value(t.Valid, c) != 0 ? "true" : "false")
+       << ", \"genus\": " << Value(t.Genus, c) << ", \"boundary_loops\": " << Value(t.Loops, c)
+       << ", \"euler_characteristic\": " << Value(t.Chi, c) << ", \"cycles\": " << CyclesOf(t, c, ncells) << "}";
   }
   os << (ncomp ? "\n  ],\n" : "],\n") << "  \"cycles\": [";
   for (vtkIdType i = 0; i < ncells; ++i)
   {
-    const double* g = t.Generator->GetTuple2(i);
-    os << (i ? ",\n" : "\n") << "    {\"id\": " << i << ", \"component\": " << t.Component->GetTuple1(i)
-       << ", \"edges\": " << t.EdgeCount->GetTuple1(i) << ", \"length\": " << t.Length->GetTuple1(i)
-       << ", \"boundary_loop\": " << (t.Boundary->GetTuple1(i) != 0 ? "true" : "false")
-       << ", \"generator_edge\": [" << static_cast<long long>(g[0]) << ", "
-       << static_cast<long long>(g[1]) << "]}";
+    const double* g = t.Generator ? t.Generator->GetTuple2(i) : nullptr;
+    os << (i ? ",\n" : "\n") << "    {\"id\": " << i << ", \"component\": " << Value(t.Component, i)
+       << ", \"edges\": " << Value(t.EdgeCount, i) << ", \"length\": " << Value(t.Length, i)
+       << ", \"boundary_loop\": " << (Value(t.Boundary, i, 0) != 0 ? "true" : "false")
+       << ", \"generator_edge\": [" << static_cast<long long>(g ? g[0] : -1) << ", "
+       << static_cast<long long>(g ? g[1] : -1) << "]";
+    if (t.PairId)
+    {
+      os << ", \"pair\": " << Value(t.PairId, i) << ", \"paired_cycle\": " << Value(t.Partner, i);
+    }
+    if (t.Source)
+    {
+      os << ", \"source_set\": " << Value(t.Source, i);
+    }
+    os << "}";
   }
-  os << (ncells ? "\n  ],\n" : "],\n") << "  \"problems\": [";
+  os << (ncells ? "\n  ],\n" : "],\n");
+  if (t.Matrix)
+  {
+    os << "  \"intersection_matrix\": [";
+    for (vtkIdType i = 0; i < t.Matrix->GetNumberOfTuples(); ++i)
+    {
+      os << (i ? ", " : "") << "[";
+      for (int j = 0; j < t.Matrix->GetNumberOfComponents(); ++j)
+      {
+        os << (j ? ", " : "") << t.Matrix->GetComponent(i, j);
+      }
+      os << "]";
+    }
+    os << "],\n";
+  }
+  if (t.Canonical)
+  {
+    os << "  \"canonical_schema\": " << (Value(t.Canonical, 0) != 0 ? "true" : "false") << ",\n";
+  }
+  if (t.Merged)
+  {
+    os << "  \"merged\": " << (Value(t.Merged, 0) != 0 ? "true" : "false") << ",\n";
+  }
+  os << "  \"problems\": [";
   for (size_t i = 0; i < r.Problems.size(); ++i)
   {
     os << (i ? ", " : "") << JsonString(r.Problems[i]);
   }
   os << "],\n  \"repairs\": [";
-  if (auto* repairs = vtkStringArray::SafeDownCast(cycles->GetFieldData()->GetAbstractArray("Repairs")))
+  for (vtkIdType i = 0; t.Repairs && i < t.Repairs->GetNumberOfValues(); ++i)
   {
-    for (vtkIdType i = 0; i < repairs->GetNumberOfValues(); ++i)
-    {
-      os << (i ? ", " : "") << JsonString(repairs->GetValue(i));
-    }
+    os << (i ? ", " : "") << JsonString(t.Repairs->GetValue(i));
   }
   os << "],\n  \"seconds\": {";
   for (size_t i = 0; i < r.Seconds.size(); ++i)

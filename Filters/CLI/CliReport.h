@@ -25,8 +25,10 @@ struct Report
   long long Faces = 0;
   std::vector<std::string> Problems; ///< errors and warnings of the run, one line each
   std::vector<std::pair<std::string, double>> Seconds; ///< timings by stage
+  vtkPolyData* Topology = nullptr; ///< vtkFundamentalCycles output: per-component field data
 };
 
+/** cycles: the final cycle set (vtkFundamentalCycles' or vtkCyclePairing's output). */
 void PrintText(std::ostream& os, const Report& report, vtkPolyData* cycles);
 void PrintJson(std::ostream& os, const Report& report, vtkPolyData* cycles);
 

@@ -2,8 +2,12 @@
 // curvature-cycles: read a surface, compute its fundamental cycles, print and write them.
 #include "CliOptions.h"
 #include "CliReport.h"
+#include "CliRender.h"
 #include "InputChecks.h"
 
+#include "vtkCurvatureEdgeWeights.h"
+#include "vtkCurvatureFrame.h"
+#include "vtkCyclePairing.h"
 #include "vtkFundamentalCycles.h"
 #include "vtkOFFReader.h"
 
@@ -194,19 +198,64 @@ int main(int argc, char* argv[])
   {
     return Fail(log.Errors.empty() ? "'" + o.Input + "' does not hold polygonal data" : log.Errors.front());
   }
-  vtkNew<vtkFundamentalCycles> cycles;
-  log.Watch(cycles);
-  Configure(cycles, o);
-  cycles->SetInputData(surface);
+  // Sec. 5 weights (min|max) feed Sec. 3; --merge runs both and Sec. 4 merges them.
   const auto t1 = std::chrono::steady_clock::now();
-  const int ok = cycles->GetExecutive()->Update();
-  const double cycleSeconds = Since(t1);
-  vtkPolyData* result = cycles->GetOutput(0);
-  const bool anyOutput = result->GetFieldData()->GetArray("Genus") != nullptr;
+  vtkNew<vtkCurvatureFrame> frame;
+  log.Watch(frame);
+  frame->SetInputData(surface);
+  frame->SetEstimator(o.Estimator == "covariance" ? vtkCurvatureFrame::NORMAL_COVARIANCE
+                                                  : vtkCurvatureFrame::CURVATURE_TENSOR);
+  if (o.Smoothing >= 0)
+  {
+    frame->SetSmoothingIterations(o.Smoothing);
+  }
+  auto cycleSet = [&](const std::string& weights) {
+    auto cycles = vtkSmartPointer<vtkFundamentalCycles>::New();
+    log.Watch(cycles);
+    Options oo = o;
+    oo.Weights = weights;
+    Configure(cycles, oo);
+    if (weights == "min" || weights == "max")
+    {
+      auto ew = vtkSmartPointer<vtkCurvatureEdgeWeights>::New();
+      log.Watch(ew);
+      ew->SetInputConnection(frame->GetOutputPort());
+      ew->SetDirection(weights == "min" ? vtkCurvatureEdgeWeights::MINIMUM : vtkCurvatureEdgeWeights::MAXIMUM);
+      cycles->SetInputConnection(ew->GetOutputPort());
+    }
+    else
+    {
+      cycles->SetInputData(surface);
+    }
+    return cycles;
+  };
+  vtkSmartPointer<vtkFundamentalCycles> cycles = cycleSet(o.Merge ? "min" : o.Weights);
+  vtkSmartPointer<vtkFundamentalCycles> second = o.Merge ? cycleSet("max") : nullptr;
+  const int ok = cycles->GetExecutive()->Update() && (!second || second->GetExecutive()->Update());
+  vtkPolyData* topology = cycles->GetOutput(0);
+  const bool anyOutput = topology->GetFieldData()->GetArray("Genus") != nullptr;
   if (!ok && !anyOutput)
   {
     return Fail(log.Errors.empty() ? "cycle computation failed" : log.Errors.front());
   }
+  vtkPolyData* result = topology;
+  vtkNew<vtkCyclePairing> pairing;
+  if (o.Pair || o.Merge)
+  {
+    log.Watch(pairing);
+    pairing->SetInputData(0, surface);
+    pairing->SetCyclesConnection(cycles->GetOutputPort(0));
+    if (second)
+    {
+      pairing->SetSecondCyclesConnection(second->GetOutputPort(0));
+    }
+    if (!pairing->GetExecutive()->Update())
+    {
+      return Fail(log.Errors.empty() ? "cycle pairing failed" : log.Errors.back());
+    }
+    result = pairing->GetOutput();
+  }
+  const double cycleSeconds = Since(t1);
 
   Report report;
   report.Input = o.Input;
@@ -215,6 +264,7 @@ int main(int argc, char* argv[])
   report.Problems = log.Errors;
   report.Problems.insert(report.Problems.end(), log.Warnings.begin(), log.Warnings.end());
   report.Seconds = { { "read", readSeconds }, { "cycles", cycleSeconds } };
+  report.Topology = topology;
   for (const std::string& p : report.Problems)
   {
     std::cerr << "curvature-cycles: " << (&p - report.Problems.data() < static_cast<long>(log.Errors.size()) ? "error: " : "warning: ") << p << "\n";
@@ -222,6 +272,14 @@ int main(int argc, char* argv[])
   if (!Write(result, o.Output, log) || (!o.Edges.empty() && !Write(cycles->GetOutput(1), o.Edges, log)))
   {
     return Fail("cannot write output: " + (log.Errors.empty() ? o.Output : log.Errors.back()));
+  }
+  if (!o.Png.empty())
+  {
+    std::string renderError;
+    if (!RenderPicture(surface, result, o.Png, renderError))
+    {
+      return Fail("cannot render " + o.Png + ": " + renderError);
+    }
   }
   if (o.Json)
   {
@@ -234,6 +292,10 @@ int main(int argc, char* argv[])
     if (!o.Edges.empty())
     {
       std::cout << " and " << o.Edges;
+    }
+    if (!o.Png.empty())
+    {
+      std::cout << " and " << o.Png;
     }
     std::cout << "\n";
   }
