@@ -9,6 +9,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -146,7 +147,10 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->Allocate(counts.Vertices);
+  // The counts come from the file: reserve at most what a short file could hold, so that a
+  // corrupt count is reported as a truncated file below instead of allocating terabytes.
+  const long reserve = 1L << 20;
+  points->Allocate(std::min(counts.Vertices, reserve));
   for (long i = 0; i < counts.Vertices; ++i)
   {
     double x[3];
@@ -162,7 +166,7 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     points->InsertNextPoint(x);
   }
   vtkNew<vtkCellArray> polys;
-  polys->AllocateEstimate(counts.Faces, 3);
+  polys->AllocateEstimate(std::min(counts.Faces, reserve), 3);
   std::vector<vtkIdType> ids;
   for (long f = 0; f < counts.Faces; ++f)
   {
@@ -175,6 +179,10 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     if (!(fs >> n) || n < 1)
     {
       return fail("expected a vertex count for face " + std::to_string(f));
+    }
+    if (n > static_cast<long>(line.size())) // each id needs a digit and a separator
+    {
+      return fail("face " + std::to_string(f) + " lists fewer than " + std::to_string(n) + " vertices");
     }
     ids.resize(n);
     for (long k = 0; k < n; ++k)

@@ -18,6 +18,7 @@ packages=(
   libeigen3-dev              # small dense linear algebra (curvature tensors)
   libboost-graph-dev         # Edmonds' maximum matching (cycle pairing)
   xvfb xauth                 # offscreen rendering of the pictures and image tests
+  clang-14 libclang-rt-14-dev  # libFuzzer targets of Testing/Fuzz (Utilities/fuzz.sh)
 )
 
 missing=()
