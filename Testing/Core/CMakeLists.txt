@@ -9,6 +9,7 @@ set(core_tests
   TestCyclePairing
   TestCurvatureFrame
   TestEdgeWeighting
+  TestRandomSurfaces
   )
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

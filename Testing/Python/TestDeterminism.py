@@ -1,0 +1,159 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The same input gives byte-identical output, across runs and across thread counts.
+
+DESIGN.md: ties are broken by ids, never by pointer values, hash order or thread timing.
+Two checks, each on the genus-3 surface and the 3-component mesh:
+ 1. the command line (curvature weights, pairing, merging) writes the same cycles.vtp,
+    edges.vtp and JSON report, byte for byte, in two runs with VTK_SMP_MAX_THREADS=1 and
+    two with 2 and 4 (more threads than cores changes the SMP partition);
+ 2. the whole filter pipeline from Python (vtkCurvatureFrame -> vtkCurvatureEdgeWeights
+    -> vtkFundamentalCycles (both ports) -> vtkCyclePairing, two sets merged) gives identical
+    points, cells and arrays (point, cell and field data, every output port) after
+    vtkSMPTools.Initialize(1), (2) and (4), and when repeated. Each thread count runs in a
+    child process of its own (this script with --pipeline): TBB keeps the first worker
+    limit of a process, so re-initializing in one process would not change the threads.
+Run: PYTHONPATH=<build>/lib/python3/dist-packages CURVATURECYCLES_DATA=Testing/Data
+     CURVATURECYCLES_CLI=<build>/bin/curvature-cycles CURVATURECYCLES_TMP=/tmp \
+     /usr/bin/python3 TestDeterminism.py
+"""
+import hashlib
+import json
+import os
+import subprocess
+import sys
+
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkSMPTools
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from curvaturecycles import (vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkCyclePairing,
+                             vtkFundamentalCycles, vtkOFFReader)
+
+DATA = os.environ["CURVATURECYCLES_DATA"]
+CLI = os.environ["CURVATURECYCLES_CLI"]
+TMP = os.path.join(os.environ["CURVATURECYCLES_TMP"], "determinism")
+os.makedirs(TMP, exist_ok=True)
+INPUTS = ("genus3.off", "multi.vtp")
+THREADS = (1, 1, 2, 2, 4)
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def cli_outputs(name, threads, run):
+    """Runs the CLI; returns the digests of cycles.vtp, edges.vtp and stdout."""
+    base = os.path.join(TMP, "%s.t%d.r%d" % (name, threads, run))
+    env = dict(os.environ, VTK_SMP_MAX_THREADS=str(threads))
+    p = subprocess.run([CLI, os.path.join(DATA, name), "-o", base + ".cycles.vtp", "--edges",
+                        base + ".edges.vtp", "--weights", "min", "--pair", "--merge", "--json"],
+                       env=env, capture_output=True, timeout=600)
+    check(p.returncode == 0, "%s: CLI exit 0 with %d threads (rc %d, %s)"
+          % (name, threads, p.returncode, p.stderr.decode(errors="replace").strip()))
+    # The report names the output files, which differ per run, and its timings: compare the
+    # rest.
+    report = json.loads(p.stdout.decode().replace(base, "OUT"))
+    report.pop("seconds", None)
+    return (digest(base + ".cycles.vtp"), digest(base + ".edges.vtp"),
+            hashlib.sha256(json.dumps(report, sort_keys=True).encode()).hexdigest())
+
+
+def read(name):
+    path = os.path.join(DATA, name)
+    reader = vtkOFFReader() if name.endswith(".off") else vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def fingerprint(data):
+    """Every point, cell and array of a vtkPolyData, as bytes (order included)."""
+    h = hashlib.sha256()
+    if data.GetPoints() is not None:
+        h.update(vtk_to_numpy(data.GetPoints().GetData()).tobytes())
+    for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
+        h.update(vtk_to_numpy(cells.GetOffsetsArray()).tobytes())
+        h.update(vtk_to_numpy(cells.GetConnectivityArray()).tobytes())
+    for attributes in (data.GetPointData(), data.GetCellData(), data.GetFieldData()):
+        for i in range(attributes.GetNumberOfArrays()):
+            a = attributes.GetAbstractArray(i)
+            h.update(str(a.GetName()).encode())
+            if a.IsA("vtkStringArray"):
+                h.update("\0".join(a.GetValue(k) for k in range(a.GetNumberOfValues())).encode())
+            else:
+                h.update(vtk_to_numpy(a).tobytes())
+    return h.hexdigest()
+
+
+def pipeline(surface):
+    """Fingerprints of every output of the Sec. 3-5 pipeline on one surface."""
+    frame = vtkCurvatureFrame()
+    frame.SetInputData(surface)
+    sets = []
+    for direction in ("Minimum", "Maximum"):
+        weights = vtkCurvatureEdgeWeights()
+        weights.SetInputConnection(frame.GetOutputPort())
+        getattr(weights, "SetDirectionTo" + direction)()
+        cycles = vtkFundamentalCycles()
+        cycles.SetInputConnection(weights.GetOutputPort())
+        sets.append(cycles)
+    merge = vtkCyclePairing()
+    merge.SetInputData(0, surface)
+    merge.SetInputConnection(1, sets[0].GetOutputPort(0))
+    merge.SetInputConnection(2, sets[1].GetOutputPort(0))
+    merge.Update()
+    outputs = [frame.GetOutput()] + [s.GetOutput(p) for s in sets for p in (0, 1)]
+    outputs += [merge.GetOutput(p) for p in range(merge.GetNumberOfOutputPorts())]
+    check(sets[0].GetOutput(0).GetNumberOfCells() > 0, "pipeline produced cycles")
+    return [fingerprint(o) for o in outputs]
+
+
+def pipeline_child(name, threads):
+    """--pipeline NAME THREADS: prints the pipeline's fingerprints, one line each."""
+    vtkSMPTools.Initialize(threads)
+    check(vtkSMPTools.GetEstimatedNumberOfThreads() == threads,
+          "vtkSMPTools.Initialize(%d) took effect" % threads)
+    for f in pipeline(read(name)):
+        print(f)
+    sys.exit(1 if failures else 0)
+
+
+if len(sys.argv) == 4 and sys.argv[1] == "--pipeline":
+    pipeline_child(sys.argv[2], int(sys.argv[3]))
+
+for name in INPUTS:
+    results = {}
+    for run, threads in enumerate(THREADS):
+        results[(threads, run)] = cli_outputs(name, threads, run)
+    first = results[(THREADS[0], 0)]
+    for key, value in results.items():
+        for label, a, b in zip(("cycles.vtp", "edges.vtp", "report"), first, value):
+            check(a == b, "%s: CLI %s with %d threads (run %d) differs from 1 thread (run 0)"
+                  % (name, label, key[0], key[1]))
+
+    reference = None
+    for run, threads in enumerate(THREADS):
+        p = subprocess.run([sys.executable, __file__, "--pipeline", name, str(threads)],
+                           capture_output=True, text=True, timeout=600)
+        check(p.returncode == 0, "%s: pipeline with %d threads (rc %d, %s)"
+              % (name, threads, p.returncode, p.stdout + p.stderr))
+        prints = p.stdout.split()
+        reference = reference or prints
+        # frame, 2 x (cycles, decomposition), and the merged set (vtkCyclePairing's ports)
+        check(len(prints) >= 6 and len(prints) == len(reference),
+              "%s: every pipeline output fingerprinted (%d)" % (name, len(prints)))
+        for port, (a, b) in enumerate(zip(reference, prints)):
+            check(a == b, "%s: pipeline output %d with %d threads (run %d) differs from run 0"
+                  % (name, port, threads, run))
+
+print("TestDeterminism: %s (%d failures)" % ("FAILED" if failures else "passed", len(failures)))
+sys.exit(1 if failures else 0)
