@@ -165,7 +165,7 @@ bool PaperPrePostOddCrossing(const SurfaceMesh& mesh, const TreeContour& contour
     [&](int i, int j) { return contour.Postorder[v[i]] < contour.Postorder[v[j]]; });
   for (int k = 0; k < 4; ++k)
   {
-    if (byPre[k] / 2 != byPost[k] / 2)
+    if (byPre[k] != byPost[k])
     {
       return false; // "ancestor-descendant relationship ... may be perturbed" (Sec. 4.1)
     }

@@ -138,30 +138,15 @@ inline Cycle TorusClassWalk(const SurfaceMesh& mesh, int n, int m, int a, int b)
   return WalkOrDie(mesh, vertices, "torus class walk");
 }
 
-/** A mesh for the topological checks, with the expected genus of its valid components. */
-struct PairingMesh
+/** Total genus of a TestMesh (sum over its components). */
+inline int TotalGenus(const TestMesh& mesh)
 {
-  std::string Name;
-  PolygonSoup Soup;
-  int Genus = 0; ///< total over components
-  bool Closed = true;
-};
-
-/** Torus, genus 2 and 3 (quads and triangles), bounded, multi-component, relabelled. */
-inline std::vector<PairingMesh> PairingMeshes()
-{
-  std::vector<PairingMesh> meshes;
-  meshes.push_back({ "torus-quads", Torus(12, 8, false), 1, true });
-  meshes.push_back({ "torus-triangles", Torus(9, 7, true), 1, true });
-  meshes.push_back({ "genus2", GenusPlate(2, true), 2, true });
-  meshes.push_back({ "genus3-quads", GenusPlate(3, false), 3, true });
-  meshes.push_back({ "genus3", GenusPlate(3, true), 3, true });
-  meshes.push_back({ "genus2-bounded", DropFaces(GenusPlate(2, true), { 36, 60, 114 }), 2, false });
-  meshes.push_back({ "torus-bounded", DropFaces(Torus(12, 8, true), { 5, 60 }), 1, false });
-  meshes.push_back({ "multi-component",
-    Concatenate({ Torus(8, 6, true), GenusPlate(2, false), GenusPlate(3, true) }), 6, true });
-  meshes.push_back({ "genus3-shuffled", Shuffle(GenusPlate(3, true), 11, true), 3, true });
-  return meshes;
+  int genus = 0;
+  for (int g : mesh.Genus)
+  {
+    genus += g;
+  }
+  return genus;
 }
 
 } // namespace testing

@@ -46,7 +46,7 @@ struct Tally
 {
   long long Pairs = 0, OddPairs = 0, SharedEndpointPairs = 0, Mismatches = 0;
   long long PaperWrong = 0, PaperWrongAncestorDistinct = 0, PaperWrongShared = 0,
-            PaperWrongOther = 0;
+            PaperWrongOther = 0, PaperFalseOdd = 0;
 };
 
 Tally CheckAllTreeCycles(
@@ -126,6 +126,7 @@ Tally CheckAllTreeCycles(
       if (paperOdd != (exact % 2 != 0))
       {
         ++t.PaperWrong;
+        t.PaperFalseOdd += paperOdd;
         if (shared)
         {
           ++t.PaperWrongShared;
@@ -145,6 +146,8 @@ Tally CheckAllTreeCycles(
   // Without shared endpoints or ancestors, preorder order is contour order: the paper's
   // test must be right there.
   check(t.PaperWrongOther == 0, label + ": paper's test wrong only in ancestor/shared cases");
+  // There it answers "even" by rule (Sec. 4.1: "may be perturbed"); it never invents an odd pair.
+  check(t.PaperFalseOdd == 0, label + ": paper's test errs only by missing odd pairs");
   return t;
 }
 
@@ -164,7 +167,7 @@ void CheckSelectedCycles(const SurfaceMesh& mesh, const std::vector<double>& wei
   const TreeContour contour = BuildTreeContour(mesh, loose.Tree);
   const std::vector<int> fast = ContourIntersectionMatrix(mesh, loose.Tree, contour, loose.Cycles);
   const std::vector<int> exact = IntersectionMatrix(mesh, loose.Cycles);
-  check(!fast.empty() && fast == exact, label + ": contour matrix of the 2g cycles");
+  check(fast.size() == exact.size() && fast == exact, label + ": contour matrix of the 2g cycles");
   check(
     tight.Cycles.size() == loose.Cycles.size() && IntersectionMatrix(mesh, tight.Cycles) == exact,
     label + ": tightening keeps every crossing number (homotopy invariance)");
@@ -179,7 +182,7 @@ int main()
     { "shortest-path", TreeKind::ShortestPath, 0 }, { "mst-random", TreeKind::MinimumSpanning, 1 },
     { "mst-x", TreeKind::MinimumSpanning, 2 } };
   long long paperWrongAncestorDistinct = 0;
-  for (const auto& test : testing::PairingMeshes())
+  for (const auto& test : testing::ValidTestMeshes())
   {
     const SurfaceMesh mesh = BuildSurfaceMesh(test.Soup);
     int genus = 0;
@@ -189,7 +192,8 @@ int main()
       valid = valid && c.Valid();
       genus += c.Genus;
     }
-    check(valid && genus == test.Genus, test.Name + ": valid test mesh of the expected genus");
+    check(valid && genus == testing::TotalGenus(test),
+      test.Name + ": valid test mesh of the expected genus");
     for (const auto& tc : trees)
     {
       const std::string label = test.Name + "/" + tc.Name;
@@ -201,7 +205,7 @@ int main()
         label.c_str(), t.Pairs, t.OddPairs, t.SharedEndpointPairs, t.Mismatches, t.PaperWrong,
         t.PaperWrongAncestorDistinct, t.PaperWrongShared);
       paperWrongAncestorDistinct += t.PaperWrongAncestorDistinct;
-      CheckSelectedCycles(mesh, weights, tc.Kind, test.Genus, check, label);
+      CheckSelectedCycles(mesh, weights, tc.Kind, testing::TotalGenus(test), check, label);
     }
   }
   // The claim: the paper's test fails on some ancestor pair with four distinct ends.

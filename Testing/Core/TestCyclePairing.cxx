@@ -333,7 +333,7 @@ std::vector<double> CurvatureWeights(const PolygonSoup& soup, const SurfaceMesh&
 void TestProjectCycleSets(Checker& check)
 {
   int merged = 0, sets = 0;
-  for (const auto& test : testing::PairingMeshes())
+  for (const auto& test : testing::ValidTestMeshes())
   {
     const SurfaceMesh mesh = BuildSurfaceMesh(test.Soup);
     const std::vector<double> weights[4] = { DirectionWeights(mesh, 0), DirectionWeights(mesh, 1),
@@ -347,7 +347,7 @@ void TestProjectCycleSets(Checker& check)
       cycleSets[w] = ComputeFundamentalCycles(mesh, weights[w], options);
       const std::vector<int> m = testing::CheckCycleSet(check, mesh, cycleSets[w], label);
       const Id n = static_cast<Id>(cycleSets[w].Cycles.size());
-      check(n == 2 * test.Genus, label + ": 2g cycles");
+      check(n == 2 * testing::TotalGenus(test), label + ": 2g cycles");
       check(IsAntisymmetric(m, n) && IntegerDeterminant(m, n) == 1,
         label + ": intersection matrix antisymmetric with determinant 1 (capped surface)");
       const CyclePairing p = PairCycles(m, n);
@@ -382,7 +382,7 @@ void TestProjectCycleSets(Checker& check)
     }
   }
   // Every other tree and selection the project offers: still unimodular and paired.
-  for (const auto& test : testing::PairingMeshes())
+  for (const auto& test : testing::ValidTestMeshes())
   {
     const SurfaceMesh mesh = BuildSurfaceMesh(test.Soup);
     FundamentalCycleOptions variants[4];
@@ -398,14 +398,14 @@ void TestProjectCycleSets(Checker& check)
       const Id n = static_cast<Id>(set.Cycles.size());
       const std::vector<int> m = IntersectionMatrix(mesh, set.Cycles);
       const CyclePairing p = PairCycles(m, n);
-      check(n == 2 * test.Genus && IsAntisymmetric(m, n) && IntegerDeterminant(m, n) == 1 &&
-          p.PerfectMatching && PairsAreOdd(p, m),
+      check(n == 2 * testing::TotalGenus(test) && IsAntisymmetric(m, n) &&
+          IntegerDeterminant(m, n) == 1 && p.PerfectMatching && PairsAreOdd(p, m),
         label + ": 2g cycles, determinant 1, perfect odd pairing");
       ++sets;
     }
   }
   std::printf("%d cycle sets checked, %d of %zu merges mixed\n", sets, merged,
-    2 * testing::PairingMeshes().size());
+    2 * testing::ValidTestMeshes().size());
   check(merged > 0, "some of the project's set pairs merge into mixed bases");
 }
 
