@@ -15,3 +15,23 @@ target_include_directories(BenchContourCrossing PRIVATE "${CMAKE_SOURCE_DIR}/Tes
 target_link_libraries(BenchContourCrossing PRIVATE CurvatureCyclesCore)
 target_compile_options(BenchContourCrossing PRIVATE ${curvaturecycles_warning_flags})
 add_test(NAME Benchmark-ContourCrossingSmoke COMMAND BenchContourCrossing --smoke)
+
+# Issue 5: stage timings of the whole pipeline on generated meshes (BenchMeshes.h), one
+# thread and all cores, peak memory, and the command-line tool's peak memory on 2M faces.
+# Run by hand (README.md, "Performance"); the CTest run is a correctness smoke test on a
+# tiny mesh (2g cycles, identical selections and thread counts) and asserts no time.
+add_executable(BenchPipeline BenchPipeline.cxx)
+target_link_libraries(BenchPipeline PRIVATE CurvatureCyclesCore VTK::CommonCore)
+target_compile_options(BenchPipeline PRIVATE ${curvaturecycles_warning_flags})
+target_compile_definitions(BenchPipeline PRIVATE
+  CURVATURECYCLES_CLI_PATH="$<TARGET_FILE:curvature-cycles>")
+add_dependencies(BenchPipeline curvature-cycles)
+add_test(NAME Benchmark-PipelineSmoke COMMAND BenchPipeline --smoke)
+
+# Optional peer (issue 5): CGAL's Surface_mesh_topology on the same meshes, only where
+# Debian's libcgal-dev is installed. Run by hand; no CTest entry (it only prints timings).
+find_package(CGAL QUIET)
+if (CGAL_FOUND)
+  add_executable(BenchCgalTopology BenchCgalTopology.cxx)
+  target_link_libraries(BenchCgalTopology PRIVATE CurvatureCyclesCore CGAL::CGAL)
+endif ()

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Peer comparison (issue 5, optional, built only where CGAL is found): CGAL's
+// Surface_mesh_topology on the benchmark meshes of BenchMeshes.h, beside this project's
+// cycle stage (Sec. 3) on the same mesh in the same run.
+//
+// CGAL side, on a CGAL::Surface_mesh (its construction is timed apart, as I/O-like set-up):
+//  - reduced map: Curves_on_surface_topology::compute_minimal_quadrangulation(), the
+//    tree-cotree reduction to a minimal quadrangulation;
+//  - shortest non-contractible cycle through a base point (the first halfedge), Euclidean
+//    edge lengths: the representation (its own reduced map) and the query, timed apart.
+// This project: BuildSurfaceMesh (connectivity, timed apart) and ComputeFundamentalCycles
+// with edge-length weights (the 2g cycles, the command line's defaults).
+//
+// Usage: BenchCgalTopology [--mesh NAME]...   (default: genus4 genus100 genus1000)
+// Single-threaded on both sides. Prints a Markdown table.
+#include "BenchMeshes.h"
+
+#include "FundamentalCycles.h"
+#include "SurfaceMesh.h"
+
+#include <CGAL/Curves_on_surface_topology.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace curvaturecycles;
+using namespace curvaturecycles::bench;
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Topology = CGAL::Surface_mesh_topology::Curves_on_surface_topology<Mesh>;
+
+template<typename F>
+double Ms(F&& f)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Mesh ToCgal(const PolygonSoup& soup)
+{
+  Mesh m;
+  m.reserve(soup.NumberOfPoints(), soup.Connectivity.size() / 2 * 3, soup.NumberOfFaces());
+  std::vector<Mesh::Vertex_index> v(soup.NumberOfPoints());
+  for (Id p = 0; p < soup.NumberOfPoints(); ++p)
+  {
+    v[p] = m.add_vertex(
+      Kernel::Point_3(soup.Points[3 * p], soup.Points[3 * p + 1], soup.Points[3 * p + 2]));
+  }
+  std::vector<Mesh::Vertex_index> face;
+  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
+  {
+    face.clear();
+    for (Id c = soup.Offsets[f]; c < soup.Offsets[f + 1]; ++c)
+    {
+      face.push_back(v[soup.Connectivity[c]]);
+    }
+    m.add_face(face);
+  }
+  return m;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::vector<std::string> names;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    if (std::string(argv[i]) == "--mesh")
+    {
+      names.push_back(argv[i + 1]);
+    }
+  }
+  if (names.empty())
+  {
+    names = { "genus4", "genus100", "genus1000" };
+  }
+  std::printf("| mesh | faces | CGAL Surface_mesh build | CGAL reduced map | CGAL shortest-cycle "
+              "representation | CGAL shortest cycle query (edges) | ours: connectivity | ours: "
+              "cycle stage (2g cycles) | reduced map / cycle stage | reduced map / (connectivity "
+              "+ cycle stage) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  int status = 0;
+  for (const std::string& name : names)
+  {
+    const BenchMesh bm = MakeBenchMesh(name);
+    Mesh cgal;
+    const double build = Ms([&] { cgal = ToCgal(bm.Soup); });
+    Topology topology(cgal);
+    const double reduced = Ms([&] { topology.compute_minimal_quadrangulation(false); });
+    const double representation =
+      Ms([&] { topology.compute_shortest_non_contractible_cycle_representation(false); });
+    std::size_t cycleEdges = 0;
+    const CGAL::Surface_mesh_topology::Euclidean_length_weight_functor<Mesh> length(cgal);
+    const double query = Ms(
+      [&]
+      {
+        const auto cycle = topology.compute_shortest_non_contractible_cycle_with_base_point(
+          *cgal.halfedges().begin(), length);
+        cycleEdges = cycle.length();
+      });
+
+    SurfaceMesh mesh;
+    const double connectivity = Ms([&] { mesh = BuildSurfaceMesh(bm.Soup); });
+    std::vector<double> weights(mesh.NumberOfEdges());
+    for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      weights[e] = mesh.EdgeLength(e);
+    }
+    FundamentalCycleOptions options;
+    options.Length = CycleLength::Geometric;
+    CycleSet set;
+    const double cycles = Ms([&] { set = ComputeFundamentalCycles(mesh, weights, options); });
+    if (static_cast<int>(set.Cycles.size()) != 2 * bm.Genus || cycleEdges == 0)
+    {
+      status = 1;
+    }
+    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.1f (%zu) | %.0f | %.0f | %.1fx | %.1fx |\n",
+      name.c_str(), bm.Soup.NumberOfFaces(), build, reduced, representation, query, cycleEdges,
+      connectivity, cycles, reduced / cycles, reduced / (connectivity + cycles));
+    std::fflush(stdout);
+  }
+  return status;
+}
