@@ -27,4 +27,44 @@ target_compile_definitions(CurvatureCyclesCxxTests PRIVATE
 target_include_directories(CurvatureCyclesCxxTests PRIVATE
   "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_SOURCE_DIR}/Testing/Core")
 target_compile_options(CurvatureCyclesCxxTests PRIVATE ${curvaturecycles_warning_flags})
+
+# Image regression tests: vtkRegressionTestImage against Testing/Data/Baseline/<Test>.png
+# (no NO_VALID). TestCyclesPicture draws the scene of curvature-cycles --png
+# (Filters/CLI/CliRender.cxx). Debian's VTK renders through X only, so the tests run under
+# xvfb-run; without it they are skipped (return code 125, as VTK's skipped tests).
+find_package(VTK 9.1 REQUIRED COMPONENTS TestingRendering RenderingOpenGL2 RenderingCore IOImage)
+find_program(CURVATURECYCLES_XVFB_RUN xvfb-run)
+if (CURVATURECYCLES_XVFB_RUN)
+  set(_vtk_test_cxx_pre_args "${CURVATURECYCLES_XVFB_RUN}" -a -s "-screen 0 1024x768x24")
+else ()
+  message(WARNING "xvfb-run not found: the image tests will be skipped (apt-get install xvfb xauth)")
+  # No ';' in the script: the command goes through CMake lists.
+  set(_vtk_test_cxx_pre_args bash -c
+    "echo 'xvfb-run not found (apt-get install xvfb xauth): image test skipped' >&2 && exit 125"
+    skipped)
+endif ()
+set(image_tests
+  TestCyclesPicture.cxx,NO_DATA
+  TestDecompositionPicture.cxx,NO_DATA
+  )
+vtk_add_test_cxx(CurvatureCyclesImageTests image_test_list ${image_tests})
+unset(_vtk_test_cxx_pre_args)
+vtk_test_cxx_executable(CurvatureCyclesImageTests image_test_list RENDERING_FACTORY
+  "${CMAKE_SOURCE_DIR}/Filters/vtkCurvatureCyclesConversion.cxx"
+  "${CMAKE_SOURCE_DIR}/Filters/CLI/CliRender.cxx")
+target_link_libraries(CurvatureCyclesImageTests PRIVATE CurvatureCyclesCore
+  VTK::TestingRendering VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::IOXML)
+vtk_module_autoinit(TARGETS CurvatureCyclesImageTests MODULES VTK::RenderingOpenGL2)
+target_compile_definitions(CurvatureCyclesImageTests PRIVATE
+  "CURVATURECYCLES_TEST_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Testing/Data\"")
+target_include_directories(CurvatureCyclesImageTests PRIVATE
+  "${CMAKE_SOURCE_DIR}/Filters" "${CMAKE_SOURCE_DIR}/Filters/CLI" "${CMAKE_SOURCE_DIR}/Testing/Core")
+target_compile_options(CurvatureCyclesImageTests PRIVATE ${curvaturecycles_warning_flags})
+foreach (test IN ITEMS TestCyclesPicture TestDecompositionPicture)
+  # xvfb-run -a picks a free display by trial: one image test at a time.
+  set_tests_properties(CurvatureCycles::FiltersCxx-${test} PROPERTIES
+    RESOURCE_LOCK curvaturecycles_xvfb
+    TIMEOUT 120)
+endforeach ()
+# After every test that names DATA{} files.
 ExternalData_add_target(CurvatureCyclesData)
