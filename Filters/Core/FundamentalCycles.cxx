@@ -99,8 +99,16 @@ std::vector<Cycle> BoundaryLoopCycles(const SurfaceMesh& mesh)
 std::vector<EdgeRole> ClassifyEdges(const SurfaceMesh& mesh, const RootedTree& tree,
   const Multigraph& cograph, const std::vector<Id>& generators)
 {
-  const std::vector<unsigned char> bridge = FindBridges(cograph, {});
+  // Dangling edges are bridges and no cycle uses them, so the other bridges are those of
+  // the 2-core left after shaving: a search over it alone, which is the cut graph, small
+  // next to the cograph (Fig. 4).
   const std::vector<unsigned char> dangling = FindDanglingEdges(cograph);
+  std::vector<unsigned char> core(dangling.size());
+  for (size_t e = 0; e < core.size(); ++e)
+  {
+    core[e] = dangling[e] ? 0 : 1;
+  }
+  const std::vector<unsigned char> bridge = FindBridges(cograph, core);
   std::vector<EdgeRole> roles(mesh.NumberOfEdges(), EdgeRole::Ignored);
   for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
   {

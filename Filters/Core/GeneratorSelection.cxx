@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "GeneratorSelection.h"
 
+#include "RadixSort.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -72,9 +74,14 @@ std::vector<Id> SelectGeneratorsByRepeatedBridges(
 std::vector<Id> SelectGeneratorsByMatroid(
   const Multigraph& cograph, const std::vector<double>& length)
 {
-  std::vector<Id> edges = PresentEdges(cograph);
-  const ShorterCycle shorter{ length };
-  std::sort(edges.begin(), edges.end(), [&](Id a, Id b) { return shorter(b, a); });
+  // Longest first, ties by higher id: the reverse of the (length, id) order, which a stable
+  // radix sort of the ids listed ascending gives (RadixSort.h).
+  std::vector<KeyedId> edges;
+  for (Id e : PresentEdges(cograph))
+  {
+    edges.push_back({ OrderedKey(length[e]), e });
+  }
+  RadixSortByKey(edges);
   std::vector<Id> up(cograph.NumberOfNodes);
   std::iota(up.begin(), up.end(), 0);
   auto find = [&](Id x) {
@@ -86,8 +93,9 @@ std::vector<Id> SelectGeneratorsByMatroid(
     return x;
   };
   std::vector<Id> chosen;
-  for (Id e : edges)
+  for (auto it = edges.rbegin(); it != edges.rend(); ++it)
   {
+    const Id e = it->Value;
     const Id a = find(cograph.Ends[e][0]), b = find(cograph.Ends[e][1]);
     if (a == b)
     {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SpanningTree.h"
 
+#include "RadixSort.h"
+
 #include <algorithm>
 #include <numeric>
 #include <queue>
@@ -40,18 +42,19 @@ std::vector<Id> ChooseRoots(const SurfaceMesh& mesh, const std::vector<Id>& want
 void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, RootedTree& t)
 {
   const Id ne = mesh.NumberOfEdges();
-  std::vector<Id> order;
+  // (weight, edge id) order by a stable radix sort of ids listed ascending (RadixSort.h).
+  std::vector<KeyedId> order;
   order.reserve(ne);
   for (Id e = 0; e < ne; ++e)
   {
     if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
     {
-      order.push_back(e);
+      order.push_back({ w.empty() ? 0 : OrderedKey(w[e]), e });
     }
   }
   if (!w.empty())
   {
-    std::stable_sort(order.begin(), order.end(), [&](Id a, Id b) { return w[a] < w[b]; });
+    RadixSortByKey(order);
   }
   std::vector<Id> up(mesh.NumberOfPoints);
   std::iota(up.begin(), up.end(), 0);
@@ -63,8 +66,9 @@ void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, 
     }
     return x;
   };
-  for (Id e : order)
+  for (const KeyedId& item : order)
   {
+    const Id e = item.Value;
     const Id a = find(mesh.EdgeVertices[e][0]), b = find(mesh.EdgeVertices[e][1]);
     if (a != b)
     {
@@ -72,7 +76,31 @@ void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, 
       t.InTree[e] = 1;
     }
   }
-  // Hang each tree from its root by a walk over tree edges in rotation order.
+  // Hang each tree from its root: breadth-first over a compressed list of the tree edges
+  // (walking the rotation of every vertex costs a random access per half-edge). The parents
+  // depend only on the tree and the root, not on the order of the visit.
+  const Id nv = mesh.NumberOfPoints;
+  std::vector<Id> start(static_cast<size_t>(nv) + 1, 0);
+  for (Id e = 0; e < ne; ++e)
+  {
+    if (t.InTree[e])
+    {
+      ++start[mesh.EdgeVertices[e][0] + 1];
+      ++start[mesh.EdgeVertices[e][1] + 1];
+    }
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::array<Id, 2>> incident(start[nv]); // {edge, other end}
+  std::vector<Id> fill(start.begin(), start.end() - 1);
+  for (Id e = 0; e < ne; ++e)
+  {
+    if (t.InTree[e])
+    {
+      const auto [a, b] = mesh.EdgeVertices[e];
+      incident[fill[a]++] = { e, b };
+      incident[fill[b]++] = { e, a };
+    }
+  }
   std::vector<Id> queue;
   for (Id r : t.Roots)
   {
@@ -85,20 +113,16 @@ void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, 
     for (size_t qi = 0; qi < queue.size(); ++qi)
     {
       const Id v = queue[qi];
-      const Id h0 = mesh.VertexHalfEdge[v];
-      Id h = h0;
-      do
+      for (Id i = start[v]; i < start[v + 1]; ++i)
       {
-        const Id e = mesh.HalfEdgeEdge[h];
-        const Id x = mesh.Target(h);
-        if (t.InTree[e] && e != t.ParentEdge[v])
+        const auto [e, x] = incident[i];
+        if (e != t.ParentEdge[v])
         {
           t.Parent[x] = v;
           t.ParentEdge[x] = e;
           queue.push_back(x);
         }
-        h = mesh.RotateCcw(h);
-      } while (h != h0);
+      }
     }
   }
 }

@@ -11,9 +11,22 @@ TreeLca::TreeLca(const RootedTree& tree)
 {
   const Id n = static_cast<Id>(tree.Preorder.size());
   this->Position.assign(tree.Parent.size(), NoId);
+  this->DepthAt.resize(n);
   for (Id i = 0; i < n; ++i)
   {
     this->Position[tree.Preorder[i]] = i;
+    this->DepthAt[i] = tree.Depth[tree.Preorder[i]];
+  }
+  this->PrefixMin.resize(n);
+  this->SuffixMin.resize(n);
+  for (Id i = 0; i < n; ++i)
+  {
+    this->PrefixMin[i] = i % Block == 0 ? i : this->Shallower(this->PrefixMin[i - 1], i);
+  }
+  for (Id i = n - 1; i >= 0; --i)
+  {
+    this->SuffixMin[i] =
+      (i + 1) % Block == 0 || i == n - 1 ? i : this->Shallower(i, this->SuffixMin[i + 1]);
   }
   const Id blocks = (n + Block - 1) / Block;
   std::vector<Id> level(blocks);
@@ -36,9 +49,7 @@ TreeLca::TreeLca(const RootedTree& tree)
 
 Id TreeLca::Shallower(Id p, Id q) const
 {
-  const Id dp = this->Tree.Depth[this->Tree.Preorder[p]];
-  const Id dq = this->Tree.Depth[this->Tree.Preorder[q]];
-  return dq < dp ? q : p;
+  return this->DepthAt[q] < this->DepthAt[p] ? q : p;
 }
 
 Id TreeLca::ScanMin(Id first, Id last) const
@@ -65,13 +76,17 @@ Id TreeLca::Query(Id u, Id v) const
   ++l; // range (pos u, pos v]
   const Id bl = l / Block, br = r / Block;
   Id best;
-  if (br - bl <= 1)
+  if (br == bl)
   {
     best = this->ScanMin(l, r);
   }
   else
   {
-    best = this->Shallower(this->ScanMin(l, (bl + 1) * Block - 1), this->ScanMin(br * Block, r));
+    // Any shallowest position in the range is a child of the LCA: ties need no order.
+    best = this->Shallower(this->SuffixMin[l], this->PrefixMin[r]);
+  }
+  if (br - bl > 1)
+  {
     const Id first = bl + 1, count = br - bl - 1;
     Id k = 0;
     while ((Id(2) << k) <= count)

@@ -6,7 +6,8 @@
  * LCA by range minimum over the preorder: for u before v in preorder (u != v), lca(u, v)
  * is the parent of the shallowest vertex in preorder positions (pos u, pos v]. The range
  * minimum uses a sparse table over blocks of 32 entries, so memory stays O(n) for meshes
- * of millions of vertices; a query is O(1) table look-ups plus two short scans.
+ * of millions of vertices, plus in-block prefix and suffix minima: a query spanning two or
+ * more blocks is O(1) look-ups, one inside a block a scan of at most 32 contiguous depths.
  */
 #ifndef curvaturecycles_TreeLca_h
 #define curvaturecycles_TreeLca_h
@@ -29,6 +30,9 @@ private:
   static constexpr Id Block = 32;
   const RootedTree& Tree;
   std::vector<Id> Position; ///< preorder position of each vertex
+  std::vector<Id> DepthAt;  ///< depth of the vertex at each preorder position (contiguous)
+  std::vector<Id> PrefixMin; ///< shallowest position from the start of its block to here
+  std::vector<Id> SuffixMin; ///< shallowest position from here to the end of its block
   std::vector<std::vector<Id>> Table; ///< Table[k][b]: shallowest position in blocks b..b+2^k-1
   Id Shallower(Id p, Id q) const;
   Id ScanMin(Id first, Id last) const;
