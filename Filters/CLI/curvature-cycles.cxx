@@ -128,7 +128,8 @@ void Configure(vtkFundamentalCycles* f, const Options& o)
   f->SetWeightMode(o.Weights == "uniform" ? vtkFundamentalCycles::UNIFORM_WEIGHTS
                                           : vtkFundamentalCycles::EDGE_LENGTH_WEIGHTS);
   f->SetLengthMeasure(o.Length == "hops" ? vtkFundamentalCycles::HOP_LENGTH
-                                         : vtkFundamentalCycles::GEOMETRIC_LENGTH);
+      : o.Length == "weighted"            ? vtkFundamentalCycles::WEIGHTED_LENGTH
+                                          : vtkFundamentalCycles::GEOMETRIC_LENGTH);
   f->SetSelectionMethod(o.Selection == "paper" ? vtkFundamentalCycles::REPEATED_BRIDGES_SELECTION
                                                : vtkFundamentalCycles::MATROID_SELECTION);
   f->SetTighten(o.Tighten);
@@ -233,9 +234,9 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkFundamentalCycles> second = o.Merge ? cycleSet("max") : nullptr;
   const int ok = cycles->GetExecutive()->Update() && (!second || second->GetExecutive()->Update());
   vtkPolyData* topology = cycles->GetOutput(0);
-  const bool anyOutput = topology->GetFieldData()->GetArray("Genus") != nullptr;
-  if (!ok && !anyOutput)
+  if (!ok)
   {
+    // No component could be processed (a partial result is exit status 3 below).
     return Fail(log.Errors.empty() ? "cycle computation failed" : log.Errors.front());
   }
   vtkPolyData* result = topology;

@@ -77,6 +77,27 @@ void CheckTighteningShortens(Checker& check)
   check(moves > 0 && tightTotal < total, "BFS cycles on a torus get shorter when tightened");
 }
 
+/** A genus-120 plate (a 12 x 10 grid of holes): 240 cycles forming a basis. */
+void CheckHighGenus(Checker& check)
+{
+  std::vector<std::array<int, 2>> holes;
+  for (int i = 0; i < 12; ++i)
+  {
+    for (int j = 0; j < 10; ++j)
+    {
+      holes.push_back({ 2 + 3 * i, 2 + 3 * j });
+    }
+  }
+  const SurfaceMesh m = BuildSurfaceMesh(HolePlate(38, 32, holes, true, 5));
+  check(m.Components.size() == 1 && m.Components[0].Genus == 120, "genus-120 plate topology");
+  for (SelectionMethod sel : { SelectionMethod::Matroid, SelectionMethod::RepeatedBridges })
+  {
+    FundamentalCycleOptions o;
+    o.Selection = sel;
+    CheckCycleSet(check, m, ComputeFundamentalCycles(m, {}, o), "genus-120 plate");
+  }
+}
+
 } // namespace
 
 int main()
@@ -87,5 +108,6 @@ int main()
     CheckAllOptions(check, t);
   }
   CheckTighteningShortens(check);
+  CheckHighGenus(check);
   return check.Result("TestFundamentalCyclesCore");
 }

@@ -92,5 +92,61 @@ check("non-orientable" in stderr, "the band is named non-orientable on stderr")
 check([c["valid"] for c in report["components"]] == [True, False] and len(report["cycles"]) == 2,
       "torus cycles kept, band skipped")
 
+# Truncated or malformed files of every format: exit 1 and one line, never a crash (VTK's
+# PLY reader crashes on these, so the command line checks PLY and STL files first).
+def truncated(name, size, suffix):
+    path = os.path.join(TMP, "truncated-" + name)
+    with open(os.path.join(DATA, name), "rb") as f, open(path, "wb") as g:
+        g.write(f.read()[:size] + suffix)
+    return path
+
+
+for path, reason in ((truncated("bounded.ply", 300000, b""), "PLY file ends"),
+                     (truncated("sphere.stl", 50000, b""), "binary STL announces 3608 triangles"),
+                     (truncated("genus3.off", 400000, b""), "file ends after"),
+                     (truncated("multi.vtp", 100000, b""), "rror"),
+                     (truncated("eight.obj", 1000, b"\nf 1 x 2\n"), "Error reading 'f'")):
+    rc, stdout, stderr = run(path, "-o", os.path.join(TMP, "x.vtp"))
+    check(rc == 1 and len(stderr.strip().splitlines()) == 1 and reason in stderr,
+          "%s: exit 1 with one line naming '%s' (rc %d, %r)" % (os.path.basename(path), reason, rc, stderr[:300]))
+
+# Curvature weights, pairing and merging (Sec. 5 and 4) from the command line.
+for w in ("min", "max"):
+    rc, stdout, _ = run(os.path.join(DATA, "eight.obj"), "-o", os.path.join(TMP, "w.vtp"), "--json", "--weights", w)
+    check(rc == 0 and len(json.loads(stdout)["cycles"]) == 4, "--weights " + w)
+rc, stdout, _ = run(os.path.join(DATA, "genus3.off"), "-o", os.path.join(TMP, "p.vtp"), "--json", "--pair")
+report = json.loads(stdout)
+matrix = report["intersection_matrix"]
+check(rc == 0 and len(matrix) == 6 and all(matrix[i][j] == -matrix[j][i] for i in range(6) for j in range(6)),
+      "--pair: antisymmetric 6 x 6 intersection matrix")
+check(all(abs(matrix[c["id"]][c["paired_cycle"]]) == 1 for c in report["cycles"]), "--pair: partners cross once")
+rc, stdout, _ = run(os.path.join(DATA, "eight.obj"), "-o", os.path.join(TMP, "m.vtp"), "--json", "--merge")
+report = json.loads(stdout)
+check(rc == 0 and report["merged"] and sorted(c["source_set"] for c in report["cycles"]) == [0, 0, 1, 1],
+      "--merge: two min and two max cycles merged")
+rc, _, stderr = run(os.path.join(DATA, "eight.obj"), "--pair", "--merge-points")
+check(rc == 1 and "repair it first" in stderr, "--pair refuses repaired point ids")
+
+# Repairs from the command line: a bowtie of two tori sharing one point is split.
+with open(os.path.join(DATA, "torus.off")) as f:
+    lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
+nv, nf, _ = map(int, lines[1].split())
+verts, faces = lines[2:2 + nv], lines[2 + nv:2 + nv + nf]
+xs = [float(v.split()[0]) for v in verts]
+right = max(range(nv), key=lambda i: xs[i])
+shift = 2 * xs[right]  # the second torus, mirrored, touches the first at `right`
+verts2 = ["%s %s %s" % (shift - float(v.split()[0]), v.split()[1], v.split()[2]) for v in verts]
+mirror = {i: (right if i == right else nv + i) for i in range(nv)}
+faces2 = ["3 " + " ".join(str(mirror[int(k)]) for k in reversed(fl.split()[1:])) for fl in faces]
+bowtie = os.path.join(TMP, "bowtie.off")
+with open(bowtie, "w") as f:
+    f.write("OFF\n%d %d 0\n%s\n%s\n" % (2 * nv, 2 * nf, "\n".join(verts + verts2), "\n".join(faces + faces2)))
+rc, stdout, stderr = run(bowtie, "-o", os.path.join(TMP, "bow.vtp"), "--json")
+check(rc == 1 and "non-manifold vertices" in stderr, "bowtie refused (rc %d)" % rc)
+rc, stdout, stderr = run(bowtie, "-o", os.path.join(TMP, "bow.vtp"), "--json", "--split-non-manifold")
+report = json.loads(stdout) if stdout else {"components": [], "cycles": [], "repairs": []}
+check(rc == 0 and [c["genus"] for c in report["components"]] == [1, 1] and len(report["cycles"]) == 4
+      and any("split 1 non-manifold points" in r for r in report["repairs"]), "bowtie split: two tori")
+
 print("TestCommandLine.py: %d failures" % len(failures))
 sys.exit(1 if failures else 0)
