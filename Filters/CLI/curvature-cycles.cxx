@@ -71,45 +71,33 @@ std::string Extension(const std::string& path)
   return ext;
 }
 
+template <typename ReaderT>
+vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
+{
+  auto r = vtkSmartPointer<ReaderT>::New();
+  r->SetFileName(path.c_str());
+  return r;
+}
+
 /** A reader for the file's extension, or null. */
 vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
 {
+  using Factory = vtkSmartPointer<vtkAlgorithm> (*)(const std::string&);
+  static const std::pair<const char*, Factory> readers[] = {
+    { "vtp", &NewReader<vtkXMLPolyDataReader> },
+    { "vtk", &NewReader<vtkPolyDataReader> },
+    { "obj", &NewReader<vtkOBJReader> },
+    { "ply", &NewReader<vtkPLYReader> },
+    { "stl", &NewReader<vtkSTLReader> },
+    { "off", &NewReader<vtkOFFReader> },
+  };
   const std::string ext = Extension(path);
-  if (ext == "vtp")
+  for (const auto& [name, make] : readers)
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
-  }
-  if (ext == "vtk")
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
-  }
-  if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
-  }
-  if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
-  }
-  if (ext == "stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
-  }
-  if (ext == "off")
-  {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    return r;
+    if (ext == name)
+    {
+      return make(path);
+    }
   }
   return nullptr;
 }
