@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Run the private ParaView 5.11 made by Plugin/setup-paraview.sh.
 #
-#   Plugin/pvpython.sh [args...]             pvpython --force-offscreen-rendering args...
-#   Plugin/pvpython.sh --pvbatch [args...]   pvbatch --force-offscreen-rendering args...
+#   Plugin/pvpython.sh [args...]             pvpython args...
+#   Plugin/pvpython.sh --pvbatch [args...]   pvbatch args...
 #   Plugin/pvpython.sh --exe NAME [args...]  any program of the prefix (paraview, pvserver)
+#
+# pvpython and pvbatch get --force-offscreen-rendering when DISPLAY is empty (enough for
+# pipelines; pictures need an X server, e.g. xvfb-run, since Debian's ParaView renders
+# through GLX). With a display the flag is left out: under Xvfb it made about one run in
+# three abort with "bad X server connection".
 #
 # Why a wrapper: the unpacked prefix is not known to the dynamic linker. Without
 # LD_LIBRARY_PATH pointing at it, pvpython resolves some libraries and Python modules from the
@@ -20,7 +25,8 @@ cache="${CURVATURECYCLES_CACHE:-${HOME}/.cache/curvaturecycles}"
 prefix="${CURVATURECYCLES_PARAVIEW_PREFIX:-${cache}/paraview-prefix}"
 
 exe=pvpython
-offscreen=(--force-offscreen-rendering)
+offscreen=()
+[ -n "${DISPLAY:-}" ] || offscreen=(--force-offscreen-rendering)
 case "${1:-}" in
   --pvbatch)
     exe=pvbatch

@@ -40,9 +40,33 @@ if (CURVATURECYCLES_XVFB_RUN)
     ENVIRONMENT "CURVATURECYCLES_PARAVIEW_PREFIX=${curvaturecycles_paraview_prefix}"
     TIMEOUT 180
     LABELS "paraview")
+  # Examples/ParaView/paper_figures.py: the paper's figure types (Fig. 1, 2/4, 6, 7) as PNGs,
+  # each checked to exist, have its size and not be blank (TestPaperFigures.sh).
+  add_test(NAME CurvatureCycles.Example.ParaView.paper_figures
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestPaperFigures.sh"
+      "$<TARGET_FILE:CurvatureCycles>" "${PROJECT_SOURCE_DIR}/Testing/Data"
+      "${CMAKE_CURRENT_BINARY_DIR}/PaperFigures")
+  set_tests_properties(CurvatureCycles.Example.ParaView.paper_figures PROPERTIES
+    ENVIRONMENT "${curvaturecycles_plugin_env}"
+    TIMEOUT 300
+    LABELS "paraview;example")
+  # The example picture (Examples/ParaView): tubes colored by pair, one hue per pair.
+  foreach (case IN ITEMS "torus.off|1" "genus3.off|3" "multi.vtp|3")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 mesh)
+    list(GET case 1 pairs)
+    add_test(NAME CurvatureCycles.Example.ParaView.cycles_picture.${mesh}
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestCyclesPicture.sh"
+        "$<TARGET_FILE:CurvatureCycles>" "${PROJECT_SOURCE_DIR}/Testing/Data/${mesh}" "${pairs}"
+        "${CMAKE_CURRENT_BINARY_DIR}/Pictures/${mesh}.png")
+    set_tests_properties(CurvatureCycles.Example.ParaView.cycles_picture.${mesh} PROPERTIES
+      ENVIRONMENT "${curvaturecycles_plugin_env}"
+      TIMEOUT 180
+      LABELS "paraview;example")
+  endforeach ()
 else ()
-  message(WARNING "xvfb-run not found: CurvatureCycles.Plugin.GuiLoad is not registered "
-    "(apt-get install xvfb xauth).")
+  message(WARNING "xvfb-run not found: CurvatureCycles.Plugin.GuiLoad and the example "
+    "pictures are not registered (apt-get install xvfb xauth).")
 endif ()
 
 # The pipeline under `mpiexec -np 2 pvbatch` against a serial pvpython run of the same

@@ -18,7 +18,7 @@ with open("${found}", "w") as f:
     f.write(" ".join(n for n in names if hasattr(simple, n)))
 PY
 PV_PLUGIN_PATH="${plugins}" XDG_RUNTIME_DIR="${work}" \
-  xvfb-run -a -s "-screen 0 1024x768x24" \
+  bash "${here}/run-under-xvfb.sh" \
   bash "${here}/../pvpython.sh" --exe paraview --script="${work}/list_proxies.py" --exit
 expected="OFFReader CurvatureFrame CurvatureEdgeWeights FundamentalCycles CyclePairing"
 got="$(cat "${found}" 2> /dev/null || echo "(the GUI ran no script)")"

@@ -1,0 +1,48 @@
+"""Checks a picture made by Examples/ParaView/cycles_picture.py: the requested size, and
+tubes of at least N distinct hues (one per cycle pair: Rainbow Uniform over PairId), so a
+picture without cycles, with cycles hidden inside the surface or colored by one value fails.
+
+    pvpython CheckCyclesPicture.py picture.png WIDTH HEIGHT PAIRS
+"""
+
+import colorsys
+import sys
+
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+BINS = 36  # hue histogram bins of 10 degrees
+MIN_PIXELS = 40  # a populated bin: a tube seen over a few pixels, not anti-aliasing noise
+
+
+def hue_clusters(rgb):
+    counts = [0] * BINS
+    for r, g, b in rgb:
+        h, s, v = colorsys.rgb_to_hsv(r / 255.0, g / 255.0, b / 255.0)
+        if s > 0.5 and v > 0.3:  # the grey surface and blue-grey background are below 0.5
+            counts[int(h * BINS) % BINS] += 1
+    populated = [c >= MIN_PIXELS for c in counts]
+    if all(populated):
+        return 1, counts
+    # Clusters: runs of consecutive populated bins on the hue circle (bin -1 is bin 35).
+    return sum(1 for i in range(BINS) if populated[i] and not populated[i - 1]), counts
+
+
+def main(path, width, height, pairs):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    dims = image.GetDimensions()
+    if (dims[0], dims[1]) != (width, height):
+        raise AssertionError("%s is %dx%d, expected %dx%d" % (path, dims[0], dims[1], width, height))
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
+    clusters, counts = hue_clusters(pixels.tolist())
+    if clusters < pairs:
+        raise AssertionError("%s shows tubes in %d hues, expected one per pair (%d); hue "
+                             "histogram %s" % (path, clusters, pairs, counts))
+    print("ok %s: %dx%d, %d hue clusters for %d pairs" % (path, width, height, clusters, pairs))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]))
