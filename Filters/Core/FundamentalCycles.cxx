@@ -141,8 +141,23 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
     return CycleSet();
   }
   const Multigraph cograph = BuildCograph(mesh, result.Tree);
-  result.CandidateLength =
-    CandidateCycleLengths(mesh, result.Tree, options.Length == CycleLength::Geometric);
+  if (options.Length == CycleLength::Weighted)
+  {
+    // Sec. 3.3 with the tree distance replaced by a weighted one: candidates that follow
+    // the guiding field are short, so the greedy of Sec. 3.4 prefers aligned cycles.
+    std::vector<double> cost(mesh.NumberOfEdges());
+    for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      const double w = edgeWeights.empty() ? 0.0 : edgeWeights[e];
+      cost[e] = mesh.EdgeLength(e) * (options.WeightEpsilon + w);
+    }
+    result.CandidateLength = CandidateCycleCosts(mesh, result.Tree, cost);
+  }
+  else
+  {
+    result.CandidateLength =
+      CandidateCycleLengths(mesh, result.Tree, options.Length == CycleLength::Geometric);
+  }
   if (!report(0.5))
   {
     return CycleSet();

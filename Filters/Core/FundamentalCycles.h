@@ -21,8 +21,9 @@ namespace curvaturecycles
 /** How a candidate cycle is measured (Sec. 3.3). */
 enum class CycleLength
 {
-  Hops,     ///< number of edges: 1 + d(a) + d(b) - 2 d(lca)
-  Geometric ///< Euclidean length along T plus the edge
+  Hops,      ///< number of edges: 1 + d(a) + d(b) - 2 d(lca)
+  Geometric, ///< Euclidean length along T plus the edge
+  Weighted   ///< sum of length * (WeightEpsilon + weight) over the cycle: prefers aligned cycles
 };
 
 /** How the 2g generators are chosen among the candidates (Sec. 3.4). */
@@ -58,6 +59,9 @@ struct FundamentalCycleOptions
 {
   TreeKind Tree = TreeKind::MinimumSpanning;
   CycleLength Length = CycleLength::Hops;
+  /** Weighted: edge cost length * (WeightEpsilon + weight), in the units of the weights (the
+   * angle weights of Sec. 5 are radians in [0, pi/2]); > 0 so aligned edges still count. */
+  double WeightEpsilon = 0.1;
   SelectionMethod Selection = SelectionMethod::Matroid;
   bool Tighten = true;       ///< triangle shortcut to a fixed point (Sec. 3.3)
   bool WiderTightening = true; ///< also shortcut through vertex stars (homotopy preserving)

@@ -120,4 +120,35 @@ std::vector<double> CandidateCycleLengths(const SurfaceMesh& mesh, const RootedT
   return length;
 }
 
+std::vector<double> TreeDistances(const RootedTree& tree, const std::vector<double>& edgeCost)
+{
+  std::vector<double> distance(tree.Parent.size(), 0.0);
+  for (Id v : tree.Preorder)
+  {
+    if (tree.Parent[v] != NoId)
+    {
+      distance[v] = distance[tree.Parent[v]] + edgeCost[tree.ParentEdge[v]];
+    }
+  }
+  return distance;
+}
+
+std::vector<double> CandidateCycleCosts(const SurfaceMesh& mesh, const RootedTree& tree,
+  const std::vector<double>& edgeCost)
+{
+  const TreeLca lca(tree);
+  const std::vector<double> distance = TreeDistances(tree, edgeCost);
+  std::vector<double> cost(mesh.NumberOfEdges(), 0.0);
+  for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const Id a = mesh.EdgeVertices[e][0], b = mesh.EdgeVertices[e][1];
+    if (tree.InTree[e] || !mesh.Components[mesh.VertexComponent[a]].Valid())
+    {
+      continue;
+    }
+    cost[e] = edgeCost[e] + distance[a] + distance[b] - 2.0 * distance[lca.Query(a, b)];
+  }
+  return cost;
+}
+
 } // namespace curvaturecycles

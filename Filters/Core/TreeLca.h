@@ -43,6 +43,16 @@ private:
 std::vector<double> CandidateCycleLengths(const SurfaceMesh& mesh, const RootedTree& tree,
   bool geometric);
 
+/** Distance from the root along T when edge e costs edgeCost[e] (one per mesh edge):
+ * accumulated over the preorder, parents first; 0 at roots and outside valid components. */
+std::vector<double> TreeDistances(const RootedTree& tree, const std::vector<double>& edgeCost);
+
+/** Sec. 3.3 with any additive edge cost, still O(1) per candidate: the cost of the cycle of
+ * non-tree edge e is edgeCost[e] + D(a) + D(b) - 2 D(lca), D = TreeDistances (the paper's
+ * "replacing the node depth by the distance from the root"). Tree and ignored edges get 0. */
+std::vector<double> CandidateCycleCosts(const SurfaceMesh& mesh, const RootedTree& tree,
+  const std::vector<double>& edgeCost);
+
 } // namespace curvaturecycles
 
 #endif

@@ -3,6 +3,7 @@ set(core_tests
   TestSurfaceMesh
   TestCographBridges
   TestTreeLca
+  TestWeightedCycleLength
   TestGeneratorSelection
   TestFundamentalCyclesCore
   TestContourCrossing
