@@ -327,7 +327,9 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self, const PreparedM
   FundamentalCycleOptions options;
   options.Tree = static_cast<TreeKind>(self->GetTreeType());
   options.Length = self->GetLengthMeasure() == vtkFundamentalCycles::HOP_LENGTH ? CycleLength::Hops
+    : self->GetLengthMeasure() == vtkFundamentalCycles::WEIGHTED_LENGTH        ? CycleLength::Weighted
                                                                                : CycleLength::Geometric;
+  options.WeightEpsilon = self->GetWeightedLengthEpsilon();
   options.Selection = self->GetSelectionMethod() == vtkFundamentalCycles::MATROID_SELECTION
     ? SelectionMethod::Matroid
     : SelectionMethod::RepeatedBridges;
@@ -409,8 +411,12 @@ void vtkFundamentalCycles::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TreeType: " << TreeTypeName(this->TreeType) << "\n";
   os << indent << "WeightMode: " << (this->WeightMode == UNIFORM_WEIGHTS ? "Uniform" : "EdgeLength")
      << "\n";
-  os << indent << "LengthMeasure: " << (this->LengthMeasure == HOP_LENGTH ? "Hops" : "Geometric")
+  os << indent << "LengthMeasure: "
+     << (this->LengthMeasure == HOP_LENGTH     ? "Hops"
+            : this->LengthMeasure == WEIGHTED_LENGTH ? "Weighted"
+                                                     : "Geometric")
      << "\n";
+  os << indent << "WeightedLengthEpsilon: " << this->WeightedLengthEpsilon << "\n";
   os << indent << "SelectionMethod: "
      << (this->SelectionMethod == MATROID_SELECTION ? "Matroid" : "RepeatedBridges") << "\n";
   os << indent << "Tighten: " << this->Tighten << "\n";

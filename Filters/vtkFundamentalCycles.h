@@ -71,7 +71,8 @@ public:
   enum LengthMeasures
   {
     HOP_LENGTH = 0,
-    GEOMETRIC_LENGTH = 1
+    GEOMETRIC_LENGTH = 1,
+    WEIGHTED_LENGTH = 2
   };
   enum SelectionMethods
   {
@@ -115,12 +116,27 @@ public:
   ///@{
   /**
    * How candidate cycles are measured before selection (Sec. 3.3): number of edges
-   * (Hops, the paper's default) or Euclidean length along T (Geometric, default here).
+   * (Hops, the paper's default), Euclidean length along T (Geometric, default here), or
+   * Weighted: the sum over the cycle's edges of length * (WeightedLengthEpsilon + edge
+   * weight), still O(1) per candidate by LCA, so that the selection prefers cycles along the
+   * guiding field. Weighted uses the weights of the minimum spanning tree (the EdgeWeights
+   * array or WeightMode); with Uniform weights or another tree it ranks like Geometric.
    */
-  vtkSetClampMacro(LengthMeasure, int, HOP_LENGTH, GEOMETRIC_LENGTH);
+  vtkSetClampMacro(LengthMeasure, int, HOP_LENGTH, WEIGHTED_LENGTH);
   vtkGetMacro(LengthMeasure, int);
   void SetLengthMeasureToHops() { this->SetLengthMeasure(HOP_LENGTH); }
   void SetLengthMeasureToGeometric() { this->SetLengthMeasure(GEOMETRIC_LENGTH); }
+  void SetLengthMeasureToWeighted() { this->SetLengthMeasure(WEIGHTED_LENGTH); }
+  ///@}
+
+  ///@{
+  /**
+   * The epsilon of LengthMeasure Weighted, in the units of the edge weights (radians for
+   * vtkCurvatureEdgeWeights' angles in [0, pi/2]): an edge costs length * (epsilon +
+   * weight), so perfectly aligned edges still count their length. Default 0.1.
+   */
+  vtkSetClampMacro(WeightedLengthEpsilon, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkGetMacro(WeightedLengthEpsilon, double);
   ///@}
 
   ///@{
@@ -218,6 +234,7 @@ private:
   int TreeType = MINIMUM_SPANNING_TREE;
   int WeightMode = EDGE_LENGTH_WEIGHTS;
   int LengthMeasure = GEOMETRIC_LENGTH;
+  double WeightedLengthEpsilon = 0.1;
   int SelectionMethod = MATROID_SELECTION;
   bool Tighten = true;
   bool WiderTightening = true;

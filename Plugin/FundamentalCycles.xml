@@ -95,12 +95,25 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Hops"/>
           <Entry value="1" text="Geometric"/>
+          <Entry value="2" text="Weighted"/>
         </EnumerationDomain>
         <Documentation>
           How candidate cycles are measured before selection (Sec. 3.3): number of edges
-          (Hops, the paper's choice) or Euclidean length along the tree (Geometric, default).
+          (Hops, the paper's choice), Euclidean length along the tree (Geometric, default),
+          or Weighted: the sum of length * (WeightedLengthEpsilon + edge weight) over the
+          cycle, which prefers cycles along the guiding field.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="WeightedLengthEpsilon"
+                            command="SetWeightedLengthEpsilon"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>
+          Epsilon of the Weighted length measure, in the units of the edge weights (radians
+          for curvature angle weights): an edge costs length * (epsilon + weight).
+        </Documentation>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="SelectionMethod"
                          command="SetSelectionMethod"

@@ -34,8 +34,9 @@ std::string Usage()
          "  --merge                compute min and max cycle sets and merge them into one basis\n"
          "                         of complementary pairs (paper Sec. 4.2)\n"
          "  --png FILE             render the surface and the cycles (tubes, colored by pair)\n"
-         "  --length hops|geometric\n"
-         "                         how candidate cycles are measured [geometric]\n"
+         "  --length hops|geometric|weighted\n"
+         "                         how candidate cycles are measured: edges, length, or the\n"
+         "                         sum of length * (0.1 + weight) over the cycle [geometric]\n"
          "  --selection matroid|paper\n"
          "                         generator selection: O(n log n) matroid greedy or the\n"
          "                         paper's O(gn) repeated bridge removal (same result) [matroid]\n"
@@ -150,7 +151,7 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     }
     else if (arg == "--length")
     {
-      ok = choice(o.Length, { "hops", "geometric" });
+      ok = choice(o.Length, { "hops", "geometric", "weighted" });
     }
     else if (arg == "--selection")
     {

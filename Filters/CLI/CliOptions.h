@@ -25,7 +25,7 @@ struct Options
   bool Pair = false;                ///< pair complementary cycles (Sec. 4.1)
   bool Merge = false;               ///< min and max cycle sets merged into one basis (Sec. 4.2)
   std::string Png;                  ///< picture of the surface and cycles, empty = none
-  std::string Length = "geometric"; ///< hops | geometric
+  std::string Length = "geometric"; ///< hops | geometric | weighted
   std::string Selection = "matroid"; ///< matroid | paper
   bool Tighten = true;
   bool WiderTightening = true;
