@@ -16,6 +16,19 @@ target_link_libraries(BenchContourCrossing PRIVATE CurvatureCyclesCore)
 target_compile_options(BenchContourCrossing PRIVATE ${curvaturecycles_warning_flags})
 add_test(NAME Benchmark-ContourCrossingSmoke COMMAND BenchContourCrossing --smoke)
 
+# Issue 3: alignment of the min, max, uniform and merged cycle sets with the principal
+# directions (VTK filters), geometric and weighted length measures. Run by hand for the
+# table in README.md ("Cycle alignment"); the CTest run is the analytic torus only.
+add_executable(BenchCycleAlignment BenchCycleAlignment.cxx)
+target_include_directories(BenchCycleAlignment PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Core"
+  "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(BenchCycleAlignment PRIVATE CurvatureCycles::Filters CurvatureCyclesCore
+  VTK::FiltersCore VTK::IOGeometry)
+target_compile_options(BenchCycleAlignment PRIVATE ${curvaturecycles_warning_flags})
+target_compile_definitions(BenchCycleAlignment PRIVATE
+  CURVATURECYCLES_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+add_test(NAME Benchmark-CycleAlignmentSmoke COMMAND BenchCycleAlignment --smoke)
+
 # Issue 5: stage timings of the whole pipeline on generated meshes (BenchMeshes.h), one
 # thread and all cores, peak memory, and the command-line tool's peak memory on 2M faces.
 # Run by hand (README.md, "Performance"); the CTest run is a correctness smoke test on a
