@@ -4,6 +4,7 @@
 #    (cmake --install into <build>/example-install, then find_package(CurvatureCycles)).
 set(python_examples
   fundamental_cycles.py
+  curvature_pipeline.py
   )
 foreach (example IN LISTS python_examples)
   add_test(NAME Example-Python-${example}

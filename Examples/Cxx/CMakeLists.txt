@@ -10,3 +10,8 @@ find_package(VTK REQUIRED COMPONENTS CommonCore IOXML)
 add_executable(FundamentalCyclesExample FundamentalCyclesExample.cxx)
 target_link_libraries(FundamentalCyclesExample PRIVATE CurvatureCycles::Filters VTK::IOXML)
 vtk_module_autoinit(TARGETS FundamentalCyclesExample MODULES CurvatureCycles::Filters VTK::IOXML)
+
+# The full curvature pipeline: frame -> edge weights -> cycles (min and max) -> merge.
+add_executable(CurvaturePipelineExample CurvaturePipelineExample.cxx)
+target_link_libraries(CurvaturePipelineExample PRIVATE CurvatureCycles::Filters VTK::IOXML)
+vtk_module_autoinit(TARGETS CurvaturePipelineExample MODULES CurvatureCycles::Filters VTK::IOXML)
