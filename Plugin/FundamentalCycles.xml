@@ -198,8 +198,8 @@
       <DoubleVectorProperty name="MergeTolerance"
                             command="SetMergeTolerance"
                             number_of_elements="1"
-                            default_values="0.0">
-        <DoubleRangeDomain name="range" min="0.0"/>
+                            default_values="1e-9">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator"
                                    mode="enabled_state"
@@ -207,8 +207,10 @@
                                    value="1"/>
         </Hints>
         <Documentation>
-          Distance below which Merge Duplicate Points glues points. 0 (default): only
-          identical points.
+          Distance below which Merge Duplicate Points glues points, as a fraction of the
+          bounding box diagonal (like the Tolerance of Clean). The default 1e-9 glues points
+          equal up to rounding, as on the seams of parametric surfaces; 0 glues identical
+          points only. The same tolerance finds the seams reported when merging is off.
         </Documentation>
       </DoubleVectorProperty>
 

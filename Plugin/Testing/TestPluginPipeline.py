@@ -161,7 +161,7 @@ def test_defaults():
     expected = {"TreeType": "Minimum Spanning Tree", "WeightMode": "Edge Length",
                 "LengthMeasure": "Geometric", "SelectionMethod": "Matroid", "Tighten": 1,
                 "WiderTightening": 1, "BoundaryGenerators": 0, "RootPointId": -1,
-                "MergeDuplicatePoints": 0, "MergeTolerance": 0.0, "SplitNonManifold": 0}
+                "MergeDuplicatePoints": 0, "MergeTolerance": 1e-9, "SplitNonManifold": 0}
     for prop, value in expected.items():
         got = cycles.GetPropertyValue(prop)
         check(got == value, "FundamentalCycles.%s defaults to %r, expected %r" % (prop, got, value))

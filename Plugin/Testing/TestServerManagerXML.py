@@ -3,7 +3,9 @@ parameter added to a filter cannot be forgotten in ParaView:
 
 - every class of the module (Filters/vtk*.h with a vtkStandardNewMacro) has a proxy;
 - every setter a header declares (vtkSet...Macro, or `void SetX(arg)`) is the command of
-  a property of that class's proxy, except those listed in NOT_PROPERTIES with the reason;
+  a property of that class's proxy, except those listed in NOT_PROPERTIES with the reason,
+  and every command of a property is such a setter (or one of vtkAlgorithm's);
+- every property default equals the default of the member it sets (`int X = Y;`);
 - every property and every proxy carries Documentation; every filter is in the menu
   category "Curvature Cycles" and every reader has a ReaderFactory hint;
 - every enumeration entry and every boolean default is a value the setter accepts.
@@ -35,6 +37,31 @@ PROPERTY_TAGS = {"IntVectorProperty", "DoubleVectorProperty", "IdTypeVectorPrope
 
 SETTER_MACRO = re.compile(r"\bvtkSet\w*Macro\(\s*(\w+)")
 SETTER_METHOD = re.compile(r"\bvoid\s+(Set\w+)\(\s*(?!\))[^)]")
+# Data members with their default, as the style guide writes them: `double Tolerance = 0.1;`
+MEMBER_DEFAULT = re.compile(r"^\s+(?:bool|int|double|vtkIdType)\s+(\w+)\s*=\s*([^;]+);", re.M)
+ENUM_VALUE = re.compile(r"\b([A-Z][A-Z0-9_]+)\s*=\s*(-?\d+)")
+# Commands of vtkAlgorithm that every filter has; not declared in the filter headers.
+INHERITED_COMMANDS = {"SetInputConnection", "SetInputArrayToProcess"}
+
+
+def header_defaults(header):
+    """{member: default as a number} from the member initializers of a header."""
+    with open(header) as f:
+        text = f.read()
+    enums = {name: int(value) for name, value in ENUM_VALUE.findall(text)}
+    defaults = {}
+    for name, value in MEMBER_DEFAULT.findall(text):
+        value = value.strip()
+        if value in ("true", "false"):
+            defaults[name] = 1.0 if value == "true" else 0.0
+        elif value in enums:
+            defaults[name] = float(enums[value])
+        else:
+            try:
+                defaults[name] = float(value)
+            except ValueError:
+                pass  # an expression: not compared
+    return defaults
 
 
 def header_setters(header):
@@ -79,9 +106,22 @@ def main(source):
         where = "%s (%s)" % (path, proxy.get("name"))
         properties = [p for p in proxy if p.tag in PROPERTY_TAGS]
         commands = {p.get("command") for p in properties}
-        for setter in sorted(header_setters(header)):
+        setters = header_setters(header)
+        for setter in sorted(setters):
             if setter not in commands and (name, setter) not in NOT_PROPERTIES:
                 failures.append("%s: %s::%s has no property" % (where, name, setter))
+        for command in sorted(c for c in commands if c):
+            if command not in setters and command not in INHERITED_COMMANDS:
+                failures.append("%s: command %s is not a setter of %s" % (where, command, name))
+        defaults = header_defaults(header)
+        for p in properties:
+            member = (p.get("command") or "")[3:]
+            if member in defaults and p.get("default_values") is not None:
+                xml_default = float(p.get("default_values").split()[0])
+                if abs(xml_default - defaults[member]) > 1e-12 * max(1.0, abs(defaults[member])):
+                    failures.append("%s: %s defaults to %s in the XML, %s in %s"
+                                    % (where, p.get("name"), p.get("default_values"),
+                                       defaults[member], os.path.basename(header)))
         if proxy.find("Documentation") is None:
             failures.append("%s: the proxy has no Documentation" % where)
         for p in properties:
