@@ -65,21 +65,61 @@ int SignedIntersection(const SurfaceMesh& mesh, const Cycle& a, const Cycle& b)
 
 std::vector<int> IntersectionMatrix(const SurfaceMesh& mesh, const std::vector<Cycle>& cycles)
 {
+  // I(A_i, B_j) = sum over B_j's steps of the push-off cochain of A_i on that edge, signed
+  // by the step's direction. Evaluating every B_j against every cochain costs O(n^2 L) (20 s
+  // at genus 1000); instead every step of every cycle is listed under its edge once, and
+  // each cochain entry adds its value to exactly the cycles stepping on that edge: O(n L)
+  // plus the steps shared with a push-off. Same sums, so the same matrix.
   const size_t n = cycles.size();
   std::vector<int> matrix(n * n, 0);
-  std::vector<int> dense(mesh.NumberOfEdges(), 0);
+  const Id ne = mesh.NumberOfEdges();
+  std::vector<Id> start(static_cast<size_t>(ne) + 1, 0);
+  for (const Cycle& c : cycles)
+  {
+    for (Id e : c.Edges)
+    {
+      ++start[e + 1];
+    }
+  }
+  for (Id e = 0; e < ne; ++e)
+  {
+    start[e + 1] += start[e];
+  }
+  struct Step
+  {
+    Id CycleIndex;
+    int Sign; ///< +1 when the step runs from EdgeVertices[e][0] to [1]
+  };
+  std::vector<Step> steps(start[ne]);
+  std::vector<Id> fill(start.begin(), start.end() - 1);
+  for (size_t j = 0; j < n; ++j)
+  {
+    const Cycle& c = cycles[j];
+    for (size_t k = 0; k < c.Edges.size(); ++k)
+    {
+      const Id e = c.Edges[k];
+      steps[fill[e]++] = { static_cast<Id>(j), mesh.EdgeVertices[e][0] == c.Vertices[k] ? 1 : -1 };
+    }
+  }
   for (size_t i = 0; i < n; ++i)
   {
     const PushOffCochain c = LeftPushOff(mesh, cycles[i]);
-    Scatter(c, dense, 1);
-    for (size_t j = 0; j < n; ++j)
+    int* row = &matrix[i * n];
+    for (size_t k = 0; k < c.Edges.size(); ++k)
     {
-      if (j != i && cycles[j].Component == cycles[i].Component)
+      const Id e = c.Edges[k];
+      for (Id s = start[e]; s < start[e + 1]; ++s)
       {
-        matrix[i * n + j] = Evaluate(mesh, dense, cycles[j]);
+        row[steps[s].CycleIndex] += c.Values[k] * steps[s].Sign;
       }
     }
-    Scatter(c, dense, -1);
+    for (size_t j = 0; j < n; ++j)
+    {
+      if (j == i || cycles[j].Component != cycles[i].Component)
+      {
+        row[j] = 0;
+      }
+    }
   }
   return matrix;
 }

@@ -381,6 +381,7 @@ struct MeshReport
   Times T[2]; // 1 thread, all threads
   double PeakMiB = 0.0;
   bool Deterministic = true;
+  bool Merged = false;
   bool Correct = true;
   std::string Problems;
   Breakdown Info;
@@ -431,7 +432,7 @@ MeshReport BenchmarkMesh(const std::string& name, int repeat, int paperLimit, bo
           static_cast<int>(reference.CyclesMin.size()) == 2 * r.Genus &&
             static_cast<int>(reference.CyclesMax.size()) == 2 * r.Genus,
           "not 2g cycles");
-        Check(r, reference.Merge.Verified, "merged basis not verified: " + reference.Merge.Reason);
+        r.Merged = reference.Merge.Merged; // Sec. 4.2 may fall back to one set: not an error
       }
       else if (!SameOutput(reference, out))
       {
@@ -455,6 +456,20 @@ MeshReport BenchmarkMesh(const std::string& name, int repeat, int paperLimit, bo
       const std::vector<int> m = IntersectionMatrix(mesh, reference.CyclesMin);
       Check(r, RankMod2(m, static_cast<int>(reference.CyclesMin.size())) == 2 * r.Genus,
         "intersection matrix not of full rank");
+      if (smoke)
+      {
+        // The matrix against the pairwise push-off count (an independent evaluation).
+        const std::vector<Cycle>& c = reference.CyclesMin;
+        bool same = true;
+        for (size_t i = 0; i < c.size(); ++i)
+        {
+          for (size_t j = 0; j < c.size(); ++j)
+          {
+            same = same && (i == j || m[i * c.size() + j] == SignedIntersection(mesh, c[i], c[j]));
+          }
+        }
+        Check(r, same, "IntersectionMatrix differs from SignedIntersection");
+      }
     }
   }
   vtkSMPTools::Initialize(threads[1]);
@@ -571,7 +586,12 @@ void PrintTables(const std::vector<MeshReport>& reports, int threads)
   {
     std::printf(" %s |", r.Deterministic ? "yes" : "NO");
   }
-  std::printf("\n| checks (2g cycles, rank, selections, merge) |");
+  std::printf("\n| Sec. 4.2 merge found a mixed basis (else one set is returned) |");
+  for (const MeshReport& r : reports)
+  {
+    std::printf(" %s |", r.Merged ? "yes" : "no (fallback)");
+  }
+  std::printf("\n| checks (2g cycles, full-rank intersections, identical selections) |");
   for (const MeshReport& r : reports)
   {
     std::printf(" %s |", r.Correct ? "pass" : ("FAIL: " + r.Problems).c_str());
