@@ -21,8 +21,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 #if !defined(_WIN32) && !defined(__APPLE__)
 #include <dlfcn.h>
@@ -137,7 +139,17 @@ bool XDisplayOpens()
   bool opens = true;
   if (open && close)
   {
-    void* display = open(nullptr);
+    // A few tries: an Xvfb just started by xvfb-run on a loaded machine has been seen to
+    // refuse the first connection (VTK would then abort).
+    void* display = nullptr;
+    for (int attempt = 0; attempt < 10 && !display; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+      display = open(nullptr);
+    }
     opens = display != nullptr;
     if (display)
     {
