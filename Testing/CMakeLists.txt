@@ -3,3 +3,6 @@ add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Benchmarks)
+# The ParaView plugin: one test that builds it in <build>/plugin against ParaView 5.11 and
+# runs its pvpython tests (Plugin/SystemVTKTests.cmake).
+include("${PROJECT_SOURCE_DIR}/Plugin/SystemVTKTests.cmake")

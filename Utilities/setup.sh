@@ -17,6 +17,7 @@ packages=(
   libvtk9-dev python3-vtk9   # VTK 9.1 and its Python bindings (in /usr/bin/python3)
   libeigen3-dev              # small dense linear algebra (curvature tensors)
   libboost-graph-dev         # Edmonds' maximum matching (cycle pairing)
+  libcgal-dev                # optional peer benchmark (Testing/Benchmarks/BenchCgalTopology)
   xvfb xauth                 # offscreen rendering of the pictures and image tests
   clang-14 libclang-rt-14-dev  # libFuzzer targets of Testing/Fuzz (Utilities/fuzz.sh)
 )
@@ -33,6 +34,10 @@ if [ "${#missing[@]}" -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
     -o DPkg::Lock::Timeout=600 "${missing[@]}" > /dev/null
 fi
+
+# The private ParaView 5.11 prefix for the plugin and its tests (~/.cache/curvaturecycles;
+# python3-paraview conflicts with python3-vtk9, see Plugin/README.md). Cached: ~2 s when done.
+bash Plugin/setup-paraview.sh > /dev/null  # uses sudo itself for apt-get install
 
 build="${CURVATURECYCLES_BUILD:-build}"
 werror=OFF
