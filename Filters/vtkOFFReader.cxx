@@ -101,6 +101,11 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     vtkErrorMacro(<< "Cannot open OFF file '" << this->FileName << "'.");
     return 0;
   }
+  // The file size bounds what the counts may reserve (-1 for a pipe: then a fixed cap).
+  in.seekg(0, std::ios::end);
+  const long bytes = in ? static_cast<long>(in.tellg()) : -1;
+  in.clear();
+  in.seekg(0, std::ios::beg);
   std::string line;
   long lineNumber = 0;
   auto fail = [&](const std::string& what) {
@@ -147,9 +152,10 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  // The counts come from the file: reserve at most what a short file could hold, so that a
-  // corrupt count is reported as a truncated file below instead of allocating terabytes.
-  const long reserve = 1L << 20;
+  // The counts come from the file: reserve no more than one entry per 6 bytes of it (a
+  // vertex line's minimum; the arrays still grow if needed), so that a corrupt count is
+  // reported as a truncated file below instead of allocating terabytes.
+  const long reserve = bytes >= 0 ? bytes / 6 + 1 : 1L << 20;
   points->Allocate(std::min(counts.Vertices, reserve));
   for (long i = 0; i < counts.Vertices; ++i)
   {

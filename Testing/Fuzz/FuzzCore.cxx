@@ -14,6 +14,7 @@
 // program that writes the seed corpus (encoded test surfaces) into the folder it is given.
 #include "CycleInvariants.h"
 #include "FundamentalCycles.h"
+#include "MeshRepair.h"
 #include "TestMeshes.h"
 
 #include <cmath>
@@ -54,6 +55,7 @@ struct FuzzOptions
   uint8_t WeightSeed = 0;
   int AbortAfter = 0; ///< 0: never abort; k: the progress callback says stop at call k
   bool CustomRoots = false;
+  bool SplitNonManifold = false; ///< run MeshRepair's SplitNonManifold first
 };
 
 constexpr int MaxPoints = 1024;
@@ -62,8 +64,8 @@ constexpr int MaxFaces = 4096;
 /**
  * Layout: byte 0 options (bits 0-1 tree kind mod 3, bit 2 geometric length, bit 3 tighten,
  * bit 4 wider tightening, bit 5 boundary generators, bits 6-7 weight mode); byte 1 (bits
- * 0-2 abort-after-k progress calls, bit 3 custom roots, bits 4-7 weight seed); a 16-bit
- * point count n (mod MaxPoints, plus one); 3 signed bytes per point (coordinate = value/16,
+ * 0-2 abort-after-k progress calls, bit 3 custom roots, bits 4-6 weight seed, bit 7 split
+ * non-manifold points first); a 16-bit point count n (mod MaxPoints, plus one); 3 signed bytes per point (coordinate = value/16,
  * -128 = NaN, 127 = +inf); then faces to the end: a size byte (mod 8) and as many 16-bit
  * ids (0xFFFF = -1, else value mod (n + 1), so n itself is out of range).
  */
@@ -80,7 +82,8 @@ PolygonSoup DecodeSoup(ByteStream& in, FuzzOptions& opt)
   opt.WeightMode = o0 >> 6;
   opt.AbortAfter = o1 & 7;
   opt.CustomRoots = (o1 & 8) != 0;
-  opt.WeightSeed = static_cast<uint8_t>(o1 >> 4);
+  opt.WeightSeed = static_cast<uint8_t>((o1 >> 4) & 7);
+  opt.SplitNonManifold = (o1 & 128) != 0;
 
   PolygonSoup soup;
   const int n = 1 + in.Word() % MaxPoints;
@@ -155,13 +158,19 @@ struct AbortState
 {
   int Calls = 0;
   int After = 0;
+  double AbortedAt = -1.0; ///< progress value of the first call that said stop
 };
 
 bool Progress(void* data, double f)
 {
   auto* s = static_cast<AbortState*>(data);
   Require(f >= 0.0 && f <= 1.0, "progress in [0,1]");
-  return ++s->Calls < s->After;
+  const bool go = ++s->Calls < s->After;
+  if (!go && s->AbortedAt < 0.0)
+  {
+    s->AbortedAt = f;
+  }
+  return go;
 }
 
 void CheckMesh(const SurfaceMesh& m)
@@ -199,7 +208,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   ByteStream in{ data, size };
   FuzzOptions opt;
-  const PolygonSoup soup = DecodeSoup(in, opt);
+  PolygonSoup soup = DecodeSoup(in, opt);
+  if (opt.SplitNonManifold)
+  {
+    // MeshRepair.h: every fan of faces around a point gets its own copy of the point, so
+    // a soup without degenerate faces or bad ids becomes manifold; copies keep positions.
+    const SurfaceMesh before = BuildSurfaceMesh(soup);
+    const RepairedSoup r = SplitNonManifold(soup);
+    Require(static_cast<Id>(r.Origin.size()) == r.Soup.NumberOfPoints(), "one origin per point");
+    for (Id p = 0; p < r.Soup.NumberOfPoints(); ++p)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double a = r.Soup.Points[3 * p + k], b = soup.Points[3 * r.Origin[p] + k];
+        Require(a == b || (std::isnan(a) && std::isnan(b)), "a copy sits on its origin");
+      }
+    }
+    soup = r.Soup;
+    const SurfaceMesh after = BuildSurfaceMesh(soup);
+    const MeshDiagnostics& d = after.Diagnostics;
+    if (before.Diagnostics.DegenerateFaces == 0 && before.Diagnostics.InvalidPointIds == 0)
+    {
+      Require(d.NonManifoldEdges == 0 && d.NonManifoldVertices == 0, "split soup is manifold");
+    }
+  }
   const SurfaceMesh m = BuildSurfaceMesh(soup);
   CheckMesh(m);
   if (opt.CustomRoots)
@@ -228,7 +260,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     AbortState state{ 0, opt.AbortAfter };
     const CycleSet aborted = ComputeFundamentalCycles(m, w, opt.Cycles, &Progress, &state);
-    Require(state.Calls < opt.AbortAfter || aborted.Cycles.empty(), "abort gives an empty result");
+    // A stop asked for before the work is done gives nothing; the final report (1.0) comes
+    // when the result is complete, and the core then returns it.
+    Require(state.AbortedAt < 0.0 || state.AbortedAt >= 1.0 || aborted.Cycles.empty(),
+      "abort gives an empty result");
   }
   return 0;
 }
@@ -280,7 +315,14 @@ int main(int argc, char* argv[])
     PolygonSoup Soup;
     uint8_t O0, O1;
   };
+  // Two tori glued at one point (a bowtie vertex), for the SplitNonManifold bit.
+  PolygonSoup bowtie = Concatenate({ Torus(4, 3, true), Torus(4, 3, true, 2.0, 0.5) });
+  for (Id& p : bowtie.Connectivity)
+  {
+    p = p == 12 ? 0 : p;
+  }
   const Seed seeds[] = {
+    { "bowtie-split", bowtie, 0x18, 0x80 },
     { "torus", Torus(4, 3, true, 2.0, 0.7), 0x18, 0x00 },
     { "torus-quads-bfs", Torus(4, 4, false, 2.0, 0.7), 0x1D, 0x03 },
     { "genus2", Shuffle(GenusPlate(2, true), 3, true), 0x5E, 0x20 },
