@@ -21,10 +21,8 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <thread>
 
 #if !defined(_WIN32) && !defined(__APPLE__)
 #include <dlfcn.h>
@@ -122,42 +120,32 @@ namespace
 
 #if !defined(_WIN32) && !defined(__APPLE__)
 /**
- * Opens and closes the X display through libX11 loaded at run time (the program does not
- * link X11 itself). True when libX11 cannot be loaded: then VTK decides.
+ * Opens the X display through libX11 loaded at run time (the program does not link X11
+ * itself) and keeps the connection open until the process ends: an X server resets when its
+ * last client disconnects, and a connection VTK makes during that reset fails, on which VTK
+ * aborts the process (measured: 2 runs in 6 under xvfb-run when this probe closed its
+ * connection, 0 in 6 with -noreset). True when libX11 cannot be loaded: then VTK decides.
  */
 bool XDisplayOpens()
 {
+  static void* display = nullptr; // intentionally never closed (see above)
+  if (display)
+  {
+    return true;
+  }
   void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
   if (!x11)
   {
     return true;
   }
   using OpenFn = void* (*)(const char*);
-  using CloseFn = int (*)(void*);
   auto open = reinterpret_cast<OpenFn>(dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<CloseFn>(dlsym(x11, "XCloseDisplay"));
-  bool opens = true;
-  if (open && close)
+  if (!open)
   {
-    // A few tries: an Xvfb just started by xvfb-run on a loaded machine has been seen to
-    // refuse the first connection (VTK would then abort).
-    void* display = nullptr;
-    for (int attempt = 0; attempt < 10 && !display; ++attempt)
-    {
-      if (attempt > 0)
-      {
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-      display = open(nullptr);
-    }
-    opens = display != nullptr;
-    if (display)
-    {
-      close(display);
-    }
+    return true;
   }
-  dlclose(x11);
-  return opens;
+  display = open(nullptr);
+  return display != nullptr;
 }
 #endif
 

@@ -36,14 +36,15 @@ target_compile_options(CurvatureCyclesCxxTests PRIVATE ${curvaturecycles_warning
 find_package(VTK 9.1 REQUIRED COMPONENTS TestingRendering RenderingOpenGL2 RenderingCore IOImage)
 find_program(CURVATURECYCLES_XVFB_RUN xvfb-run)
 if (CURVATURECYCLES_XVFB_RUN)
-  # xvfb-run -a searches for a free display from 99 up, as every other xvfb-run on a shared
-  # machine does; two that start together can pick the same one ("bad X server connection"
-  # and an abort, seen here). Start the search at a number of this build directory.
+  # -noreset: an X server resets when its last client disconnects, and VTK aborts when it
+  # connects during the reset ("bad X server connection"). xvfb-run -a searches for a free
+  # display from 99 up, as every other xvfb-run on a shared machine does: start the search
+  # at a number of this build directory.
   string(MD5 curvaturecycles_build_hash "${CMAKE_BINARY_DIR}")
   string(SUBSTRING "${curvaturecycles_build_hash}" 0 3 curvaturecycles_build_hash)
   math(EXPR curvaturecycles_xvfb_first "200 + 0x${curvaturecycles_build_hash} % 700")
   set(_vtk_test_cxx_pre_args "${CURVATURECYCLES_XVFB_RUN}" -n ${curvaturecycles_xvfb_first} -a
-    -s "-screen 0 1024x768x24")
+    -s "-screen 0 1024x768x24 -noreset")
 else ()
   message(WARNING "xvfb-run not found: the image tests will be skipped (apt-get install xvfb xauth)")
   # No ';' in the script: the command goes through CMake lists.
