@@ -5,6 +5,8 @@
 #include "CycleInvariants.h"
 #include "CycleTightening.h"
 
+#include <algorithm>
+
 using namespace curvaturecycles;
 using namespace curvaturecycles::testing;
 
@@ -98,6 +100,29 @@ void CheckHighGenus(Checker& check)
   }
 }
 
+/** Progress is reported in increasing fractions, and returning false aborts (empty result). */
+void CheckProgressAndAbort(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(GenusPlate(3, true));
+  struct Log
+  {
+    std::vector<double> Values;
+    double AbortAt;
+  };
+  auto progress = [](void* data, double f) {
+    auto* log = static_cast<Log*>(data);
+    log->Values.push_back(f);
+    return f < log->AbortAt;
+  };
+  Log all{ {}, 2.0 };
+  const CycleSet full = ComputeFundamentalCycles(m, {}, FundamentalCycleOptions(), progress, &all);
+  check(full.Cycles.size() == 6 && !all.Values.empty() && all.Values.back() == 1.0, "progress reaches 1");
+  check(std::is_sorted(all.Values.begin(), all.Values.end()), "progress increases");
+  Log stop{ {}, 0.4 };
+  const CycleSet aborted = ComputeFundamentalCycles(m, {}, FundamentalCycleOptions(), progress, &stop);
+  check(aborted.Cycles.empty() && aborted.Roles.empty(), "abort gives an empty result");
+}
+
 } // namespace
 
 int main()
@@ -109,5 +134,6 @@ int main()
   }
   CheckTighteningShortens(check);
   CheckHighGenus(check);
+  CheckProgressAndAbort(check);
   return check.Result("TestFundamentalCyclesCore");
 }
