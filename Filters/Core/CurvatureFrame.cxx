@@ -738,35 +738,47 @@ VertexFaces BuildVertexFaces(const PolygonSoup& soup)
 VertexNeighbors BuildVertexNeighbors(const PolygonSoup& soup)
 {
   const Id np = soup.NumberOfPoints();
-  // Both directions of every polygon side, sorted: rows come out ascending.
-  std::vector<std::pair<Id, Id>> pairs;
-  pairs.reserve(2 * soup.Connectivity.size());
-  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
-  {
-    const Id begin = soup.Offsets[f], n = soup.Offsets[f + 1] - begin;
-    for (Id i = 0; i < n; ++i)
+  // Both directions of every polygon side bucketed by their first point, then each short
+  // row sorted and made unique: the same ascending rows as one global sort of the pairs, in
+  // linear passes (the global sort was the largest serial part of the frame on 500k faces).
+  auto forEachSide = [&](auto&& visit) {
+    for (Id f = 0; f < soup.NumberOfFaces(); ++f)
     {
-      const Id a = soup.Connectivity[begin + i], b = soup.Connectivity[begin + (i + 1) % n];
-      if (a != b && a >= 0 && a < np && b >= 0 && b < np)
+      const Id begin = soup.Offsets[f], n = soup.Offsets[f + 1] - begin;
+      for (Id i = 0; i < n; ++i)
       {
-        pairs.emplace_back(a, b);
-        pairs.emplace_back(b, a);
+        const Id a = soup.Connectivity[begin + i], b = soup.Connectivity[begin + (i + 1) % n];
+        if (a != b && a >= 0 && a < np && b >= 0 && b < np)
+        {
+          visit(a, b);
+        }
       }
     }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  VertexNeighbors vn;
-  vn.Offsets.assign(np + 1, 0);
-  vn.Neighbors.reserve(pairs.size());
-  for (const auto& ab : pairs)
-  {
-    ++vn.Offsets[ab.first + 1];
-    vn.Neighbors.push_back(ab.second);
-  }
+  };
+  std::vector<Id> start(np + 1, 0);
+  forEachSide([&](Id a, Id b) {
+    ++start[a + 1];
+    ++start[b + 1];
+  });
   for (Id p = 0; p < np; ++p)
   {
-    vn.Offsets[p + 1] += vn.Offsets[p];
+    start[p + 1] += start[p];
+  }
+  std::vector<Id> all(start[np]);
+  std::vector<Id> fill(start.begin(), start.end() - 1);
+  forEachSide([&](Id a, Id b) {
+    all[fill[a]++] = b;
+    all[fill[b]++] = a;
+  });
+  VertexNeighbors vn;
+  vn.Offsets.assign(np + 1, 0);
+  vn.Neighbors.reserve(all.size() / 2 + np);
+  for (Id p = 0; p < np; ++p)
+  {
+    const auto first = all.begin() + start[p], last = all.begin() + start[p + 1];
+    std::sort(first, last);
+    vn.Neighbors.insert(vn.Neighbors.end(), first, std::unique(first, last));
+    vn.Offsets[p + 1] = static_cast<Id>(vn.Neighbors.size());
   }
   return vn;
 }

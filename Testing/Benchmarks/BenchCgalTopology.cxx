@@ -12,7 +12,7 @@
 // with edge-length weights (the 2g cycles, the command line's defaults).
 //
 // Usage: BenchCgalTopology [--mesh NAME]...   (default: genus4 genus100 genus1000)
-// Single-threaded on both sides. Prints a Markdown table.
+// Single-threaded on both sides. Prints a Markdown table: wall ms (CPU ms).
 #include "BenchMeshes.h"
 
 #include "FundamentalCycles.h"
@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,23 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Topology = CGAL::Surface_mesh_topology::Curves_on_surface_topology<Mesh>;
 
+double CpuMs()
+{
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/** CPU ms of the last Ms() call (the machine is shared: wall time includes waiting). */
+double LastCpu = 0.0;
+
 template<typename F>
 double Ms(F&& f)
 {
+  const double c0 = CpuMs();
   const auto t0 = std::chrono::steady_clock::now();
   f();
+  LastCpu = CpuMs() - c0;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -84,7 +97,7 @@ int main(int argc, char* argv[])
     names = { "genus4", "genus100", "genus1000" };
   }
   std::printf("| mesh | faces | CGAL Surface_mesh build | CGAL reduced map | CGAL shortest-cycle "
-              "representation | CGAL shortest cycle query (edges) | ours: connectivity | ours: "
+              "representation | CGAL shortest cycle query | ours: connectivity | ours: "
               "cycle stage (2g cycles) | reduced map / cycle stage | reduced map / (connectivity "
               "+ cycle stage) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   int status = 0;
@@ -93,10 +106,13 @@ int main(int argc, char* argv[])
     const BenchMesh bm = MakeBenchMesh(name);
     Mesh cgal;
     const double build = Ms([&] { cgal = ToCgal(bm.Soup); });
+    const double cBuild = LastCpu;
     Topology topology(cgal);
     const double reduced = Ms([&] { topology.compute_minimal_quadrangulation(false); });
+    const double cReduced = LastCpu;
     const double representation =
       Ms([&] { topology.compute_shortest_non_contractible_cycle_representation(false); });
+    const double cRepr = LastCpu;
     std::size_t cycleEdges = 0;
     const CGAL::Surface_mesh_topology::Euclidean_length_weight_functor<Mesh> length(cgal);
     const double query = Ms(
@@ -106,9 +122,11 @@ int main(int argc, char* argv[])
           *cgal.halfedges().begin(), length);
         cycleEdges = cycle.length();
       });
+    const double cQuery = LastCpu;
 
     SurfaceMesh mesh;
     const double connectivity = Ms([&] { mesh = BuildSurfaceMesh(bm.Soup); });
+    const double cConn = LastCpu;
     std::vector<double> weights(mesh.NumberOfEdges());
     for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
     {
@@ -118,13 +136,16 @@ int main(int argc, char* argv[])
     options.Length = CycleLength::Geometric;
     CycleSet set;
     const double cycles = Ms([&] { set = ComputeFundamentalCycles(mesh, weights, options); });
+    const double cCycles = LastCpu;
     if (static_cast<int>(set.Cycles.size()) != 2 * bm.Genus || cycleEdges == 0)
     {
       status = 1;
     }
-    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.1f (%zu) | %.0f | %.0f | %.1fx | %.1fx |\n",
-      name.c_str(), bm.Soup.NumberOfFaces(), build, reduced, representation, query, cycleEdges,
-      connectivity, cycles, reduced / cycles, reduced / (connectivity + cycles));
+    std::printf("| %s | %d | %.0f (%.0f) | %.0f (%.0f) | %.0f (%.0f) | %.1f (%.1f), %zu edges | "
+                "%.0f (%.0f) | %.0f (%.0f) | %.1fx (%.1fx) | %.1fx (%.1fx) |\n",
+      name.c_str(), bm.Soup.NumberOfFaces(), build, cBuild, reduced, cReduced, representation,
+      cRepr, query, cQuery, cycleEdges, connectivity, cConn, cycles, cCycles, reduced / cycles,
+      cReduced / cCycles, reduced / (connectivity + cycles), cReduced / (cConn + cCycles));
     std::fflush(stdout);
   }
   return status;

@@ -381,6 +381,7 @@ struct MeshReport
   Times T[2]; // 1 thread, all threads
   double PeakMiB = 0.0;
   bool Deterministic = true;
+  double ColdWholeMs = 0.0; ///< the first 1-thread run of the whole pipeline
   bool Merged = false;
   bool Correct = true;
   std::string Problems;
@@ -427,6 +428,9 @@ MeshReport BenchmarkMesh(const std::string& name, int repeat, int paperLimit, bo
       RunPipeline(bm.Soup, r.T[ti], out);
       if (ti == 0 && rep == 0)
       {
+        // The very first run pays for first-touching fresh memory (page faults, expensive in
+        // this VM); later runs reuse freed heap. Reported apart, the table keeps the best.
+        r.ColdWholeMs = r.T[0].Get("whole pipeline (excl. I/O)");
         reference = std::move(out);
         Check(r,
           static_cast<int>(reference.CyclesMin.size()) == 2 * r.Genus &&
@@ -576,7 +580,12 @@ void PrintTables(const std::vector<MeshReport>& reports, int threads)
     }
     std::printf("\n");
   }
-  std::printf("| peak memory (VmHWM, MiB) |");
+  std::printf("| whole pipeline, first run (cold heap, 1 thread) |");
+  for (const MeshReport& r : reports)
+  {
+    std::printf(" %.0f |", r.ColdWholeMs);
+  }
+  std::printf("\n| peak memory (VmHWM, MiB) |");
   for (const MeshReport& r : reports)
   {
     std::printf(" %.0f |", r.PeakMiB);
