@@ -55,6 +55,7 @@ if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem CommonComputationalGeometry
+  ParallelCore
   FiltersCore FiltersSources FiltersGeneral
   IOCore IOXML IOLegacy IOGeometry IOPLY IOImage
   RenderingCore RenderingOpenGL2

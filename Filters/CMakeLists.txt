@@ -11,9 +11,11 @@ set(classes
 
 set(private_headers
   vtkCurvatureCyclesConversion.h
+  vtkCurvatureCyclesParallel.h
   )
 set(sources
   vtkCurvatureCyclesConversion.cxx
+  vtkCurvatureCyclesParallel.cxx
   )
 
 vtk_module_add_module(CurvatureCycles::Filters

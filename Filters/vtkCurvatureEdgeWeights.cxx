@@ -3,6 +3,7 @@
 
 #include "EdgeWeighting.h"
 #include "vtkCurvatureCyclesConversion.h"
+#include "vtkCurvatureCyclesParallel.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -11,6 +12,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -176,8 +178,24 @@ int vtkCurvatureEdgeWeights::RequestData(
     vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
+  // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
+  // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
+  vtkNew<vtkPolyData> gathered;
+  switch (GatherPiecesToRoot(input, gathered))
+  {
+    case GatheredPiece::Serial:
+      break;
+    case GatheredPiece::Whole:
+      input = gathered;
+      break;
+    case GatheredPiece::NotRoot:
+      return 1;
+    case GatheredPiece::Failed:
+      vtkErrorMacro(<< "Gathering the distributed input onto rank 0 failed.");
+      return 0;
+  }
   output->ShallowCopy(input);
-  vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* field = this->GetInputArrayToProcess(0, input);
   const vtkIdType np = input->GetNumberOfPoints();
   if (field == nullptr || field->GetNumberOfComponents() != 3 || field->GetNumberOfTuples() != np)
   {
@@ -194,8 +212,8 @@ int vtkCurvatureEdgeWeights::RequestData(
   options.HubWeight = this->HubWeight;
   options.LengthWeight = this->LengthWeight;
   options.For = SMPFor;
-  const EdgeWeights weights = ComputeEdgeWeights(conv.Soup, ReadVectors(field),
-    ReadFlags(this->GetInputArrayToProcess(1, inputVector), np), options);
+  const EdgeWeights weights = ComputeEdgeWeights(
+    conv.Soup, ReadVectors(field), ReadFlags(this->GetInputArrayToProcess(1, input), np), options);
   this->UpdateProgress(0.7);
 
   const std::string bad = DescribeBadSides(weights, conv);

@@ -3,10 +3,12 @@
 
 #include "CurvatureFrame.h"
 #include "vtkCurvatureCyclesConversion.h"
+#include "vtkCurvatureCyclesParallel.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -127,6 +129,22 @@ int vtkCurvatureFrame::RequestData(
   {
     vtkErrorMacro(<< "Input and output must be vtkPolyData.");
     return 0;
+  }
+  // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
+  // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
+  vtkNew<vtkPolyData> gathered;
+  switch (GatherPiecesToRoot(input, gathered))
+  {
+    case GatheredPiece::Serial:
+      break;
+    case GatheredPiece::Whole:
+      input = gathered;
+      break;
+    case GatheredPiece::NotRoot:
+      return 1;
+    case GatheredPiece::Failed:
+      vtkErrorMacro(<< "Gathering the distributed input onto rank 0 failed.");
+      return 0;
   }
   output->ShallowCopy(input);
   if (input->GetNumberOfPoints() == 0)

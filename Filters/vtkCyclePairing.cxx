@@ -5,6 +5,7 @@
 #include "Intersection.h"
 #include "SurfaceMesh.h"
 #include "vtkCurvatureCyclesConversion.h"
+#include "vtkCurvatureCyclesParallel.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -270,6 +271,29 @@ int vtkCyclePairing::RequestData(
   {
     vtkErrorMacro(<< "Connect the surface to input port 0 and a cycle set from "
                      "vtkFundamentalCycles to input port 1 (both vtkPolyData).");
+    return 0;
+  }
+  // Under MPI the surface and the cycles are gathered onto rank 0 (in the same order on every
+  // rank), the other ranks give an empty output (vtkCurvatureCyclesParallel.h).
+  vtkNew<vtkPolyData> gathered[3];
+  vtkPolyData** inputs[3] = { &surface, &sets[0], &sets[1] };
+  GatheredPiece state = GatheredPiece::Serial;
+  for (int i = 0; i < 3 && *inputs[i] != nullptr; ++i)
+  {
+    const GatheredPiece piece = GatherPiecesToRoot(*inputs[i], gathered[i]);
+    if (piece == GatheredPiece::Whole)
+    {
+      *inputs[i] = gathered[i];
+    }
+    state = state == GatheredPiece::Failed ? state : piece;
+  }
+  if (state == GatheredPiece::NotRoot)
+  {
+    return 1;
+  }
+  if (state == GatheredPiece::Failed)
+  {
+    vtkErrorMacro(<< "Gathering the distributed input onto rank 0 failed.");
     return 0;
   }
   const SoupConversion conv = PolyDataToSoup(surface);

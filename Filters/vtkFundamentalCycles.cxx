@@ -5,6 +5,7 @@
 #include "MeshRepair.h"
 #include "SurfaceMesh.h"
 #include "vtkCurvatureCyclesConversion.h"
+#include "vtkCurvatureCyclesParallel.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -367,6 +368,22 @@ int vtkFundamentalCycles::RequestData(
     vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
+  // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
+  // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
+  vtkNew<vtkPolyData> gathered;
+  switch (GatherPiecesToRoot(input, gathered))
+  {
+    case GatheredPiece::Serial:
+      break;
+    case GatheredPiece::Whole:
+      input = gathered;
+      break;
+    case GatheredPiece::NotRoot:
+      return 1;
+    case GatheredPiece::Failed:
+      vtkErrorMacro(<< "Gathering the distributed input onto rank 0 failed.");
+      return 0;
+  }
   if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
     vtkErrorMacro(<< "The input has no polygons (" << input->GetNumberOfPoints() << " points, "
@@ -384,7 +401,7 @@ int vtkFundamentalCycles::RequestData(
     return 0;
   }
   ReportProblems(this, input, pm);
-  const std::vector<double> weights = EdgeWeights(this, this->GetInputArrayToProcess(0, inputVector), pm);
+  const std::vector<double> weights = EdgeWeights(this, this->GetInputArrayToProcess(0, input), pm);
   const CycleSet set = ComputeFundamentalCycles(pm.Mesh, weights, CycleOptions(this, pm), &ReportProgress, this);
   if (this->GetAbortExecute())
   {

@@ -15,6 +15,8 @@
 #   CMAKE, CTEST            programs to use (default: cmake, ctest from PATH)
 #   JOBS                    parallel build jobs (default: 2)
 #   CI=true                 warnings in the project's own files become errors
+#   CURVATURECYCLES_TEST_MPI  ON (default) or OFF: run the 2-rank pvbatch test (passed to the
+#                           configure each time, so a cache from before it was on follows too)
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -45,6 +47,7 @@ step "configure ${build_dir} against ${paraview_dir}"
 "${cmake}" -S "${source_dir}" -B "${build_dir}" \
   -DCURVATURECYCLES_PARAVIEW_PLUGIN=ON \
   -DCURVATURECYCLES_WARNINGS_AS_ERRORS="${werror}" \
+  -DCURVATURECYCLES_TEST_MPI="${CURVATURECYCLES_TEST_MPI:-ON}" \
   -DParaView_DIR="${paraview_dir}" \
   -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DBUILD_TESTING=ON

@@ -83,12 +83,11 @@ set_tests_properties(CurvatureCycles.Plugin.MPI.SerialReference PROPERTIES
   TIMEOUT 300
   LABELS "paraview;mpi")
 
-# The filters do not gather distributed pieces yet: measured with 2 ranks, every filter
-# fails on the empty piece of rank 1 ("ERR|"), and a surface split by RedistributeDataSet
-# gives 4 cycles of genus 1 per piece instead of 6 of genus 3. Until the global filters
-# gather the surface (vtkMultiProcessController) the test is registered but DISABLED, so
-# every ctest run lists it as not run; -DCURVATURECYCLES_TEST_MPI=ON runs it.
-option(CURVATURECYCLES_TEST_MPI "Run the 2-rank pvbatch test of the plugin" OFF)
+# Every filter gathers the distributed pieces onto rank 0 (Filters/vtkCurvatureCyclesParallel.h),
+# so the 2-rank run must equal the serial one, both as read (all on rank 0) and split over the
+# ranks by RedistributeDataSet. -DCURVATURECYCLES_TEST_MPI=OFF registers it disabled (for a
+# machine without a working mpiexec).
+option(CURVATURECYCLES_TEST_MPI "Run the 2-rank pvbatch test of the plugin" ON)
 add_test(NAME CurvatureCycles.Plugin.MPI
   COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
     ${curvaturecycles_pvpython} --pvbatch

@@ -8,8 +8,9 @@ Two layouts of the same genus-3 surface:
 - "rank0": as read (the OFF reader produces the surface on rank 0, the other ranks get
   empty pieces). The cycles must equal the serial ones: same lengths, same generator edges
   (compared by coordinates); and no rank may fail (CTest fails the run on an "ERR|" line).
-- "distributed": split into one piece per rank by RedistributeDataSet. The cycles must
-  have the serial count and genus, and the pairing of the distributed run must be perfect.
+- "distributed": split into one piece per rank by RedistributeDataSet (checked: every rank
+  holds points). The cycles must have the serial count, genus and lengths, and the pairing of
+  the distributed run must be perfect.
 """
 
 import argparse
@@ -76,7 +77,13 @@ def run(data):
     pieces = paraview.simple.RedistributeDataSet(Input=reader)
     surface = paraview.simple.ExtractSurface(Input=pieces)
     surface.UpdatePipeline()
+    # Which rank holds each point: the redistribution must really have split the surface.
+    owners = paraview.simple.ProcessIdScalars(Input=surface)
+    owners.UpdatePipeline()
+    ranks = sm.Fetch(owners).GetPointData().GetArray("ProcessId")
     results["distributed"] = summary(pipeline(surface))
+    results["distributed"]["point_ranks"] = sorted(
+        {int(ranks.GetTuple1(i)) for i in range(ranks.GetNumberOfTuples())})
     return results
 
 
@@ -116,7 +123,10 @@ def main():
             failures.append("rank0: %s differs from the serial run: %s vs %s"
                             % (key, str(got[key])[:120], str(serial[key])[:120]))
     got = results["distributed"]
-    for key in ("cycles", "genus", "paired"):
+    if got["point_ranks"] != list(range(ranks)):
+        failures.append("distributed: points on ranks %s, expected every one of %d"
+                        % (got["point_ranks"], ranks))
+    for key in ("cycles", "genus", "lengths", "paired"):
         if got[key] != serial[key]:
             failures.append("distributed over %d ranks: %s is %s, serially %s"
                             % (ranks, key, got[key], serial[key]))
@@ -128,4 +138,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Only a failure leaves by sys.exit: under pvbatch, rank 0 leaving that way skips MPI's
+    # finalize and mpiexec reports the run as failed even when every check passed.
+    status = main()
+    if status:
+        sys.exit(status)
