@@ -145,6 +145,7 @@ void AppendPieces(const std::vector<vtkPolyData*>& pieces, vtkPolyData* whole)
   outCD->CopyAllocate(cellFields);
   vtkIdType outCell = 0;
   vtkNew<vtkIdList> ids;
+  std::map<std::vector<vtkIdType>, size_t> firstPiece; // sorted points + type -> first piece
   for (int type = 0; type < 4; ++type)
   {
     for (size_t p = 0; p < pieces.size(); ++p)
@@ -164,9 +165,21 @@ void AppendPieces(const std::vector<vtkPolyData*>& pieces, vtkPolyData* whole)
           continue;
         }
         pd->GetCellPoints(c, ids);
+        std::vector<vtkIdType> key(ids->GetNumberOfIds());
         for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
         {
           ids->SetId(k, merged.Map[p][ids->GetId(k)]);
+          key[k] = ids->GetId(k);
+        }
+        // A cell that an earlier piece already holds on the same points is a copy (ParaView
+        // 5.11's RedistributeDataSet "Assign to all regions" duplicates border cells without
+        // marking them as ghosts); copies inside one piece stay, as in a serial run.
+        std::sort(key.begin(), key.end());
+        key.push_back(type);
+        const auto seen = firstPiece.emplace(std::move(key), p).first->second;
+        if (seen != p)
+        {
+          continue;
         }
         arrays[type]->InsertNextCell(ids);
         outCD->CopyData(cellFields, pd->GetCellData(), static_cast<int>(p), c, outCell++);

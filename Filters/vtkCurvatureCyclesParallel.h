@@ -30,7 +30,8 @@ enum class GatheredPiece
  * Collective when the global vtkMultiProcessController has more than one process: every
  * rank must call it, in the same order, before it can fail on its own piece. On rank 0,
  * `whole` receives the pieces of all ranks: cells that are not ghosts (vtkGhostType
- * DUPLICATECELL) in rank order, verts, lines, polygons and strips in that order, points
+ * DUPLICATECELL, nor copies of a cell of an earlier rank on the same points) in rank order,
+ * verts, lines, polygons and strips in that order, points
  * that are the same on several ranks merged (by point global ids if every non-empty piece
  * has them, else by identical coordinates), point and cell arrays that all non-empty
  * pieces share, the field data of the first non-empty piece. When only one rank holds
