@@ -298,9 +298,10 @@ void ReportProblems(vtkFundamentalCycles* self, vtkPolyData* input, const Prepar
 std::vector<double> EdgeWeights(vtkFundamentalCycles* self, vtkDataArray* array, const PreparedMesh& pm)
 {
   std::vector<double> weights;
-  if (self->GetTreeType() != vtkFundamentalCycles::MINIMUM_SPANNING_TREE)
+  if (self->GetTreeType() == vtkFundamentalCycles::BREADTH_FIRST_TREE ||
+    (self->GetTreeType() == vtkFundamentalCycles::SHORTEST_PATH_TREE && array == nullptr))
   {
-    return weights;
+    return weights; // breadth first needs none; shortest paths default to Euclidean length
   }
   if (array != nullptr)
   {

@@ -92,8 +92,12 @@ public:
   ///@{
   /**
    * The spanning tree T (Sec. 3.2): the paper's minimum spanning tree on the edge weights
-   * (default), breadth-first from the root (paper Fig. 1), or shortest paths by Euclidean
-   * length from the root (the greedy basis of Erickson and Whittlesey).
+   * (default), breadth-first from the root (paper Fig. 1), or shortest paths from the root
+   * (the greedy basis of Erickson and Whittlesey): by Euclidean length without an edge
+   * weight array, else by edge costs length * (WeightedLengthEpsilon + weight). With
+   * curvature weights the shortest-path tree avoids the long spirals the minimum spanning
+   * tree gives (right homology classes, cycles 3-5 times shorter), but its cycles follow
+   * the field less closely edge by edge (see Testing/Benchmarks/README.md, "Cycle alignment").
    */
   vtkSetClampMacro(TreeType, int, MINIMUM_SPANNING_TREE, SHORTEST_PATH_TREE);
   vtkGetMacro(TreeType, int);

@@ -135,7 +135,19 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
 {
   auto report = [&](double f) { return progress == nullptr || progress(progressData, f); };
   CycleSet result;
-  result.Tree = BuildSpanningTree(mesh, options.Tree, edgeWeights, options.Roots);
+  // Edge costs length * (epsilon + weight): the shortest-path tree on weights, and the
+  // Weighted cycle length, both measure aligned edges as short.
+  std::vector<double> cost;
+  if (!edgeWeights.empty() || options.Length == CycleLength::Weighted)
+  {
+    cost.resize(mesh.NumberOfEdges());
+    for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      cost[e] = mesh.EdgeLength(e) * (options.WeightEpsilon + (edgeWeights.empty() ? 0.0 : edgeWeights[e]));
+    }
+  }
+  const bool weightedPaths = options.Tree == TreeKind::ShortestPath && !edgeWeights.empty();
+  result.Tree = BuildSpanningTree(mesh, options.Tree, weightedPaths ? cost : edgeWeights, options.Roots);
   if (!report(0.3))
   {
     return CycleSet();
@@ -145,12 +157,6 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
   {
     // Sec. 3.3 with the tree distance replaced by a weighted one: candidates that follow
     // the guiding field are short, so the greedy of Sec. 3.4 prefers aligned cycles.
-    std::vector<double> cost(mesh.NumberOfEdges());
-    for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
-    {
-      const double w = edgeWeights.empty() ? 0.0 : edgeWeights[e];
-      cost[e] = mesh.EdgeLength(e) * (options.WeightEpsilon + w);
-    }
     result.CandidateLength = CandidateCycleCosts(mesh, result.Tree, cost);
   }
   else

@@ -59,8 +59,9 @@ struct FundamentalCycleOptions
 {
   TreeKind Tree = TreeKind::MinimumSpanning;
   CycleLength Length = CycleLength::Hops;
-  /** Weighted: edge cost length * (WeightEpsilon + weight), in the units of the weights (the
-   * angle weights of Sec. 5 are radians in [0, pi/2]); > 0 so aligned edges still count. */
+  /** Edge cost length * (WeightEpsilon + weight) of the Weighted length and of the
+   * shortest-path tree on weights, in the units of the weights (the angle weights of Sec. 5
+   * are radians in [0, pi/2]); > 0 so aligned edges still count. */
   double WeightEpsilon = 0.1;
   SelectionMethod Selection = SelectionMethod::Matroid;
   bool Tighten = true;       ///< triangle shortcut to a fixed point (Sec. 3.3)
@@ -85,8 +86,9 @@ std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
   const std::vector<double>& sideWeights);
 
 /**
- * Runs Sec. 3 on every valid component. edgeWeights has one entry per edge (MST only);
- * empty means uniform. progress, if given, is called with values in [0,1] and returns
+ * Runs Sec. 3 on every valid component. edgeWeights has one entry per edge: the weights of
+ * the minimum spanning tree, or, for the shortest-path tree, the weights of the edge costs
+ * length * (WeightEpsilon + weight) (empty: uniform, resp. Euclidean length). progress, if given, is called with values in [0,1] and returns
  * false to abort (the result is then empty).
  */
 CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<double>& edgeWeights,

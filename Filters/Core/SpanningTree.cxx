@@ -162,8 +162,8 @@ void BreadthFirstTree(const SurfaceMesh& mesh, RootedTree& t)
   }
 }
 
-/** Shortest-path tree by Euclidean length (Dijkstra, ties by vertex id). */
-void ShortestPathTree(const SurfaceMesh& mesh, RootedTree& t)
+/** Shortest-path tree (Dijkstra, ties by vertex id); edge costs `cost`, or Euclidean length. */
+void ShortestPathTree(const SurfaceMesh& mesh, const std::vector<double>& cost, RootedTree& t)
 {
   std::vector<double> dist(mesh.NumberOfPoints, -1.0);
   std::vector<unsigned char> done(mesh.NumberOfPoints, 0);
@@ -191,7 +191,7 @@ void ShortestPathTree(const SurfaceMesh& mesh, RootedTree& t)
       do
       {
         const Id x = mesh.Target(h), e = mesh.HalfEdgeEdge[h];
-        const double nd = d + mesh.EdgeLength(e);
+        const double nd = d + (cost.empty() ? mesh.EdgeLength(e) : cost[e]);
         if (!done[x] && (dist[x] < 0.0 || nd < dist[x]))
         {
           dist[x] = nd;
@@ -281,7 +281,7 @@ RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
       BreadthFirstTree(mesh, t);
       break;
     case TreeKind::ShortestPath:
-      ShortestPathTree(mesh, t);
+      ShortestPathTree(mesh, edgeWeights, t);
       break;
   }
   FinishRootedTree(mesh, t);

@@ -4,8 +4,13 @@
  * @brief The primal spanning tree T of the tree-cotree decomposition (Sec. 3.2, Fig. 1).
  *
  * Three constructions: the paper's minimum spanning tree on edge weights, a breadth-first
- * tree (paper Fig. 1), and a shortest-path tree by Euclidean length (the greedy basis of
- * Erickson-Whittlesey). Each gives one rooted tree per valid component.
+ * tree (paper Fig. 1), and a shortest-path tree (the greedy basis of Erickson-Whittlesey)
+ * by Euclidean length or by weighted edge costs. A minimum spanning tree on direction
+ * weights is made of aligned arcs joined by a few connectors, so every cycle across the
+ * arcs is long (on a torus, the min-weighted tree has no short meridian and the selection
+ * takes a spiral); shortest paths under costs length * (epsilon + weight) still prefer
+ * aligned edges but reach every vertex by a direct route, so short cycles of every class
+ * exist. Each gives one rooted tree per valid component.
  */
 #ifndef curvaturecycles_SpanningTree_h
 #define curvaturecycles_SpanningTree_h
@@ -38,8 +43,9 @@ struct RootedTree
 };
 
 /**
- * Builds T. edgeWeights (one per edge) is used by MinimumSpanning only, ties broken by
- * edge id. roots[c] may name the root of component c (NoId: its lowest vertex id).
+ * Builds T. edgeWeights (one per edge): the weights of MinimumSpanning (ties broken by edge
+ * id), or the non-negative edge costs of ShortestPath (empty: Euclidean length); ignored by
+ * BreadthFirst. roots[c] may name the root of component c (NoId: its lowest vertex id).
  */
 RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
   const std::vector<double>& edgeWeights, const std::vector<Id>& roots = {});

@@ -44,6 +44,7 @@ namespace
 {
 using namespace cyclealignment;
 double Epsilon = 0.1; ///< WeightedLengthEpsilon (--epsilon), vtkFundamentalCycles' default
+int TreeType = vtkFundamentalCycles::MINIMUM_SPANNING_TREE; ///< --tree mst|spt
 
 struct Surface
 {
@@ -172,6 +173,7 @@ vtkSmartPointer<vtkFundamentalCycles> Cycles(vtkAlgorithmOutput* input, int leng
   cycles->SetInputConnection(input);
   cycles->SetLengthMeasure(lengthMeasure);
   cycles->SetWeightedLengthEpsilon(Epsilon);
+  cycles->SetTreeType(TreeType);
   return cycles;
 }
 
@@ -206,6 +208,11 @@ int main(int argc, char* argv[])
     if (std::strcmp(argv[i], "--smoke") == 0)
     {
       smoke = true;
+    }
+    else if (std::strcmp(argv[i], "--tree") == 0 && i + 1 < argc)
+    {
+      TreeType = std::strcmp(argv[++i], "spt") == 0 ? vtkFundamentalCycles::SHORTEST_PATH_TREE
+                                                    : vtkFundamentalCycles::MINIMUM_SPANNING_TREE;
     }
     else if (std::strcmp(argv[i], "--epsilon") == 0 && i + 1 < argc)
     {
