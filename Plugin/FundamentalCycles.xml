@@ -69,8 +69,10 @@
         </EnumerationDomain>
         <Documentation>
           The spanning tree T (Sec. 3.2): the paper's minimum spanning tree on the edge weights
-          (default), breadth-first from the root (paper Fig. 1), or shortest paths by Euclidean
-          length from the root (the greedy basis of Erickson and Whittlesey).
+          (default), breadth-first from the root (paper Fig. 1), or shortest paths from the root
+          (the greedy basis of Erickson and Whittlesey): by Euclidean length without an edge
+          weight array, else by costs length * (WeightedLengthEpsilon + weight), which avoids
+          the spirals of the minimum spanning tree on curvature weights.
         </Documentation>
       </IntVectorProperty>
 
