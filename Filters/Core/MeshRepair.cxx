@@ -48,6 +48,25 @@ std::vector<Id> CornerFans(const PolygonSoup& soup)
     b = FindRoot(up, b);
     up[std::max(a, b)] = std::min(a, b);
   };
+  // A point repeated within one face (e.g. "7 18 18 22 19") is one corner once SurfaceMesh
+  // collapses the repeat: its corners belong to one fan, and a zero-length side is no edge.
+  std::vector<std::array<Id, 2>> inFace;
+  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
+  {
+    inFace.clear();
+    for (Id c = soup.Offsets[f]; c < soup.Offsets[f + 1]; ++c)
+    {
+      inFace.push_back({ soup.Connectivity[c], c });
+    }
+    std::sort(inFace.begin(), inFace.end());
+    for (size_t k = 1; k < inFace.size(); ++k)
+    {
+      if (inFace[k][0] == inFace[k - 1][0])
+      {
+        join(inFace[k][1], inFace[k - 1][1]);
+      }
+    }
+  }
   for (size_t i = 0; i < sides.size();)
   {
     size_t j = i;
@@ -55,7 +74,7 @@ std::vector<Id> CornerFans(const PolygonSoup& soup)
     {
       ++j;
     }
-    if (j - i == 2)
+    if (j - i == 2 && sides[i][0] != sides[i][1])
     {
       // The two sides share both end points: join the corners at each end.
       const Id s = sides[i][2], t = sides[i + 1][2];

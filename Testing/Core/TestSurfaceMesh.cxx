@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Connectivity, topology per component and diagnostics of SurfaceMesh (paper Sec. 3.1).
+#include "MeshRepair.h"
 #include "SurfaceMesh.h"
 #include "TestMeshes.h"
 
@@ -81,6 +82,17 @@ void CheckRepairsAndErrors(Checker& check)
   const SurfaceMesh bm = BuildSurfaceMesh(bow);
   check(bm.Components.size() == 1 && bm.Diagnostics.NonManifoldVertices == 1, "bowtie vertex");
   check(bm.Diagnostics.FirstNonManifoldVertices == std::vector<Id>{ 2 }, "bowtie first id");
+
+  // Split repair: the bowtie point gets a copy; a point repeated within a face (a b b c) is
+  // one corner, not a fan of its own (a fuzz finding).
+  PolygonSoup bowRepeat = bow;
+  bowRepeat.AddPoint(5, 5, 0);
+  bowRepeat.AddFace(std::array<Id, 4>{ 4, 3, 3, 5 });
+  const RepairedSoup split = SplitNonManifold(bowRepeat);
+  const SurfaceMesh sm = BuildSurfaceMesh(split.Soup);
+  check(split.SplitPoints == 1 && split.Origin.back() == 2, "split: one copy of the bowtie point");
+  check(sm.Diagnostics.NonManifoldVertices == 0 && sm.Diagnostics.NonManifoldEdges == 0, "split soup is manifold");
+  check(sm.Components.size() == 2, "split bowtie: two pieces");
 
   PolygonSoup bad = Torus(6, 5, true);
   bad.AddFace(std::array<Id, 3>{ 0, 0, 1 });      // degenerate

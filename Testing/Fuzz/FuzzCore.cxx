@@ -214,18 +214,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     // MeshRepair.h: every fan of faces around a point gets its own copy of the point, so
     // a soup without degenerate faces or bad ids becomes manifold; copies keep positions.
     const SurfaceMesh before = BuildSurfaceMesh(soup);
-    // Known gap (reported, not fixed here): BuildSurfaceMesh collapses a repeated
-    // consecutive point (a b b c is the triangle a b c) but SplitNonManifold takes the side
-    // b-b for an edge and joins the fans across it, so such soups may stay non-manifold.
-    bool repeats = false;
-    for (Id f = 0; f < soup.NumberOfFaces() && !repeats; ++f)
-    {
-      for (Id c = soup.Offsets[f]; c < soup.Offsets[f + 1]; ++c)
-      {
-        const Id n = c + 1 < soup.Offsets[f + 1] ? c + 1 : soup.Offsets[f];
-        repeats = repeats || soup.Connectivity[c] == soup.Connectivity[n];
-      }
-    }
     const RepairedSoup r = SplitNonManifold(soup);
     Require(static_cast<Id>(r.Origin.size()) == r.Soup.NumberOfPoints(), "one origin per point");
     for (Id p = 0; p < r.Soup.NumberOfPoints(); ++p)
@@ -239,7 +227,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     soup = r.Soup;
     const SurfaceMesh after = BuildSurfaceMesh(soup);
     const MeshDiagnostics& d = after.Diagnostics;
-    if (!repeats && before.Diagnostics.DegenerateFaces == 0 && before.Diagnostics.InvalidPointIds == 0)
+    if (before.Diagnostics.DegenerateFaces == 0 && before.Diagnostics.InvalidPointIds == 0)
     {
       Require(d.NonManifoldEdges == 0 && d.NonManifoldVertices == 0, "split soup is manifold");
     }
