@@ -89,7 +89,7 @@ std::vector<double> EdgeWeightsFromSides(const SurfaceMesh& mesh,
  * Runs Sec. 3 on every valid component. edgeWeights has one entry per edge: the weights of
  * the minimum spanning tree, or, for the shortest-path tree, the weights of the edge costs
  * length * (WeightEpsilon + weight) (empty: uniform, resp. Euclidean length). progress, if given, is called with values in [0,1] and returns
- * false to abort (the result is then empty).
+ * false to abort; an abort before the last report (1.0) gives an empty result.
  */
 CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<double>& edgeWeights,
   const FundamentalCycleOptions& options, bool (*progress)(void*, double) = nullptr,
