@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "GeneratorSelection.h"
 
+#include "DisjointSets.h"
+
 #include "RadixSort.h"
 
 #include <algorithm>
@@ -82,28 +84,14 @@ std::vector<Id> SelectGeneratorsByMatroid(
     edges.push_back({ OrderedKey(length[e]), e });
   }
   RadixSortByKey(edges);
-  std::vector<Id> up(cograph.NumberOfNodes);
-  std::iota(up.begin(), up.end(), 0);
-  auto find = [&](Id x) {
-    while (up[x] != x)
-    {
-      up[x] = up[up[x]];
-      x = up[x];
-    }
-    return x;
-  };
+  DisjointSets forest(cograph.NumberOfNodes);
   std::vector<Id> chosen;
   for (auto it = edges.rbegin(); it != edges.rend(); ++it)
   {
     const Id e = it->Value;
-    const Id a = find(cograph.Ends[e][0]), b = find(cograph.Ends[e][1]);
-    if (a == b)
+    if (!forest.Union(cograph.Ends[e][0], cograph.Ends[e][1]))
     {
       chosen.push_back(e); // closes a cycle of longer edges: a generator
-    }
-    else
-    {
-      up[std::max(a, b)] = std::min(a, b);
     }
   }
   std::sort(chosen.begin(), chosen.end());

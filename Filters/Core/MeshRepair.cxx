@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshRepair.h"
 
+#include "DisjointSets.h"
+
 #include <algorithm>
 #include <array>
 #include <numeric>
@@ -10,16 +12,6 @@ namespace curvaturecycles
 
 namespace
 {
-
-Id FindRoot(std::vector<Id>& up, Id x)
-{
-  while (up[x] != x)
-  {
-    up[x] = up[up[x]];
-    x = up[x];
-  }
-  return x;
-}
 
 /** Corners (face, position) joined across each edge that has exactly two faces. */
 std::vector<Id> CornerFans(const PolygonSoup& soup)
@@ -41,13 +33,8 @@ std::vector<Id> CornerFans(const PolygonSoup& soup)
     }
   }
   std::sort(sides.begin(), sides.end());
-  std::vector<Id> up(nc);
-  std::iota(up.begin(), up.end(), 0);
-  auto join = [&](Id a, Id b) {
-    a = FindRoot(up, a);
-    b = FindRoot(up, b);
-    up[std::max(a, b)] = std::min(a, b);
-  };
+  DisjointSets fans(nc);
+  auto join = [&](Id a, Id b) { fans.Union(a, b); };
   // A point repeated within one face (e.g. "7 18 18 22 19") is one corner once SurfaceMesh
   // collapses the repeat: its corners belong to one fan, and a zero-length side is no edge.
   std::vector<std::array<Id, 2>> inFace;
@@ -87,11 +74,12 @@ std::vector<Id> CornerFans(const PolygonSoup& soup)
     }
     i = j;
   }
+  std::vector<Id> root(nc);
   for (Id c = 0; c < nc; ++c)
   {
-    up[c] = FindRoot(up, c);
+    root[c] = fans.Find(c);
   }
-  return up;
+  return root;
 }
 
 } // namespace

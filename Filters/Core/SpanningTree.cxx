@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SpanningTree.h"
 
+#include "DisjointSets.h"
+
 #include "RadixSort.h"
 
 #include <algorithm>
@@ -56,23 +58,12 @@ void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, 
   {
     RadixSortByKey(order);
   }
-  std::vector<Id> up(mesh.NumberOfPoints);
-  std::iota(up.begin(), up.end(), 0);
-  auto find = [&](Id x) {
-    while (up[x] != x)
-    {
-      up[x] = up[up[x]];
-      x = up[x];
-    }
-    return x;
-  };
+  DisjointSets forest(mesh.NumberOfPoints);
   for (const KeyedId& item : order)
   {
     const Id e = item.Value;
-    const Id a = find(mesh.EdgeVertices[e][0]), b = find(mesh.EdgeVertices[e][1]);
-    if (a != b)
+    if (forest.Union(mesh.EdgeVertices[e][0], mesh.EdgeVertices[e][1]))
     {
-      up[std::max(a, b)] = std::min(a, b);
       t.InTree[e] = 1;
     }
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SurfaceMesh.h"
 
+#include "DisjointSets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,35 +24,6 @@ void Note(Id& count, std::vector<T>& first, const T& value)
   }
   ++count;
 }
-
-/** Union-find with path halving; deterministic (smaller root wins). */
-struct DisjointSets
-{
-  std::vector<Id> Parent;
-  explicit DisjointSets(Id n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  Id Find(Id x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  void Union(Id a, Id b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
 
 /** A cleaned input face: its points and, per side, the input corner it came from. */
 struct CleanFaces
