@@ -14,6 +14,7 @@
 #include "CoreTypes.h"
 #include "SurfaceMesh.h"
 
+#include <vtkNew.h>
 #include <vtkType.h>
 
 #include <string>
@@ -48,6 +49,16 @@ vtkIdType MergeCoincidentPoints(vtkPolyData* input, double tol, PolygonSoup& sou
 
 /** Per soup corner, the value of a per-side cell array (NaN where it has none). */
 std::vector<double> SideValuesFromCellArray(const SoupConversion& conv, vtkDataArray* array);
+
+/** A new, named data array with the given number of components (output arrays). */
+template <typename ArrayT>
+vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
 
 /** Every mesh problem as one warning/error sentence, "" if none. */
 std::string DescribeDiagnostics(const MeshDiagnostics& diag);

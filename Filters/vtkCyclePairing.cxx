@@ -33,14 +33,6 @@ namespace
 {
 using namespace curvaturecycles;
 
-template<typename ArrayT>
-vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
-{
-  vtkNew<ArrayT> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  return a;
-}
 
 /**
  * The polylines of a vtkFundamentalCycles output as closed edge walks of the mesh.

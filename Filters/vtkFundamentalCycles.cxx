@@ -42,14 +42,6 @@ const char* TreeTypeName(int t)
                                                        : "MinimumSpanningTree";
 }
 
-template <typename ArrayT>
-vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
-{
-  vtkNew<ArrayT> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  return a;
-}
 
 bool ReportProgress(void* self, double fraction)
 {
