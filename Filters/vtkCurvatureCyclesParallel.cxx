@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvatureCyclesParallel.h"
 
+#include <vtkAlgorithm.h>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -235,6 +237,26 @@ GatheredPiece GatherPiecesToRoot(vtkPolyData* piece, vtkPolyData* whole)
     AppendPieces(pieces, whole);
   }
   return GatheredPiece::Whole;
+}
+
+bool UseWholeSurface(vtkAlgorithm* self, vtkPolyData*& input, vtkPolyData* gathered, int& status)
+{
+  switch (GatherPiecesToRoot(input, gathered))
+  {
+    case GatheredPiece::Serial:
+      return true;
+    case GatheredPiece::Whole:
+      input = gathered;
+      return true;
+    case GatheredPiece::NotRoot:
+      status = 1;
+      return false;
+    case GatheredPiece::Failed:
+      break;
+  }
+  vtkErrorWithObjectMacro(self, << "Gathering the distributed input onto rank 0 failed.");
+  status = 0;
+  return false;
 }
 
 } // namespace curvaturecycles

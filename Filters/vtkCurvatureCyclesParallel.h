@@ -12,6 +12,7 @@
 #ifndef vtkCurvatureCyclesParallel_h
 #define vtkCurvatureCyclesParallel_h
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 namespace curvaturecycles
@@ -38,6 +39,14 @@ enum class GatheredPiece
  * anything (a serial reader under MPI), `whole` is that piece as it is.
  */
 GatheredPiece GatherPiecesToRoot(vtkPolyData* piece, vtkPolyData* whole);
+
+/**
+ * The filters' use of GatherPiecesToRoot: points `input` at the surface to compute on
+ * (`gathered` on rank 0 under MPI) and returns true, or returns false when this rank is done
+ * (another rank: `status` 1, empty output; failed communication: `status` 0, an error on
+ * `self`).
+ */
+bool UseWholeSurface(vtkAlgorithm* self, vtkPolyData*& input, vtkPolyData* gathered, int& status);
 
 } // namespace curvaturecycles
 

@@ -364,18 +364,10 @@ int vtkFundamentalCycles::RequestData(
   // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
   // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
   vtkNew<vtkPolyData> gathered;
-  switch (GatherPiecesToRoot(input, gathered))
+  int status = 1;
+  if (!UseWholeSurface(this, input, gathered, status))
   {
-    case GatheredPiece::Serial:
-      break;
-    case GatheredPiece::Whole:
-      input = gathered;
-      break;
-    case GatheredPiece::NotRoot:
-      return 1;
-    case GatheredPiece::Failed:
-      vtkErrorMacro(<< "Gathering the distributed input onto rank 0 failed.");
-      return 0;
+    return status;
   }
   if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
