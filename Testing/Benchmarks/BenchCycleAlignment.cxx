@@ -148,24 +148,6 @@ void ExplainCandidates(vtkPolyData* frame, const char* fieldName, double epsilon
   }
 }
 
-vtkSmartPointer<vtkPolyData> ReadFile(const std::string& path)
-{
-  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
-  else
-  {
-    auto off = vtkSmartPointer<vtkOFFReader>::New();
-    off->SetFileName(path.c_str());
-    reader = off;
-  }
-  reader->Update();
-  return reader->GetOutput();
-}
 
 vtkSmartPointer<vtkFundamentalCycles> Cycles(vtkAlgorithmOutput* input, int lengthMeasure)
 {
@@ -230,7 +212,7 @@ int main(int argc, char* argv[])
     surfaces.push_back({ "analytic torus, grid 150x50", AnalyticTorus(), true });
     for (const char* file : { "torus.off", "eight.obj", "genus3.off" })
     {
-      surfaces.push_back({ file, ReadFile(data + "/" + file), false });
+      surfaces.push_back({ file, ReadMeshFile(data + "/" + file), false });
     }
   }
   int failures = 0;

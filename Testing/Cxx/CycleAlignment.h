@@ -34,9 +34,12 @@
 #include <vtkImageData.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include "vtkOFFReader.h"
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
@@ -188,6 +191,26 @@ inline SetStats MeasureAlignment(
     s.Exact = exactSum / s.Length;
   }
   return s;
+}
+
+/** A bundled mesh file (.obj, else .off) as polydata. */
+inline vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
+{
+  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
+  {
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(path.c_str());
+    reader = obj;
+  }
+  else
+  {
+    auto off = vtkSmartPointer<vtkOFFReader>::New();
+    off->SetFileName(path.c_str());
+    reader = off;
+  }
+  reader->Update();
+  return reader->GetOutput();
 }
 
 /** Torus R=2, r=0.7 around z as a jittered grid (0.3 grid steps) with alternating

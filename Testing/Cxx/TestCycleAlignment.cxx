@@ -111,25 +111,6 @@ void CheckBetterThanUniform(
     s.Merged.Nearer * Deg);
 }
 
-vtkSmartPointer<vtkPolyData> Read(const char* name)
-{
-  const std::string path = curvaturecycles::vtktesting::DataFile(name);
-  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
-  if (path.substr(path.size() - 4) == ".obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
-  else
-  {
-    auto off = vtkSmartPointer<vtkOFFReader>::New();
-    off->SetFileName(path.c_str());
-    reader = off;
-  }
-  reader->Update();
-  return reader->GetOutput();
-}
 
 } // namespace
 
@@ -157,7 +138,7 @@ int TestCycleAlignment(int, char*[])
   for (const char* file : { "torus.off", "eight.obj", "genus3.off" })
   {
     CheckBetterThanUniform(
-      AllSets(Read(file), false, vtkFundamentalCycles::GEOMETRIC_LENGTH), file, check);
+      AllSets(ReadMeshFile(curvaturecycles::vtktesting::DataFile(file)), false, vtkFundamentalCycles::GEOMETRIC_LENGTH), file, check);
   }
   return check.Count == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
