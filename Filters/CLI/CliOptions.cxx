@@ -38,6 +38,8 @@ std::string Usage()
          "  --length hops|geometric|weighted\n"
          "                         how candidate cycles are measured: edges, length, or the\n"
          "                         sum of length * (0.1 + weight) over the cycle [geometric]\n"
+         "  --epsilon E            epsilon of the edge cost length * (E + weight) used by\n"
+         "                         --length weighted and by --tree spt with min|max [0.1]\n"
          "  --selection matroid|paper\n"
          "                         generator selection: O(n log n) matroid greedy or the\n"
          "                         paper's O(gn) repeated bridge removal (same result) [matroid]\n"
@@ -153,6 +155,18 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     else if (arg == "--length")
     {
       ok = choice(o.Length, { "hops", "geometric", "weighted" });
+    }
+    else if (arg == "--epsilon")
+    {
+      std::string text;
+      char* end = nullptr;
+      ok = value(text);
+      o.Epsilon = ok ? std::strtod(text.c_str(), &end) : 0.1;
+      if (ok && (end == text.c_str() || *end != '\0' || !(o.Epsilon > 0.0)))
+      {
+        error = "--epsilon needs a positive number";
+        ok = false;
+      }
     }
     else if (arg == "--selection")
     {

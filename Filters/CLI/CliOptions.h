@@ -26,6 +26,7 @@ struct Options
   bool Merge = false;               ///< min and max cycle sets merged into one basis (Sec. 4.2)
   std::string Png;                  ///< picture of the surface and cycles, empty = none
   std::string Length = "geometric"; ///< hops | geometric | weighted
+  double Epsilon = 0.1; ///< WeightedLengthEpsilon: edge cost length * (epsilon + weight)
   std::string Selection = "matroid"; ///< matroid | paper
   bool Tighten = true;
   bool WiderTightening = true;

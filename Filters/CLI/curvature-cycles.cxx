@@ -120,6 +120,7 @@ void Configure(vtkFundamentalCycles* f, const Options& o)
                                           : vtkFundamentalCycles::GEOMETRIC_LENGTH);
   f->SetSelectionMethod(o.Selection == "paper" ? vtkFundamentalCycles::REPEATED_BRIDGES_SELECTION
                                                : vtkFundamentalCycles::MATROID_SELECTION);
+  f->SetWeightedLengthEpsilon(o.Epsilon);
   f->SetTighten(o.Tighten);
   f->SetWiderTightening(o.WiderTightening);
   f->SetBoundaryGenerators(o.BoundaryGenerators);
