@@ -324,6 +324,7 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self, const PreparedM
     : self->GetLengthMeasure() == vtkFundamentalCycles::WEIGHTED_LENGTH        ? CycleLength::Weighted
                                                                                : CycleLength::Geometric;
   options.WeightEpsilon = self->GetWeightedLengthEpsilon();
+  options.WeightTolerance = self->GetWeightTolerance();
   options.Selection = self->GetSelectionMethod() == vtkFundamentalCycles::MATROID_SELECTION
     ? SelectionMethod::Matroid
     : SelectionMethod::RepeatedBridges;
@@ -419,6 +420,7 @@ void vtkFundamentalCycles::PrintSelf(ostream& os, vtkIndent indent)
                                                      : "Geometric")
      << "\n";
   os << indent << "WeightedLengthEpsilon: " << this->WeightedLengthEpsilon << "\n";
+  os << indent << "WeightTolerance: " << this->WeightTolerance << "\n";
   os << indent << "SelectionMethod: "
      << (this->SelectionMethod == MATROID_SELECTION ? "Matroid" : "RepeatedBridges") << "\n";
   os << indent << "Tighten: " << this->Tighten << "\n";

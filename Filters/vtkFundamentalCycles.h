@@ -145,6 +145,23 @@ public:
 
   ///@{
   /**
+   * Weight classes of the minimum spanning tree, as a fraction of the range of the edge
+   * weights (0 = exact weights). Weights that round to the same multiple of WeightTolerance
+   * * (max - min) count as equal, and such ties go to the edge nearest the root (in hops),
+   * so inside each class the tree grows out from the root like a breadth-first tree. The
+   * tree keeps the alignment of the minimum spanning tree but joins its aligned arcs near
+   * the root instead of wherever a connector happens to be lightest, so no tree path winds
+   * around a handle: on a torus with min-curvature weights the cycles are a parallel and a
+   * meridian instead of a parallel and a spiral. Default 0.0625 (measured best of 0.01-0.5 in
+   * Testing/Benchmarks/README.md, "Cycle alignment"); 1 or more gives one class, a
+   * breadth-first-like tree.
+   */
+  vtkSetClampMacro(WeightTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(WeightTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * How the 2g generators are chosen (Sec. 3.4): Matroid (default, O(n log n): complement
    * of a maximum spanning tree of the cograph) or RepeatedBridges (the paper's O(gn)
    * greedy). Both give identical cycles; the second is kept as a reference.
@@ -239,6 +256,7 @@ private:
   int WeightMode = EDGE_LENGTH_WEIGHTS;
   int LengthMeasure = GEOMETRIC_LENGTH;
   double WeightedLengthEpsilon = 0.1;
+  double WeightTolerance = 0.0625;
   int SelectionMethod = MATROID_SELECTION;
   bool Tighten = true;
   bool WiderTightening = true;

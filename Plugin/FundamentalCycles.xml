@@ -76,6 +76,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="WeightTolerance"
+                            command="SetWeightTolerance"
+                            number_of_elements="1"
+                            default_values="0.0625">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Weight classes of the minimum spanning tree, as a fraction of the range of the edge
+          weights (0 = exact weights). Weights in the same class tie, and ties go to the edge
+          nearest the root (in hops), so the tree grows out from the root inside each class:
+          it keeps the alignment of the minimum spanning tree but joins its aligned arcs near
+          the root, and no tree path winds around a handle (on a torus with min-curvature
+          weights: a parallel and a meridian instead of a parallel and a spiral). 1 or more:
+          one class, a breadth-first-like tree.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="WeightMode"
                          command="SetWeightMode"
                          number_of_elements="1"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CliOptions.h"
 
+#include <cmath>
+
 #include <cstdlib>
 #include <initializer_list>
 
@@ -40,6 +42,9 @@ std::string Usage()
          "                         sum of length * (0.1 + weight) over the cycle [geometric]\n"
          "  --epsilon E            epsilon of the edge cost length * (E + weight) used by\n"
          "                         --length weighted and by --tree spt with min|max [0.1]\n"
+         "  --tolerance T          weight tolerance of the minimum spanning tree, a fraction of\n"
+         "                         the weight range: near-equal weights tie and go to the edge\n"
+         "                         nearest the root, so no tree path winds (0 = exact) [0.0625]\n"
          "  --selection matroid|paper\n"
          "                         generator selection: O(n log n) matroid greedy or the\n"
          "                         paper's O(gn) repeated bridge removal (same result) [matroid]\n"
@@ -165,6 +170,19 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
       if (ok && (end == text.c_str() || *end != '\0' || !(o.Epsilon > 0.0)))
       {
         error = "--epsilon needs a positive number";
+        ok = false;
+      }
+    }
+    else if (arg == "--tolerance")
+    {
+      std::string text;
+      char* end = nullptr;
+      ok = value(text);
+      o.Tolerance = ok ? std::strtod(text.c_str(), &end) : 0.0625;
+      if (ok && (end == text.c_str() || *end != '\0' || !(o.Tolerance >= 0.0) ||
+                  !std::isfinite(o.Tolerance)))
+      {
+        error = "--tolerance needs a number >= 0";
         ok = false;
       }
     }

@@ -27,6 +27,7 @@ struct Options
   std::string Png;                  ///< picture of the surface and cycles, empty = none
   std::string Length = "geometric"; ///< hops | geometric | weighted
   double Epsilon = 0.1; ///< WeightedLengthEpsilon: edge cost length * (epsilon + weight)
+  double Tolerance = 0.0625; ///< WeightTolerance of the minimum spanning tree
   std::string Selection = "matroid"; ///< matroid | paper
   bool Tighten = true;
   bool WiderTightening = true;

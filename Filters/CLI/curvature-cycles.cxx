@@ -121,6 +121,7 @@ void Configure(vtkFundamentalCycles* f, const Options& o)
   f->SetSelectionMethod(o.Selection == "paper" ? vtkFundamentalCycles::REPEATED_BRIDGES_SELECTION
                                                : vtkFundamentalCycles::MATROID_SELECTION);
   f->SetWeightedLengthEpsilon(o.Epsilon);
+  f->SetWeightTolerance(o.Tolerance);
   f->SetTighten(o.Tighten);
   f->SetWiderTightening(o.WiderTightening);
   f->SetBoundaryGenerators(o.BoundaryGenerators);

@@ -137,8 +137,9 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
   CycleSet result;
   // Edge costs length * (epsilon + weight): the shortest-path tree on weights, and the
   // Weighted cycle length, both measure aligned edges as short.
+  const bool weightedPaths = options.Tree == TreeKind::ShortestPath && !edgeWeights.empty();
   std::vector<double> cost;
-  if (!edgeWeights.empty() || options.Length == CycleLength::Weighted)
+  if (weightedPaths || options.Length == CycleLength::Weighted)
   {
     cost.resize(mesh.NumberOfEdges());
     for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
@@ -146,8 +147,8 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
       cost[e] = mesh.EdgeLength(e) * (options.WeightEpsilon + (edgeWeights.empty() ? 0.0 : edgeWeights[e]));
     }
   }
-  const bool weightedPaths = options.Tree == TreeKind::ShortestPath && !edgeWeights.empty();
-  result.Tree = BuildSpanningTree(mesh, options.Tree, weightedPaths ? cost : edgeWeights, options.Roots);
+  result.Tree = BuildSpanningTree(mesh, options.Tree, weightedPaths ? cost : edgeWeights,
+    options.Roots, options.WeightTolerance);
   if (!report(0.3))
   {
     return CycleSet();

@@ -58,6 +58,10 @@ struct Cycle
 struct FundamentalCycleOptions
 {
   TreeKind Tree = TreeKind::MinimumSpanning;
+  /** Weight classes of the minimum spanning tree, as a fraction of the weight range: ties
+   * within a class go to the edge nearest the root (BuildSpanningTree); 0 = exact weights.
+   * The default keeps the tree aligned and its cycles in the classes a torus suggests. */
+  double WeightTolerance = 0.0625;
   CycleLength Length = CycleLength::Hops;
   /** Edge cost length * (WeightEpsilon + weight) of the Weighted length and of the
    * shortest-path tree on weights, in the units of the weights (the angle weights of Sec. 5

@@ -6,6 +6,9 @@
 #include "RadixSort.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <queue>
 
@@ -40,24 +43,124 @@ std::vector<Id> ChooseRoots(const SurfaceMesh& mesh, const std::vector<Id>& want
   return roots;
 }
 
-/** Sec. 3.2: Kruskal on (weight, edge id); then the tree is hung from each root. */
-void MinimumSpanningTree(const SurfaceMesh& mesh, const std::vector<double>& w, RootedTree& t)
+/** Hops from the root of its component, per vertex (NoId outside valid components). */
+std::vector<Id> HopDepths(const SurfaceMesh& mesh, const std::vector<Id>& roots)
 {
-  const Id ne = mesh.NumberOfEdges();
-  // (weight, edge id) order by a stable radix sort of ids listed ascending (RadixSort.h).
-  std::vector<KeyedId> order;
-  order.reserve(ne);
-  for (Id e = 0; e < ne; ++e)
+  std::vector<Id> depth(mesh.NumberOfPoints, NoId);
+  std::vector<Id> queue;
+  queue.reserve(mesh.NumberOfPoints);
+  for (Id r : roots)
   {
-    if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
+    if (r == NoId)
     {
-      order.push_back({ w.empty() ? 0 : OrderedKey(w[e]), e });
+      continue;
+    }
+    depth[r] = 0;
+    const size_t first = queue.size();
+    queue.push_back(r);
+    for (size_t qi = first; qi < queue.size(); ++qi)
+    {
+      const Id v = queue[qi];
+      const Id h0 = mesh.VertexHalfEdge[v];
+      Id h = h0;
+      do
+      {
+        const Id x = mesh.Target(h);
+        if (depth[x] == NoId)
+        {
+          depth[x] = depth[v] + 1;
+          queue.push_back(x);
+        }
+        h = mesh.RotateCcw(h);
+      } while (h != h0);
     }
   }
-  if (!w.empty())
+  return depth;
+}
+
+/**
+ * Kruskal's order of the edges of valid components: (weight, edge id), or with a tolerance
+ * (weight class, hop distance from the root, edge id), by a stable radix sort of the ids
+ * listed ascending (RadixSort.h).
+ */
+std::vector<KeyedId> KruskalOrder(const SurfaceMesh& mesh, const std::vector<double>& w,
+  const std::vector<Id>& roots, double tolerance)
+{
+  const Id ne = mesh.NumberOfEdges();
+  std::vector<KeyedId> order;
+  order.reserve(ne);
+  if (w.empty())
   {
-    RadixSortByKey(order);
+    for (Id e = 0; e < ne; ++e)
+    {
+      if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
+      {
+        order.push_back({ 0, e });
+      }
+    }
+    return order;
   }
+  if (!(tolerance > 0.0))
+  {
+    for (Id e = 0; e < ne; ++e)
+    {
+      if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
+      {
+        order.push_back({ OrderedKey(w[e]), e });
+      }
+    }
+    RadixSortByKey(order);
+    return order;
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (Id e = 0; e < ne; ++e)
+  {
+    if (ValidVertex(mesh, mesh.EdgeVertices[e][0]) && std::isfinite(w[e]))
+    {
+      lo = std::min(lo, w[e]);
+      hi = std::max(hi, w[e]);
+    }
+  }
+  const std::vector<Id> depth = HopDepths(mesh, roots);
+  Id maxDepth = 0;
+  for (Id d : depth)
+  {
+    maxDepth = std::max(maxDepth, d);
+  }
+  // Classes 0 .. classes - 1 (a non-finite weight goes last); keys fit 64 bits because
+  // classes is bounded by 2^20 and 2 * maxDepth + 1 by 2^40 on any mesh that fits memory.
+  const double width = tolerance * (hi - lo);
+  const std::uint64_t classes =
+    width > 0.0 ? static_cast<std::uint64_t>(std::min(1.0 / tolerance, 1048575.0)) + 2 : 1;
+  const std::uint64_t stride = 2 * static_cast<std::uint64_t>(maxDepth) + 1;
+  for (Id e = 0; e < ne; ++e)
+  {
+    const auto [a, b] = mesh.EdgeVertices[e];
+    if (!ValidVertex(mesh, a))
+    {
+      continue;
+    }
+    std::uint64_t cls = 0;
+    if (!std::isfinite(w[e]))
+    {
+      cls = classes - 1;
+    }
+    else if (width > 0.0)
+    {
+      cls = std::min(static_cast<std::uint64_t>((w[e] - lo) / width), classes - 2);
+    }
+    order.push_back({ cls * stride + static_cast<std::uint64_t>(depth[a] + depth[b]), e });
+  }
+  RadixSortByKey(order);
+  return order;
+}
+
+/** Sec. 3.2: Kruskal on KruskalOrder; then the tree is hung from each root. */
+void MinimumSpanningTree(
+  const SurfaceMesh& mesh, const std::vector<double>& w, double tolerance, RootedTree& t)
+{
+  const Id ne = mesh.NumberOfEdges();
+  const std::vector<KeyedId> order = KruskalOrder(mesh, w, t.Roots, tolerance);
   DisjointSets forest(mesh.NumberOfPoints);
   for (const KeyedId& item : order)
   {
@@ -256,7 +359,7 @@ void FinishRootedTree(const SurfaceMesh& mesh, RootedTree& t)
 }
 
 RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
-  const std::vector<double>& edgeWeights, const std::vector<Id>& roots)
+  const std::vector<double>& edgeWeights, const std::vector<Id>& roots, double weightTolerance)
 {
   RootedTree t;
   t.Parent.assign(mesh.NumberOfPoints, NoId);
@@ -266,7 +369,7 @@ RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
   switch (kind)
   {
     case TreeKind::MinimumSpanning:
-      MinimumSpanningTree(mesh, edgeWeights, t);
+      MinimumSpanningTree(mesh, edgeWeights, weightTolerance, t);
       break;
     case TreeKind::BreadthFirst:
       BreadthFirstTree(mesh, t);

@@ -10,7 +10,8 @@
  * arcs is long (on a torus, the min-weighted tree has no short meridian and the selection
  * takes a spiral); shortest paths under costs length * (epsilon + weight) still prefer
  * aligned edges but reach every vertex by a direct route, so short cycles of every class
- * exist. Each gives one rooted tree per valid component.
+ * exist. A weight tolerance keeps the minimum spanning tree's alignment and removes its long
+ * connectors (see BuildSpanningTree). Each gives one rooted tree per valid component.
  */
 #ifndef curvaturecycles_SpanningTree_h
 #define curvaturecycles_SpanningTree_h
@@ -46,9 +47,20 @@ struct RootedTree
  * Builds T. edgeWeights (one per edge): the weights of MinimumSpanning (ties broken by edge
  * id), or the non-negative edge costs of ShortestPath (empty: Euclidean length); ignored by
  * BreadthFirst. roots[c] may name the root of component c (NoId: its lowest vertex id).
+ *
+ * weightTolerance (MinimumSpanning only, a fraction of the weight range, 0 = exact): the
+ * tree is the minimum spanning tree of the weights rounded down to multiples of
+ * weightTolerance * (max - min), with ties broken by the hop distance of the edge from the
+ * root (sum over its ends), then by id. Inside each weight class the tree then grows out
+ * from the root like a breadth-first tree: the arcs that follow a direction field are cut
+ * far from the root and joined near it, so no tree path winds around a handle, and the
+ * shortest cycle of every homology class follows the field (on a torus with min-curvature
+ * weights: a parallel and a meridian instead of a parallel and a spiral). 1 or more: one
+ * class, a breadth-first-like tree.
  */
 RootedTree BuildSpanningTree(const SurfaceMesh& mesh, TreeKind kind,
-  const std::vector<double>& edgeWeights, const std::vector<Id>& roots = {});
+  const std::vector<double>& edgeWeights, const std::vector<Id>& roots = {},
+  double weightTolerance = 0.0);
 
 /** Fills Depth, Distance, Preorder from Parent/ParentEdge (children visited by id). */
 void FinishRootedTree(const SurfaceMesh& mesh, RootedTree& tree);

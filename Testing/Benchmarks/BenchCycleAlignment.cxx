@@ -15,7 +15,7 @@
  * smoothing passes). On the analytic torus the exact frame (parallel and meridian) gives
  * "exact nearer" and each cycle's homology class (turns around z, turns around the tube).
  *
- *   BenchCycleAlignment [--smoke] [DATA_DIR]
+ *   BenchCycleAlignment [--smoke] [--tree mst|spt] [--epsilon E] [--tolerance T] [DATA_DIR]
  * --smoke: the analytic torus only (the CTest run); exit 1 when a set lacks its 2g cycles.
  */
 #include "CycleAlignment.h"
@@ -45,6 +45,7 @@ namespace
 using namespace cyclealignment;
 double Epsilon = 0.1; ///< WeightedLengthEpsilon (--epsilon), vtkFundamentalCycles' default
 int TreeType = vtkFundamentalCycles::MINIMUM_SPANNING_TREE; ///< --tree mst|spt
+double Tolerance = -1.0; ///< WeightTolerance (--tolerance T), negative: the filter's default
 
 struct Surface
 {
@@ -54,9 +55,10 @@ struct Surface
 };
 
 /**
- * Why a set spirals: on the analytic torus, the homology class of the tree cycle of every
+ * Why a set spirals (or not): on the analytic torus, the homology class of the tree cycle of every
  * candidate connection (non-tree edge whose dual is no cograph bridge, Sec. 3.2) of the
- * minimum spanning tree on the `fieldName` angle weights, with the number of candidates of
+ * minimum spanning tree on the `fieldName` angle weights
+ * (with the WeightTolerance in use), with the number of candidates of
  * each class and the shortest geometric and weighted (epsilon) length among them. The
  * selection (Sec. 3.4), whatever it measures, can only pick among these classes.
  */
@@ -88,7 +90,8 @@ void ExplainCandidates(vtkPolyData* frame, const char* fieldName, double epsilon
   const SurfaceMesh mesh = BuildSurfaceMesh(soup);
   const std::vector<double> w = EdgeWeightsFromSides(
     mesh, ComputeEdgeWeights(soup, directions, singular, EdgeWeightOptions()).Weights);
-  const RootedTree tree = BuildSpanningTree(mesh, TreeKind::MinimumSpanning, w);
+  const RootedTree tree = BuildSpanningTree(mesh, TreeKind::MinimumSpanning, w, {},
+    Tolerance >= 0.0 ? Tolerance : FundamentalCycleOptions().WeightTolerance);
   const std::vector<unsigned char> bridge = FindBridges(BuildCograph(mesh, tree), {});
   struct ClassStats
   {
@@ -156,6 +159,10 @@ vtkSmartPointer<vtkFundamentalCycles> Cycles(vtkAlgorithmOutput* input, int leng
   cycles->SetLengthMeasure(lengthMeasure);
   cycles->SetWeightedLengthEpsilon(Epsilon);
   cycles->SetTreeType(TreeType);
+  if (Tolerance >= 0.0)
+  {
+    cycles->SetWeightTolerance(Tolerance);
+  }
   return cycles;
 }
 
@@ -199,6 +206,10 @@ int main(int argc, char* argv[])
     else if (std::strcmp(argv[i], "--epsilon") == 0 && i + 1 < argc)
     {
       Epsilon = std::atof(argv[++i]);
+    }
+    else if (std::strcmp(argv[i], "--tolerance") == 0 && i + 1 < argc)
+    {
+      Tolerance = std::atof(argv[++i]);
     }
     else
     {

@@ -4,19 +4,20 @@
 // On an analytic torus (an isosurface projected exactly onto R=2, r=0.7: irregular
 // triangles, exact frame), with the measure of Testing/Cxx/CycleAlignment.h (the one
 // BenchCycleAlignment tabulates in Testing/Benchmarks/README.md, "Cycle alignment"):
-//  - the min set contains a parallel (class (1,0)) and the max set a meridian (class
-//    (0,1)), each within 5 degrees of the exact principal directions (measured: both about
-//    3 degrees: chord polylines on an irregular mesh zigzag a little);
-//  - the merged set (Sec. 4.2) is exactly a parallel and a meridian, within 5 degrees
-//    (measured 2.2, against 14 for uniform weights);
+//  - the min set alone is a parallel (class (1,0)) and a meridian (class (0,1)), and so is
+//    the max set: the minimum spanning tree with vtkFundamentalCycles' default
+//    WeightTolerance joins its aligned arcs near the root, so no tree path winds around
+//    the tube (with exact weights, WeightTolerance 0, the second cycle of the min set is a
+//    (1,1) spiral: the test checks that too, so it fails if the tolerance stopped
+//    mattering). The cycle along the guiding field (the parallel of the min set, the
+//    meridian of the max set) is within 5 degrees of the exact direction (measured 1.7 and
+//    3.1); the one across it within 15 (measured 5.7 and 13.9: it is made of the tree's
+//    connectors, which the tree takes as little across the field as it can, so they
+//    zigzag);
+//  - the merged set (Sec. 4.2) is exactly a parallel and a meridian, within 5 degrees;
 //  - curvature-weighted sets are better aligned than the uniform one (nearer angle), and
 //    the merged set by at least a factor 2, on the analytic torus and on the bundled
-//    torus.off, eight.obj and genus3.off (measured factors 3-6).
-// What is NOT asserted because it is false: that the min (or max) set alone is a parallel
-// and a meridian. Its second cycle spirals (class (1,1) on this torus): every cycle of the
-// min-weight tree that goes around the tube is about 35 meridians long before tightening,
-// whatever its class, so no candidate measure (Geometric or Weighted) can pick a meridian
-// from that tree (README.md, "Cycle alignment"). Only the merge fixes it.
+//    torus.off, eight.obj and genus3.off.
 #include "CurvatureCyclesTestUtilities.h"
 #include "CycleAlignment.h"
 #include "vtkCurvatureEdgeWeights.h"
@@ -34,7 +35,8 @@ using namespace cyclealignment;
 namespace
 {
 
-constexpr double MaxAngle = 5.0 / Deg; // see the header comment
+constexpr double MaxAngle = 5.0 / Deg;    // along the guiding field, see the header comment
+constexpr double MaxAcross = 15.0 / Deg;  // across it
 
 struct Sets
 {
@@ -42,7 +44,7 @@ struct Sets
   bool MergedOk = false;
 };
 
-Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure)
+Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure, double tolerance = -1.0)
 {
   vtkNew<vtkCurvatureFrame> frame;
   frame->SetInputData(surface);
@@ -52,6 +54,10 @@ Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure)
     auto c = vtkSmartPointer<vtkFundamentalCycles>::New();
     c->SetInputConnection(input);
     c->SetLengthMeasure(lengthMeasure);
+    if (tolerance >= 0.0)
+    {
+      c->SetWeightTolerance(tolerance);
+    }
     return c;
   };
   vtkNew<vtkCurvatureEdgeWeights> minWeights, maxWeights;
@@ -80,14 +86,14 @@ Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure)
   return s;
 }
 
-/** A cycle of the set with class (parallel turns, tube turns) = +-(z, tube) within MaxAngle. */
-bool HasAlignedCycle(const SetStats& s, int z, int tube)
+/** A cycle of the set with class (parallel turns, tube turns) = +-(z, tube) within maxAngle. */
+bool HasAlignedCycle(const SetStats& s, int z, int tube, double maxAngle = MaxAngle)
 {
   for (const CycleStats& c : s.PerCycle)
   {
     const bool same =
       (c.TurnsZ == z && c.TurnsTube == tube) || (c.TurnsZ == -z && c.TurnsTube == -tube);
-    if (same && c.Exact < MaxAngle)
+    if (same && c.Exact < maxAngle)
     {
       return true;
     }
@@ -124,17 +130,34 @@ int TestCycleAlignment(int, char*[])
     const std::string name = std::string("analytic torus, ") +
       (measure == vtkFundamentalCycles::WEIGHTED_LENGTH ? "weighted" : "geometric");
     const Sets s = AllSets(torus, true, measure);
-    check(HasAlignedCycle(s.Min, 1, 0), name + ": min set has a parallel within 5 degrees");
-    check(HasAlignedCycle(s.Max, 0, 1), name + ": max set has a meridian within 5 degrees");
-    check(
-      s.Merged.Cycles == 2 && HasAlignedCycle(s.Merged, 1, 0) && HasAlignedCycle(s.Merged, 0, 1),
-      name + ": merged set is a parallel and a meridian within 5 degrees");
+    check(s.Min.Cycles == 2 && HasAlignedCycle(s.Min, 1, 0) &&
+        HasAlignedCycle(s.Min, 0, 1, MaxAcross),
+      name + ": min set is a parallel within 5 degrees and a meridian within 15");
+    check(s.Max.Cycles == 2 && HasAlignedCycle(s.Max, 0, 1) &&
+        HasAlignedCycle(s.Max, 1, 0, MaxAcross),
+      name + ": max set is a meridian within 5 degrees and a parallel within 15");
+    check(s.Merged.Cycles == 2 && HasAlignedCycle(s.Merged, 1, 0) && HasAlignedCycle(s.Merged, 0, 1),
+      name + ": merged set is a parallel and a meridian, each within 5 degrees");
+    for (const auto& [set, label] :
+      { std::make_pair(&s.Min, "min"), std::make_pair(&s.Max, "max"), std::make_pair(&s.Merged, "merged") })
+    {
+      std::printf("%s: %s set %s, exact nearer angle per cycle", name.c_str(), label,
+        set->Classes().c_str());
+      for (const CycleStats& c : set->PerCycle)
+      {
+        std::printf(" %.2f", c.Exact * Deg);
+      }
+      std::printf(" degrees\n");
+    }
     check(s.Merged.Exact < MaxAngle, name + ": merged set within 5 degrees of the exact frame");
-    std::printf("%s: min %s, max %s, merged %s (exact nearer %.2f degrees)\n", name.c_str(),
-      s.Min.Classes().c_str(), s.Max.Classes().c_str(), s.Merged.Classes().c_str(),
-      s.Merged.Exact * Deg);
     CheckBetterThanUniform(s, name, check);
   }
+  // Exact weights: the min-weight tree has no short meridian, its second cycle winds.
+  const Sets exact = AllSets(torus, true, vtkFundamentalCycles::GEOMETRIC_LENGTH, 0.0);
+  check(!(HasAlignedCycle(exact.Min, 1, 0) && HasAlignedCycle(exact.Min, 0, 1, MaxAcross)),
+    "analytic torus, WeightTolerance 0: the min set is not a parallel and a meridian "
+    "(else the default tolerance is not what makes it one)");
+  std::printf("analytic torus, WeightTolerance 0: min set %s\n", exact.Min.Classes().c_str());
   for (const char* file : { "torus.off", "eight.obj", "genus3.off" })
   {
     CheckBetterThanUniform(
