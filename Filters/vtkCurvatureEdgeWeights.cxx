@@ -8,6 +8,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -20,6 +21,7 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -138,6 +140,66 @@ std::string DescribeBadSides(const EdgeWeights& weights, const SoupConversion& c
   Describe(bad, weights.NonFiniteSides, conv, "sides at non-finite points or field values");
   return bad.str();
 }
+/** Sum and count of the finite side lengths of the soup's faces (all, or where `use`). */
+void SumSideLengths(const PolygonSoup& soup, const std::vector<bool>& use, double& sum, double& n)
+{
+  sum = 0.0;
+  n = 0.0;
+  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
+  {
+    const Id begin = soup.Offsets[f], size = soup.Offsets[f + 1] - begin;
+    for (Id i = 0; (use.empty() || use[f]) && i < size; ++i)
+    {
+      const Id a = soup.Connectivity[begin + i], b = soup.Connectivity[begin + (i + 1) % size];
+      if (a < 0 || a >= soup.NumberOfPoints() || b < 0 || b >= soup.NumberOfPoints())
+      {
+        continue; // as the core's mean
+      }
+      const double* x = &soup.Points[3 * static_cast<size_t>(a)];
+      const double* y = &soup.Points[3 * static_cast<size_t>(b)];
+      const double len = std::sqrt((y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) +
+        (y[2] - x[2]) * (y[2] - x[2]));
+      if (std::isfinite(len))
+      {
+        sum += len;
+        n += 1.0;
+      }
+    }
+  }
+}
+
+/**
+ * Under MPI (collective): the length term's unit is the mean side length of the whole
+ * surface, not of the piece. The core divides by the piece's mean, so the factor is scaled
+ * by piece mean / global mean (sides of DUPLICATECELL ghosts are counted by their owner).
+ */
+bool GlobalLengthWeight(vtkPolyData* input, const SoupConversion& conv, double& lengthWeight)
+{
+  if (lengthWeight == 0.0)
+  {
+    return true; // the same property on every rank: all skip the collective together
+  }
+  vtkDataArray* ghosts = input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  std::vector<bool> owned(conv.Soup.NumberOfFaces(), true);
+  for (Id f = 0; ghosts != nullptr && f < conv.Soup.NumberOfFaces(); ++f)
+  {
+    owned[f] = (static_cast<int>(ghosts->GetTuple1(conv.FaceCell[f])) &
+                 vtkDataSetAttributes::DUPLICATECELL) == 0;
+  }
+  double pieceSum, pieceCount;
+  SumSideLengths(conv.Soup, {}, pieceSum, pieceCount);
+  std::vector<double> global(2);
+  SumSideLengths(conv.Soup, owned, global[0], global[1]);
+  if (!SumOverRanks(global))
+  {
+    return false;
+  }
+  if (pieceCount > 0.0 && pieceSum > 0.0 && global[0] > 0.0)
+  {
+    lengthWeight *= (pieceSum / pieceCount) / (global[0] / global[1]);
+  }
+  return true;
+}
 } // namespace
 
 vtkCurvatureEdgeWeights::vtkCurvatureEdgeWeights()
@@ -178,13 +240,20 @@ int vtkCurvatureEdgeWeights::RequestData(
     vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
-  // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
-  // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
-  vtkNew<vtkPolyData> gathered;
-  int status = 1;
-  if (!UseWholeSurface(this, input, gathered, status))
+  // Under MPI each rank weights the sides of its own piece: a side needs the field at its
+  // two ends only, which the piece has (the frame made them equal to the serial values).
+  const bool pieces = NumberOfProcesses() > 1;
+  const SoupConversion conv = PolyDataToSoup(input);
+  double lengthWeight = this->LengthWeight;
+  if (pieces && !GlobalLengthWeight(input, conv, lengthWeight))
   {
-    return status;
+    vtkErrorMacro(<< "Summing the side lengths over the ranks failed.");
+    return 0;
+  }
+  if (pieces && input->GetNumberOfPoints() == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
   }
   output->ShallowCopy(input);
   vtkDataArray* field = this->GetInputArrayToProcess(0, input);
@@ -198,11 +267,10 @@ int vtkCurvatureEdgeWeights::RequestData(
          "SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).");
     return 0;
   }
-  const SoupConversion conv = PolyDataToSoup(input);
   EdgeWeightOptions options;
   options.UseHubs = this->UseHubs;
   options.HubWeight = this->HubWeight;
-  options.LengthWeight = this->LengthWeight;
+  options.LengthWeight = lengthWeight;
   options.For = SMPFor;
   const EdgeWeights weights = ComputeEdgeWeights(
     conv.Soup, ReadVectors(field), ReadFlags(this->GetInputArrayToProcess(1, input), np), options);

@@ -27,6 +27,12 @@
  * paper's Fig. 7 (middle).
  *
  * Cost: O(n) for n corners, plus O(n log n) to list the edges of port 1.
+ *
+ * Under MPI (more than one process in the global vtkMultiProcessController) each rank
+ * weights its own piece: a side needs the field at its two ends, which vtkCurvatureFrame
+ * made equal to the serial values at every point of the piece's faces. Port 1 then lists
+ * the piece's edges (an edge between two pieces on both ranks). With LengthWeight > 0 the
+ * mean side length is that of the whole surface (summed over the ranks, collective).
  * @sa vtkCurvatureFrame vtkFundamentalCycles
  */
 #ifndef vtkCurvatureEdgeWeights_h

@@ -16,6 +16,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -110,6 +112,61 @@ void WriteArrays(const CurvatureField& field, vtkPointData* pd)
   pd->AddArray(MakeFlags("Singular", field.Singular, true));
   pd->AddArray(MakeFlags("SingularKind", field.Singular, false));
 }
+
+/**
+ * The field at the input's points of a field computed on the piece with its ghost layers,
+ * with the counts that DescribeBadInput reports recounted there (the degenerate faces stay
+ * those of the ghosted piece).
+ */
+CurvatureField RestrictToPiece(const CurvatureField& all, const GhostedPiece& ghosted)
+{
+  CurvatureField out;
+  const size_t np = ghosted.InputPoint.size();
+  for (std::vector<double>* v : { &out.MinDirection, &out.MaxDirection, &out.Normals })
+  {
+    v->resize(3 * np);
+  }
+  for (std::vector<double>* v : { &out.MinCurvature, &out.MaxCurvature, &out.Turbulence })
+  {
+    v->resize(np);
+  }
+  out.Singular.resize(np);
+  std::vector<std::uint8_t> used(ghosted.Soup.NumberOfPoints(), 0);
+  for (Id p : ghosted.Soup.Connectivity)
+  {
+    used[p] = 1;
+  }
+  for (size_t i = 0; i < np; ++i)
+  {
+    const size_t s = static_cast<size_t>(ghosted.InputPoint[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      out.MinDirection[3 * i + k] = all.MinDirection[3 * s + k];
+      out.MaxDirection[3 * i + k] = all.MaxDirection[3 * s + k];
+      out.Normals[3 * i + k] = all.Normals[3 * s + k];
+    }
+    out.MinCurvature[i] = all.MinCurvature[s];
+    out.MaxCurvature[i] = all.MaxCurvature[s];
+    out.Turbulence[i] = all.Turbulence[s];
+    out.Singular[i] = all.Singular[s];
+    const Id id = static_cast<Id>(i);
+    if (out.Singular[i] & SingularInvalid)
+    {
+      out.InvalidPoints.Add(id);
+      if (!used[s])
+      {
+        out.Isolated.Add(id);
+      }
+    }
+    const double* x = &ghosted.Soup.Points[3 * s];
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      out.NonFinitePoints.Add(id);
+    }
+  }
+  out.DegenerateFaces = all.DegenerateFaces;
+  return out;
+}
 } // namespace
 
 vtkCurvatureFrame::vtkCurvatureFrame() = default;
@@ -130,13 +187,9 @@ int vtkCurvatureFrame::RequestData(
     vtkErrorMacro(<< "Input and output must be vtkPolyData.");
     return 0;
   }
-  // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
-  // empty output (vtkCurvatureCyclesParallel.h); one process takes the serial path.
-  vtkNew<vtkPolyData> gathered;
-  int status = 1;
-  if (!UseWholeSurface(this, input, gathered, status))
+  if (NumberOfProcesses() > 1)
   {
-    return status;
+    return this->ComputeOnPiece(input, output);
   }
   output->ShallowCopy(input);
   if (input->GetNumberOfPoints() == 0)
@@ -164,6 +217,58 @@ int vtkCurvatureFrame::RequestData(
   }
   vtkDebugMacro(<< field.Twirls.Count << " twirls, " << field.FlatOrUmbilic.Count
                 << " flat or umbilic points.");
+  WriteArrays(field, output->GetPointData());
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkCurvatureFrame::GetRequiredGhostLevels()
+{
+  // Points of the piece's faces are at ring 0. Normals there need ring 1; the tensor (from
+  // the normals of the faces' corners) and the covariance (NeighborhoodRings <= 2) ring 2;
+  // each smoothing pass reads the neighbours' lines, one ring more; the turbulence (and so
+  // Singular) the smoothed lines of the neighbours, one more.
+  // (ExtendByGhostLayers stops early once the rings hold the whole surface.)
+  const long long rings =
+    std::max(2LL, static_cast<long long>(this->NeighborhoodRings)) + this->SmoothingIterations + 1;
+  return static_cast<int>(std::min<long long>(rings, VTK_INT_MAX));
+}
+
+int vtkCurvatureFrame::ComputeOnPiece(vtkPolyData* input, vtkPolyData* output)
+{
+  output->ShallowCopy(input);
+  // Collective: every rank fetches its ghost rings, even an empty one.
+  const SoupConversion conv = PolyDataToSoup(input);
+  GhostedPiece ghosted;
+  if (!ExtendByGhostLayers(input, conv, this->GetRequiredGhostLevels(), ghosted))
+  {
+    vtkErrorMacro(<< "Fetching the ghost layers of the distributed input failed.");
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+  vtkDebugMacro(<< "Piece of " << input->GetNumberOfPoints() << " points, "
+                << conv.Soup.NumberOfFaces() << " faces, computed with " << ghosted.GhostFaces
+                << " ghost faces in " << this->GetRequiredGhostLevels() << " rings.");
+  const CurvatureField field =
+    RestrictToPiece(ComputeCurvatureFrame(ghosted.Soup, MakeOptions(this)), ghosted);
+  this->UpdateProgress(0.9);
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+  // Each rank warns about its own piece (the other ranks' points are theirs to report).
+  SoupConversion ghostedConv;
+  for (Id origin : ghosted.FaceOrigin)
+  {
+    ghostedConv.FaceCell.push_back(origin != NoId ? conv.FaceCell[origin] : -1);
+  }
+  const std::string bad = DescribeBadInput(field, ghostedConv);
+  if (!bad.empty())
+  {
+    vtkWarningMacro(<< "Bad input in this piece (faces counted with its ghost layers; cell -1: "
+                       "a ghost face): "
+                    << bad << "those points get the default frame and are marked Singular.");
+  }
   WriteArrays(field, output->GetPointData());
   this->UpdateProgress(1.0);
   return 1;

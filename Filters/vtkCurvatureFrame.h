@@ -36,6 +36,16 @@
  * counts and first ids; those points get the normal (0,0,1) and frame (1,0,0), (0,1,0).
  *
  * Cost: O(n) for n corners; per-point loops run with vtkSMPTools.
+ *
+ * Under MPI (more than one process in the global vtkMultiProcessController, e.g.
+ * `mpiexec -np 2 pvbatch`), each rank computes on its own piece: it first fetches
+ * GetRequiredGhostLevels() rings of faces from the other ranks (points matched by point
+ * global ids if the pieces have them, else by identical coordinates), so that the values at
+ * every point of the piece's faces equal a serial run's (to rounding; bit-identical when the
+ * pieces carry point and cell global ids that follow the serial numbering). The output is
+ * the input piece as it came, with the arrays above: the fetched rings are not part of it
+ * (ghost cells the input already had stay, marked as they were; their values at the outer
+ * rings are not guaranteed). Every rank must execute the filter (collective).
  * @sa vtkCurvatureEdgeWeights vtkFundamentalCycles vtkCurvatures
  */
 #ifndef vtkCurvatureFrame_h
@@ -119,10 +129,19 @@ public:
   vtkBooleanMacro(MarkFlatAsSingular, bool);
   ///@}
 
+  /**
+   * Rings of faces around a piece that make its values equal the serial ones under MPI:
+   * max(2, NeighborhoodRings) + SmoothingIterations + 1.
+   */
+  int GetRequiredGhostLevels();
+
 protected:
   vtkCurvatureFrame();
   ~vtkCurvatureFrame() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /** The MPI path: the piece plus its ghost rings (collective). */
+  int ComputeOnPiece(vtkPolyData* input, vtkPolyData* output);
 
 private:
   vtkCurvatureFrame(const vtkCurvatureFrame&) = delete;
