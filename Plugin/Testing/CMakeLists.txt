@@ -83,10 +83,11 @@ set_tests_properties(CurvatureCycles.Plugin.MPI.SerialReference PROPERTIES
   TIMEOUT 300
   LABELS "paraview;mpi")
 
-# Every filter gathers the distributed pieces onto rank 0 (Filters/vtkCurvatureCyclesParallel.h),
-# so the 2-rank run must equal the serial one, both as read (all on rank 0) and split over the
-# ranks by RedistributeDataSet. -DCURVATURECYCLES_TEST_MPI=OFF registers it disabled (for a
-# machine without a working mpiexec).
+# The frame and the weights compute per piece (the frame with ghost rings fetched from the
+# other ranks), the cycles and the pairing gather onto rank 0 (Filters/vtkCurvatureCyclesParallel.h):
+# the 2-rank run must equal the serial one, as read (all on rank 0) and split over the ranks
+# (Global Point And Cell Ids, RedistributeDataSet), per point, per cell and per cycle.
+# -DCURVATURECYCLES_TEST_MPI=OFF registers it disabled (for a machine without a working mpiexec).
 option(CURVATURECYCLES_TEST_MPI "Run the 2-rank pvbatch test of the plugin" ON)
 add_test(NAME CurvatureCycles.Plugin.MPI
   COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
