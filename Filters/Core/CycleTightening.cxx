@@ -83,9 +83,15 @@ bool TriangleRing(const SurfaceMesh& m, Id v, std::vector<Id>& ring)
   return true;
 }
 
-/** Shorter ring arc from u to w around v (excluding u and w), if shorter than u-v-w. */
-bool ShorterRingArc(const SurfaceMesh& m, Id u, Id v, Id w, std::vector<Id>& ring,
-  std::vector<Id>& arc)
+/**
+ * Shorter ring arc from u to w around v (excluding u and w), if shorter than u-v-w. The
+ * walk goes t-u-v-w-s: an arc that starts at t (or ends at s) makes a backtrack t-u-t that
+ * the next move cancels, so its length counts minus twice |tu| (|ws|). This lets a U-turn
+ * of the walk (along an arc, across, and back along the next arc) shrink one vertex at a
+ * time, where the arc alone is no shorter than u-v-w.
+ */
+bool ShorterRingArc(const SurfaceMesh& m, Id t, Id u, Id v, Id w, Id s, std::vector<Id>& ring,
+  std::vector<Id>& arc, bool& cancelFirst, bool& cancelLast)
 {
   if (!TriangleRing(m, v, ring))
   {
@@ -112,10 +118,16 @@ bool ShorterRingArc(const SurfaceMesh& m, Id u, Id v, Id w, std::vector<Id>& rin
     {
       len += Distance(m, ring[i], ring[(i + dir + n) % n]);
     }
+    const Id first = ring[(iu + dir + n) % n], last = ring[(iw - dir + n) % n];
+    const bool backFirst = first != w && first == t;
+    const bool backLast = last != u && last == s && first != last;
+    len -= (backFirst ? 2.0 * Distance(m, t, u) : 0.0) + (backLast ? 2.0 * Distance(m, w, s) : 0.0);
     if (len < best)
     {
       best = len;
       found = true;
+      cancelFirst = backFirst;
+      cancelLast = backLast;
       arc.clear();
       for (Id i = (iu + dir + n) % n; i != iw; i = (i + dir + n) % n)
       {
@@ -175,6 +187,7 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
     work[i] = n - 1 - i;
   }
   std::vector<Id> ring, arc;
+  bool cancelFirst = false, cancelLast = false;
   Id moves = 0;
   const Id budget = 64 * n + 4096; // strict shortening terminates; this guards rounding
   while (!work.empty() && walk.Live > 3 && moves < budget)
@@ -205,20 +218,41 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
       work.push_back(q);
       ++moves;
     }
-    else if (widerSearch && ShorterRingArc(m, u, v, w, ring, arc))
+    else if (widerSearch &&
+      ShorterRingArc(m, walk.Live > 5 ? walk.Vertex[walk.Prev[p]] : NoId, u, v, w,
+        walk.Live > 5 ? walk.Vertex[walk.Next[q]] : NoId, ring, arc, cancelFirst, cancelLast))
     {
       walk.Kill(x);
-      Id last = p;
+      Id last = p, first = NoId;
       for (Id a : arc)
       {
         const Id y = walk.Add(a);
         walk.Link(last, y);
         work.push_back(y);
+        first = first == NoId ? y : first;
         last = y;
       }
       walk.Link(last, q);
       work.push_back(p);
       work.push_back(q);
+      // Cancel the backtracking the arc was measured without, at once, so that no other
+      // move counts on the same edges (the walk is at least 6 long, so the ends differ).
+      if (cancelFirst)
+      {
+        const Id before = walk.Prev[p];
+        walk.Kill(p);
+        walk.Kill(first);
+        walk.Link(before, walk.Next[first]);
+        work.push_back(before);
+      }
+      if (cancelLast)
+      {
+        const Id after = walk.Next[q], back = walk.Prev[q];
+        walk.Kill(q);
+        walk.Kill(after);
+        walk.Link(back, walk.Next[after]);
+        work.push_back(back);
+      }
       ++moves;
     }
   }

@@ -7,7 +7,8 @@
  * through the third edge u-w. Backtracking u-v-u is cancelled. The "wider search" the
  * paper mentions: at a vertex v whose faces are all real triangles, u-v-w may be replaced
  * by either arc of the ring of neighbours of v from u to w when that is shorter; the star
- * of v is a disk, so the walk keeps its homotopy class. Rules are applied to a fixed point.
+ * of v is a disk, so the walk keeps its homotopy class; an arc that turns back along the
+ * walk counts the backtracking it creates as cancelled. Rules are applied to a fixed point.
  */
 #ifndef curvaturecycles_CycleTightening_h
 #define curvaturecycles_CycleTightening_h

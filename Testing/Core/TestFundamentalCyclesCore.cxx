@@ -79,6 +79,49 @@ void CheckTighteningShortens(Checker& check)
   check(moves > 0 && tightTotal < total, "BFS cycles on a torus get shorter when tightened");
 }
 
+/**
+ * A meridian of a 24 x 8 torus with a hairpin: along ring 3 for 9 steps, across to ring 4,
+ * back along ring 4: tightening must shrink the hairpin to a plain 8-edge meridian (on this
+ * regular mesh the triangle shortcut already does; the wider search's counting of the
+ * backtracking a ring arc creates, which shortens the curvature cycles of irregular meshes,
+ * must not get in the way).
+ */
+void CheckTighteningHairpin(Checker& check)
+{
+  const int n = 24, m = 8;
+  const SurfaceMesh mesh = BuildSurfaceMesh(Torus(n, m, true));
+  auto id = [&](int i, int j) { return static_cast<Id>(((i + n) % n) * m + (j + m) % m); };
+  Cycle c;
+  for (int j = 0; j <= 3; ++j)
+  {
+    c.Vertices.push_back(id(0, j));
+  }
+  for (int i = 1; i <= 9; ++i)
+  {
+    c.Vertices.push_back(id(i, 3));
+  }
+  for (int i = 9; i >= 0; --i)
+  {
+    c.Vertices.push_back(id(i, 4));
+  }
+  for (int j = 5; j < m; ++j)
+  {
+    c.Vertices.push_back(id(0, j));
+  }
+  for (size_t k = 0; k < c.Vertices.size(); ++k)
+  {
+    c.Edges.push_back(FindEdge(mesh, c.Vertices[k], c.Vertices[(k + 1) % c.Vertices.size()]));
+  }
+  c.Length = WalkLength(mesh, c);
+  check(IsClosedWalk(mesh, c) && c.Edges.size() == 2u * 9 + m, "hairpin walk built");
+  Cycle narrow = c;
+  TightenCycle(mesh, narrow, false);
+  TightenCycle(mesh, c, true);
+  check(IsClosedWalk(mesh, c) && c.Edges.size() == static_cast<size_t>(m),
+    "hairpin meridian tightens to an 8-edge meridian (got " + std::to_string(c.Edges.size()) +
+      " edges; triangle shortcuts alone: " + std::to_string(narrow.Edges.size()) + ")");
+}
+
 /** A genus-120 plate (a 12 x 10 grid of holes): 240 cycles forming a basis. */
 void CheckHighGenus(Checker& check)
 {
@@ -133,6 +176,7 @@ int main()
     CheckAllOptions(check, t);
   }
   CheckTighteningShortens(check);
+  CheckTighteningHairpin(check);
   CheckHighGenus(check);
   CheckProgressAndAbort(check);
   return check.Result("TestFundamentalCyclesCore");
