@@ -11,7 +11,7 @@
 //    (1,1) spiral: the test checks that too, so it fails if the tolerance stopped
 //    mattering). The cycle along the guiding field (the parallel of the min set, the
 //    meridian of the max set) is within 5 degrees of the exact direction (measured 1.7 and
-//    3.1); the one across it within 15 (measured 5.7 and 13.9: it is made of the tree's
+//    3.1); the one across it within 15 (measured 6.6 and 13.5: it is made of the tree's
 //    connectors, which the tree takes as little across the field as it can, so they
 //    zigzag);
 //  - the merged set (Sec. 4.2) is exactly a parallel and a meridian, within 5 degrees;
