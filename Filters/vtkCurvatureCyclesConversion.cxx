@@ -7,6 +7,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticPointLocator.h>
 
@@ -139,6 +140,13 @@ std::string DescribeInvalidComponents(const SurfaceMesh& mesh)
   }
   std::string text = s.str();
   return text.empty() ? text : text.substr(0, text.size() - 2);
+}
+
+void SMPFor(Id n, const std::function<void(Id, Id)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&body](vtkIdType begin, vtkIdType end)
+    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
 }
 
 } // namespace curvaturecycles

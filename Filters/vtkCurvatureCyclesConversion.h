@@ -17,6 +17,7 @@
 #include <vtkNew.h>
 #include <vtkType.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
   a->SetNumberOfComponents(components);
   return a;
 }
+
+/** The core's parallel loops (ParallelFor) partitioned by vtkSMPTools: the core stays
+ * VTK-free, the filters plug this in. */
+void SMPFor(Id n, const std::function<void(Id, Id)>& body);
 
 /** Every mesh problem as one warning/error sentence, "" if none. */
 std::string DescribeDiagnostics(const MeshDiagnostics& diag);

@@ -17,7 +17,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
@@ -35,13 +34,6 @@ const char* FieldName(int direction)
 {
   return direction == vtkCurvatureEdgeWeights::MAXIMUM ? "MaxCurvatureDirection"
                                                        : "MinCurvatureDirection";
-}
-
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType begin, vtkIdType end)
-    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
 }
 
 std::vector<double> ReadVectors(vtkDataArray* array)

@@ -12,7 +12,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -26,14 +25,6 @@ vtkStandardNewMacro(vtkCurvatureFrame);
 namespace
 {
 using namespace curvaturecycles;
-
-/** The core's loops partitioned by vtkSMPTools (the core stays VTK-free). */
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType begin, vtkIdType end)
-    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
-}
 
 vtkSmartPointer<vtkDoubleArray> MakeArray(
   const char* name, int components, const std::vector<double>& values)

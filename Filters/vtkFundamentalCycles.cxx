@@ -346,6 +346,7 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self, const PreparedM
       options.Roots[pm.Mesh.VertexComponent[root]] = root;
     }
   }
+  options.For = SMPFor;
   return options;
 }
 

@@ -190,16 +190,36 @@ CycleSet ComputeFundamentalCycles(const SurfaceMesh& mesh, const std::vector<dou
     return lx < ly || (lx == ly && x < y);
   });
   result.Generators = order;
+  // Extraction and tightening, cycle by cycle (independent: read-only mesh and tree), in
+  // blocks so that progress and abort are reported from this thread between them.
   const TreeLca lca(result.Tree);
-  for (size_t i = 0; i < order.size(); ++i)
+  result.Cycles.resize(order.size());
+  const Id count = static_cast<Id>(order.size());
+  const Id block = options.For ? 256 : 16;
+  for (Id first = 0; first < count; first += block)
   {
-    Cycle c = ExtractTreeCycle(mesh, result.Tree, lca, order[i]);
-    if (options.Tighten)
+    const Id last = std::min(count, first + block);
+    auto body = [&](Id begin, Id end)
     {
-      TightenCycle(mesh, c, options.WiderTightening);
+      for (Id i = first + begin; i < first + end; ++i)
+      {
+        Cycle c = ExtractTreeCycle(mesh, result.Tree, lca, order[i]);
+        if (options.Tighten)
+        {
+          TightenCycle(mesh, c, options.WiderTightening);
+        }
+        result.Cycles[i] = std::move(c);
+      }
+    };
+    if (options.For)
+    {
+      options.For(last - first, body);
     }
-    result.Cycles.push_back(std::move(c));
-    if (i % 16 == 15 && !report(0.7 + 0.3 * static_cast<double>(i) / order.size()))
+    else
+    {
+      body(0, last - first);
+    }
+    if (last < count && !report(0.7 + 0.3 * static_cast<double>(last) / count))
     {
       return CycleSet();
     }

@@ -13,6 +13,7 @@
 #include "SpanningTree.h"
 #include "SurfaceMesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace curvaturecycles
@@ -72,6 +73,10 @@ struct FundamentalCycleOptions
   bool WiderTightening = true; ///< also shortcut through vertex stars (homotopy preserving)
   bool BoundaryGenerators = false; ///< add b-1 boundary loops per bounded component
   std::vector<Id> Roots;     ///< per component root (NoId = lowest vertex id)
+  /** Runs body(begin, end) over a partition of [0, n), possibly in parallel (the filters
+   * plug vtkSMPTools in; empty: serial). Used for the extraction and tightening of the
+   * cycles, which are independent; the result does not depend on the partition. */
+  std::function<void(Id n, const std::function<void(Id, Id)>& body)> For;
 };
 
 /** Everything a filter or a test may want to inspect. */

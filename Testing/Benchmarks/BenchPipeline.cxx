@@ -197,6 +197,7 @@ FundamentalCycleOptions CycleOptions()
   o.Tree = TreeKind::MinimumSpanning;
   o.Length = CycleLength::Geometric;
   o.Selection = SelectionMethod::Matroid;
+  o.For = SMPFor; // extraction and tightening, as vtkFundamentalCycles runs them
   return o;
 }
 
