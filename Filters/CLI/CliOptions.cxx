@@ -36,6 +36,9 @@ std::string Usage()
          "  --pair                 pair complementary cycles (paper Sec. 4.1): PairId, matrix\n"
          "  --merge                compute min and max cycle sets and merge them into one basis\n"
          "                         of complementary pairs (paper Sec. 4.2)\n"
+         "  --partners shortest    with --weights min|max: keep, per complementary pair, one\n"
+         "                         cycle of the weighted set and take its partner from the\n"
+         "                         shortest-path cycles (the Sec. 4.2 merge of the two sets)\n"
          "  --png FILE             render the surface and the cycles (tubes, colored by pair)\n"
          "  --length hops|geometric|weighted\n"
          "                         how candidate cycles are measured: edges, length, or the\n"
@@ -153,6 +156,10 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     {
       o.Merge = true;
     }
+    else if (arg == "--partners")
+    {
+      ok = choice(o.Partners, { "shortest" });
+    }
     else if (arg == "--png")
     {
       ok = value(o.Png);
@@ -265,10 +272,15 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     error = "no input file given (see --help)";
     return false;
   }
-  if ((o.Pair || o.Merge) && (o.MergePoints || o.SplitNonManifold))
+  if (!o.Partners.empty() && (o.Merge || (o.Weights != "min" && o.Weights != "max")))
+  {
+    error = "--partners needs --weights min or max (and no --merge)";
+    return false;
+  }
+  if ((o.Pair || o.Merge || !o.Partners.empty()) && (o.MergePoints || o.SplitNonManifold))
   {
     // The pairing works on the surface as read; repaired point ids would not match it.
-    error = "--pair and --merge work on the surface as read: repair it first (or drop --merge-points / --split-non-manifold)";
+    error = "--pair, --merge and --partners work on the surface as read: repair it first (or drop --merge-points / --split-non-manifold)";
     return false;
   }
   return true;

@@ -24,6 +24,9 @@ struct Options
   int Smoothing = -1;               ///< frame smoothing iterations (-1: the filter's default)
   bool Pair = false;                ///< pair complementary cycles (Sec. 4.1)
   bool Merge = false;               ///< min and max cycle sets merged into one basis (Sec. 4.2)
+  /** "shortest": the weighted set merged with the shortest-path set (Sec. 4.2), so each
+   * pair keeps a weighted cycle and gets a short partner; "" = off. */
+  std::string Partners;
   std::string Png;                  ///< picture of the surface and cycles, empty = none
   std::string Length = "geometric"; ///< hops | geometric | weighted
   double Epsilon = 0.1; ///< WeightedLengthEpsilon: edge cost length * (epsilon + weight)

@@ -80,7 +80,7 @@ vtkIdType CyclesOf(const Tables& t, vtkIdType comp, vtkIdType ncells)
   return n;
 }
 
-void PrintCycle(std::ostream& os, const Tables& t, vtkIdType i)
+void PrintCycle(std::ostream& os, const Tables& t, vtkIdType i, const Report& r)
 {
   os << "  cycle " << i << ": " << Value(t.EdgeCount, i) << " edges, length " << std::setprecision(6)
      << Value(t.Length, i);
@@ -99,7 +99,7 @@ void PrintCycle(std::ostream& os, const Tables& t, vtkIdType i)
   }
   if (t.Source && t.Merged)
   {
-    os << ", from the " << (Value(t.Source, i) == 0 ? "min" : "max") << " set";
+    os << ", from the " << r.SetNames[Value(t.Source, i) == 0 ? 0 : 1] << " set";
   }
   os << "\n";
 }
@@ -127,7 +127,7 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
     {
       if (static_cast<vtkIdType>(Value(t.Component, i)) == c)
       {
-        PrintCycle(os, t, i);
+        PrintCycle(os, t, i, r);
       }
     }
   }
@@ -137,7 +137,9 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
   }
   if (t.Merged)
   {
-    os << "merge: " << (Value(t.Merged, 0) != 0 ? "min and max sets merged into one basis" : "not merged");
+    os << "merge: "
+       << (Value(t.Merged, 0) != 0 ? r.SetNames[0] + " and " + r.SetNames[1] + " sets merged into one basis"
+                                   : std::string("not merged"));
     if (t.MergeReason && t.MergeReason->GetNumberOfValues() > 0 && !t.MergeReason->GetValue(0).empty())
     {
       os << " (" << t.MergeReason->GetValue(0) << ")";
@@ -214,6 +216,7 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
   if (t.Merged)
   {
     os << "  \"merged\": " << (Value(t.Merged, 0) != 0 ? "true" : "false") << ",\n";
+    os << "  \"merged_sets\": [" << JsonString(r.SetNames[0]) << ", " << JsonString(r.SetNames[1]) << "],\n";
   }
   os << "  \"problems\": [";
   for (size_t i = 0; i < r.Problems.size(); ++i)

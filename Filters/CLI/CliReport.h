@@ -26,6 +26,8 @@ struct Report
   std::vector<std::string> Problems; ///< errors and warnings of the run, one line each
   std::vector<std::pair<std::string, double>> Seconds; ///< timings by stage
   vtkPolyData* Topology = nullptr; ///< vtkFundamentalCycles output: per-component field data
+  /** Names of the two merged sets (SourceSet 0 and 1): --merge, or --partners shortest. */
+  std::string SetNames[2] = { "min", "max" };
 };
 
 /** cycles: the final cycle set (vtkFundamentalCycles' or vtkCyclePairing's output). */

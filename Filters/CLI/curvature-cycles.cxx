@@ -189,7 +189,8 @@ int main(int argc, char* argv[])
   {
     return Fail(log.Errors.empty() ? "'" + o.Input + "' does not hold polygonal data" : log.Errors.front());
   }
-  // Sec. 5 weights (min|max) feed Sec. 3; --merge runs both and Sec. 4 merges them.
+  // Sec. 5 weights (min|max) feed Sec. 3; --merge runs both and Sec. 4 merges them;
+  // --partners shortest merges the weighted set with the shortest-path set instead.
   const auto t1 = std::chrono::steady_clock::now();
   vtkNew<vtkCurvatureFrame> frame;
   log.Watch(frame);
@@ -222,6 +223,16 @@ int main(int argc, char* argv[])
   };
   vtkSmartPointer<vtkFundamentalCycles> cycles = cycleSet(o.Merge ? "min" : o.Weights);
   vtkSmartPointer<vtkFundamentalCycles> second = o.Merge ? cycleSet("max") : nullptr;
+  if (o.Partners == "shortest")
+  {
+    // Euclidean shortest-path tree, no weights: short cycles of every class, no spirals.
+    Options shortest = o;
+    shortest.Tree = "spt";
+    shortest.Weights = "uniform";
+    second = cycleSet("uniform");
+    Configure(second, shortest);
+  }
+  const bool merging = second != nullptr;
   const int ok = cycles->GetExecutive()->Update() && (!second || second->GetExecutive()->Update());
   vtkPolyData* topology = cycles->GetOutput(0);
   if (!ok)
@@ -231,7 +242,7 @@ int main(int argc, char* argv[])
   }
   vtkPolyData* result = topology;
   vtkNew<vtkCyclePairing> pairing;
-  if (o.Pair || o.Merge)
+  if (o.Pair || merging)
   {
     log.Watch(pairing);
     pairing->SetInputData(0, surface);
@@ -256,6 +267,11 @@ int main(int argc, char* argv[])
   report.Problems.insert(report.Problems.end(), log.Warnings.begin(), log.Warnings.end());
   report.Seconds = { { "read", readSeconds }, { "cycles", cycleSeconds } };
   report.Topology = topology;
+  if (o.Partners == "shortest")
+  {
+    report.SetNames[0] = o.Weights;
+    report.SetNames[1] = "shortest-path";
+  }
   for (const std::string& p : report.Problems)
   {
     std::cerr << "curvature-cycles: " << (&p - report.Problems.data() < static_cast<long>(log.Errors.size()) ? "error: " : "warning: ") << p << "\n";

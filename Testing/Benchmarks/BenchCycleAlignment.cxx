@@ -4,7 +4,8 @@
  * curvature directions (issue 3, paper Sec. 5 and Fig. 6), through the VTK filters:
  * vtkCurvatureFrame -> vtkCurvatureEdgeWeights (min | max) -> vtkFundamentalCycles, the
  * uniform-weight cycles of the same surface, and the merge of the min and max sets by
- * vtkCyclePairing (Sec. 4.2); each with LengthMeasure Geometric and Weighted.
+ * vtkCyclePairing (Sec. 4.2), and each weighted set merged with the Euclidean shortest-path
+ * set (curvature-cycles --partners shortest); each with LengthMeasure Geometric and Weighted.
  *
  * Columns (defined in Testing/Cxx/CycleAlignment.h, the measure TestCycleAlignment asserts):
  * cycles, edges and Euclidean length of the set; guide angle, the length-weighted mean
@@ -252,6 +253,22 @@ int main(int argc, char* argv[])
       merge->Update();
       vtkDataArray* merged = merge->GetOutput()->GetFieldData()->GetArray("Merged");
       const bool mergedOk = merged != nullptr && merged->GetTuple1(0) != 0;
+      // --partners shortest: each weighted set merged with the Euclidean shortest-path set.
+      auto shortest = Cycles(frame->GetOutputPort(), measure);
+      shortest->SetWeightModeToUniform();
+      shortest->SetTreeTypeToShortestPath();
+      vtkNew<vtkCyclePairing> minPartners, maxPartners;
+      bool partnersOk[2] = { false, false };
+      int k = 0;
+      for (vtkCyclePairing* p : { minPartners.Get(), maxPartners.Get() })
+      {
+        p->SetInputConnection(0, frame->GetOutputPort());
+        p->SetCyclesConnection((k == 0 ? minimum : maximum)->GetOutputPort(0));
+        p->SetSecondCyclesConnection(shortest->GetOutputPort(0));
+        p->Update();
+        vtkDataArray* ok = p->GetOutput()->GetFieldData()->GetArray("Merged");
+        partnersOk[k++] = ok != nullptr && ok->GetTuple1(0) != 0;
+      }
       const int expected = 2 * Genus(uniform->GetOutput(0));
       const struct
       {
@@ -260,7 +277,11 @@ int main(int argc, char* argv[])
         Guide How;
       } sets[] = { { "uniform", uniform->GetOutput(0), Guide::Nearer },
         { "min", minimum->GetOutput(0), Guide::Min }, { "max", maximum->GetOutput(0), Guide::Max },
-        { mergedOk ? "merged" : "merged (failed: first set)", merge->GetOutput(), Guide::Nearer } };
+        { mergedOk ? "merged" : "merged (failed: first set)", merge->GetOutput(), Guide::Nearer },
+        { partnersOk[0] ? "min + shortest partners" : "min + shortest (failed: min set)",
+          minPartners->GetOutput(), Guide::Nearer },
+        { partnersOk[1] ? "max + shortest partners" : "max + shortest (failed: max set)",
+          maxPartners->GetOutput(), Guide::Nearer } };
       for (const auto& set : sets)
       {
         const SetStats s =

@@ -15,6 +15,9 @@
 //    connectors, which the tree takes as little across the field as it can, so they
 //    zigzag);
 //  - the merged set (Sec. 4.2) is exactly a parallel and a meridian, within 5 degrees;
+//  - each weighted set merged with the shortest-path set (--partners shortest) is a
+//    parallel and a meridian on the isosurface torus and on the grid torus, where the
+//    max set alone still spirals (a (1,1) cycle), and nearly as short as can be;
 //  - curvature-weighted sets are better aligned than the uniform one (nearer angle), and
 //    the merged set by at least a factor 2, on the analytic torus and on the bundled
 //    torus.off, eight.obj and genus3.off.
@@ -40,8 +43,8 @@ constexpr double MaxAcross = 15.0 / Deg;  // across it
 
 struct Sets
 {
-  SetStats Uniform, Min, Max, Merged;
-  bool MergedOk = false;
+  SetStats Uniform, Min, Max, Merged, MinPartners, MaxPartners;
+  bool MergedOk = false, PartnersOk = false;
 };
 
 Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure, double tolerance = -1.0)
@@ -75,6 +78,20 @@ Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure, double tole
   merge->SetSecondCyclesConnection(alongMax->GetOutputPort(0));
   merge->Update();
   uniform->Update();
+  // curvature-cycles --partners shortest: each weighted set merged with the Euclidean
+  // shortest-path set, so every pair keeps a weighted cycle and gets a short partner.
+  auto shortest = cycles(frame->GetOutputPort());
+  shortest->SetWeightModeToUniform();
+  shortest->SetTreeTypeToShortestPath();
+  vtkNew<vtkCyclePairing> minPartners, maxPartners;
+  minPartners->SetInputConnection(0, frame->GetOutputPort());
+  minPartners->SetCyclesConnection(alongMin->GetOutputPort(0));
+  minPartners->SetSecondCyclesConnection(shortest->GetOutputPort(0));
+  maxPartners->SetInputConnection(0, frame->GetOutputPort());
+  maxPartners->SetCyclesConnection(alongMax->GetOutputPort(0));
+  maxPartners->SetSecondCyclesConnection(shortest->GetOutputPort(0));
+  minPartners->Update();
+  maxPartners->Update();
   Sets s;
   vtkPolyData* f = frame->GetOutput();
   s.Uniform = MeasureAlignment(uniform->GetOutput(0), f, Guide::Nearer, analytic);
@@ -83,6 +100,11 @@ Sets AllSets(vtkPolyData* surface, bool analytic, int lengthMeasure, double tole
   s.Merged = MeasureAlignment(merge->GetOutput(), f, Guide::Nearer, analytic);
   vtkDataArray* merged = merge->GetOutput()->GetFieldData()->GetArray("Merged");
   s.MergedOk = merged != nullptr && merged->GetTuple1(0) != 0;
+  s.MinPartners = MeasureAlignment(minPartners->GetOutput(), f, Guide::Nearer, analytic);
+  s.MaxPartners = MeasureAlignment(maxPartners->GetOutput(), f, Guide::Nearer, analytic);
+  vtkDataArray* p0 = minPartners->GetOutput()->GetFieldData()->GetArray("Merged");
+  vtkDataArray* p1 = maxPartners->GetOutput()->GetFieldData()->GetArray("Merged");
+  s.PartnersOk = p0 != nullptr && p0->GetTuple1(0) != 0 && p1 != nullptr && p1->GetTuple1(0) != 0;
   return s;
 }
 
@@ -151,6 +173,28 @@ int TestCycleAlignment(int, char*[])
     }
     check(s.Merged.Exact < MaxAngle, name + ": merged set within 5 degrees of the exact frame");
     CheckBetterThanUniform(s, name, check);
+  }
+  // --partners shortest on both analytic tori (on the grid torus the max set alone still
+  // spirals, see the header): a parallel and a meridian, at most 15% longer than the inner
+  // parallel plus a meridian, 2 pi (2 - 0.7) + 2 pi 0.7 = 4 pi (measured 12.6-15.7 on the
+  // grid torus, 12.6-13.9 on the isosurface).
+  for (const auto& [mesh, label] : { std::make_pair(torus, "isosurface"),
+         std::make_pair(AnalyticTorus(), "grid") })
+  {
+    const Sets p = AllSets(mesh, true, vtkFundamentalCycles::GEOMETRIC_LENGTH);
+    const double shortest = 4.0 * std::acos(-1.0);
+    const double bound = std::string(label) == "grid" ? 1.3 : 1.15;
+    check(p.PartnersOk, std::string(label) + " torus: weighted sets merged with shortest partners");
+    for (const SetStats* set : { &p.MinPartners, &p.MaxPartners })
+    {
+      // The grid torus's shortest-path parallel zigzags (measured up to 21 degrees).
+      const double angle = std::string(label) == "grid" ? 25.0 / Deg : MaxAcross;
+      check(set->Cycles == 2 && HasAlignedCycle(*set, 1, 0, angle) &&
+          HasAlignedCycle(*set, 0, 1, angle) && set->Length < bound * shortest,
+        std::string(label) + " torus: shortest partners give a parallel and a meridian, short");
+      std::printf("%s torus, shortest partners: %s, length %.2f (4 pi = %.2f)\n", label,
+        set->Classes().c_str(), set->Length, shortest);
+    }
   }
   // Exact weights: the min-weight tree has no short meridian, its second cycle winds.
   const Sets exact = AllSets(torus, true, vtkFundamentalCycles::GEOMETRIC_LENGTH, 0.0);

@@ -124,6 +124,18 @@ rc, stdout, _ = run(os.path.join(DATA, "eight.obj"), "-o", os.path.join(TMP, "m.
 report = json.loads(stdout)
 check(rc == 0 and report["merged"] and sorted(c["source_set"] for c in report["cycles"]) == [0, 0, 1, 1],
       "--merge: two min and two max cycles merged")
+# --partners shortest: the min set merged with the shortest-path set; on torus.off the result
+# is a parallel (8.18 long, from the min set) and a meridian (4.4) instead of the min set's
+# long staircase partner.
+rc, stdout, _ = run(os.path.join(DATA, "torus.off"), "-o", os.path.join(TMP, "s.vtp"), "--json",
+                    "--weights", "min", "--partners", "shortest")
+report = json.loads(stdout)
+total = sum(c["length"] for c in report["cycles"])
+check(rc == 0 and report["merged"] and report["merged_sets"] == ["min", "shortest-path"] and
+      sorted(c["source_set"] for c in report["cycles"]) == [0, 1] and total < 13.5,
+      "--partners shortest: one min and one shortest-path cycle, %.2f long in all" % total)
+rc, _, stderr = run(os.path.join(DATA, "torus.off"), "--partners", "shortest")
+check(rc == 1 and "--partners needs --weights min or max" in stderr, "--partners needs min|max weights")
 rc, _, stderr = run(os.path.join(DATA, "eight.obj"), "--pair", "--merge-points")
 check(rc == 1 and "repair it first" in stderr, "--pair refuses repaired point ids")
 
