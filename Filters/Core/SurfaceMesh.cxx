@@ -60,6 +60,12 @@ CleanFaces CleanInputFaces(const PolygonSoup& soup, MeshDiagnostics& diag)
   CleanFaces out;
   const Id np = soup.NumberOfPoints();
   const Id nf = soup.NumberOfFaces();
+  // Sized for the clean case up front: growing by doubling copied and first-touched these
+  // corner-sized arrays several times (page faults are most of BuildSurfaceMesh's time).
+  out.Offsets.reserve(static_cast<size_t>(nf) + 1);
+  out.Source.reserve(nf);
+  out.Vertices.reserve(soup.Connectivity.size());
+  out.SideSource.reserve(soup.Connectivity.size());
   std::vector<Id> ids, src, sorted;
   for (Id f = 0; f < nf; ++f)
   {
@@ -141,6 +147,8 @@ void BuildEdges(const CleanFaces& faces, Id numPoints, std::vector<std::array<Id
   }
   sideEdge.assign(faces.Vertices.size(), NoId);
   edges.clear();
+  // At most one edge per side; reserving does not touch the memory, growing would copy it.
+  edges.reserve(faces.Vertices.size());
   for (Id v = 0; v < numPoints; ++v)
   {
     std::sort(bucket.begin() + start[v], bucket.begin() + start[v + 1]);
@@ -287,8 +295,8 @@ std::vector<unsigned char> OrientFaces(const CleanFaces& faces, const std::vecto
 {
   const Id nf = static_cast<Id>(faces.Offsets.size()) - 1;
   std::vector<signed char> flip(nf, -1);
-  std::vector<Id> queue;
-  std::vector<Id> members;
+  std::vector<Id> queue; // after the walk: the faces of the component
+  queue.reserve(nf);     // a component can hold every face: no regrowth copies
   for (Id seed = 0; seed < nf; ++seed)
   {
     if (flip[seed] != -1)
@@ -297,12 +305,10 @@ std::vector<unsigned char> OrientFaces(const CleanFaces& faces, const std::vecto
     }
     flip[seed] = 0;
     queue.assign(1, seed);
-    members.clear();
     Id flipped = 0;
     for (size_t qi = 0; qi < queue.size(); ++qi)
     {
       const Id f = queue[qi];
-      members.push_back(f);
       flipped += flip[f];
       for (Id s = faces.Offsets[f]; s < faces.Offsets[f + 1]; ++s)
       {
@@ -327,9 +333,9 @@ std::vector<unsigned char> OrientFaces(const CleanFaces& faces, const std::vecto
         }
       }
     }
-    if (2 * flipped > static_cast<Id>(members.size()))
+    if (2 * flipped > static_cast<Id>(queue.size()))
     {
-      for (Id f : members)
+      for (Id f : queue)
       {
         flip[f] ^= 1;
       }
@@ -350,8 +356,14 @@ void EmitRealFaces(const CleanFaces& faces, const std::vector<unsigned char>& fl
   const Id nf = static_cast<Id>(faces.Offsets.size()) - 1;
   m.NumberOfRealFaces = nf;
   m.FaceOffsets.assign(1, 0);
+  // Room for the virtual faces too (AddVirtualFaces appends one half-edge per boundary side).
   m.FaceVertices.reserve(faces.Vertices.size() + faces.Vertices.size() / 8);
   m.HalfEdgeSource.reserve(m.FaceVertices.capacity());
+  m.HalfEdgeEdge.reserve(m.FaceVertices.capacity());
+  m.FaceOffsets.reserve(static_cast<size_t>(nf) + 1 + nf / 8);
+  m.FaceSource.reserve(m.FaceOffsets.capacity());
+  m.FaceFlipped.reserve(m.FaceOffsets.capacity());
+  m.FaceComponent.reserve(m.FaceOffsets.capacity());
   for (Id f = 0; f < nf; ++f)
   {
     const Id b = faces.Offsets[f], n = faces.Offsets[f + 1] - b;
