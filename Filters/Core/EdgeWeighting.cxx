@@ -16,6 +16,12 @@ bool Finite3(const double* v)
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+/** Corner after corner i of an n-gon (no integer division in the per-side loops). */
+Id NextCorner(Id i, Id n)
+{
+  return i + 1 < n ? i + 1 : 0;
+}
+
 /** Mean side length of the soup (over valid sides), the unit of the length term. */
 double MeanSideLength(const PolygonSoup& soup)
 {
@@ -26,7 +32,7 @@ double MeanSideLength(const PolygonSoup& soup)
     const Id begin = soup.Offsets[f], n = soup.Offsets[f + 1] - begin;
     for (Id i = 0; i < n; ++i)
     {
-      const Id ia = soup.Connectivity[begin + i], ib = soup.Connectivity[begin + (i + 1) % n];
+      const Id ia = soup.Connectivity[begin + i], ib = soup.Connectivity[begin + NextCorner(i, n)];
       if (ia < 0 || ia >= soup.NumberOfPoints() || ib < 0 || ib >= soup.NumberOfPoints())
       {
         continue;
@@ -44,7 +50,7 @@ double MeanSideLength(const PolygonSoup& soup)
   return count > 0 && sum > 0 ? sum / count : 1.0;
 }
 
-enum class SideStatus
+enum class SideStatus : std::uint8_t
 {
   Measured,
   Hub,
@@ -52,26 +58,50 @@ enum class SideStatus
   NonFinite
 };
 
+/** EdgeFieldAngle for the side vector e of length le (computed once per side). */
+double AngleToLine(const double* e, double le, const double* d)
+{
+  const double ld = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(le > 0) || !(ld > 0))
+  {
+    return HalfPi;
+  }
+  // |cos| makes d and -d the same line (Sec. 5: the field's sign is irrelevant).
+  const double c = std::abs(e[0] * d[0] + e[1] * d[1] + e[2] * d[2]) / (le * ld);
+  return std::acos(std::min(1.0, c));
+}
+
+/** What WeighSide checks once per call rather than once per side. */
+struct SideContext
+{
+  const PolygonSoup& Soup;
+  const std::vector<double>& Field;
+  const std::uint8_t* Singular; ///< null when there are no hubs
+  const EdgeWeightOptions& Options;
+  double Unit;
+  bool FieldValid; ///< 3 field values per point
+};
+
 /** Sec. 5 weight of the side from point a to point b. */
-SideStatus WeighSide(const PolygonSoup& soup, const std::vector<double>& field,
-  const std::vector<std::uint8_t>& singular, const EdgeWeightOptions& options, double unit, Id a,
-  Id b, double& weight)
+SideStatus WeighSide(const SideContext& ctx, Id a, Id b, double& weight)
 {
   weight = HalfPi;
+  const PolygonSoup& soup = ctx.Soup;
   const Id np = soup.NumberOfPoints();
-  if (a < 0 || a >= np || b < 0 || b >= np || static_cast<Id>(field.size() / 3) < np)
+  if (a < 0 || a >= np || b < 0 || b >= np || !ctx.FieldValid)
   {
     return SideStatus::NonFinite;
   }
+  const std::vector<double>& field = ctx.Field;
   const double *pa = &soup.Points[3 * a], *pb = &soup.Points[3 * b];
   const double *da = &field[3 * a], *db = &field[3 * b];
   if (!Finite3(pa) || !Finite3(pb))
   {
     return SideStatus::NonFinite;
   }
-  if (options.UseHubs && static_cast<Id>(singular.size()) == np && (singular[a] || singular[b]))
+  if (ctx.Singular && (ctx.Singular[a] || ctx.Singular[b]))
   {
-    weight = options.HubWeight;
+    weight = ctx.Options.HubWeight;
     return SideStatus::Hub;
   }
   if (!Finite3(da) || !Finite3(db))
@@ -84,8 +114,8 @@ SideStatus WeighSide(const PolygonSoup& soup, const std::vector<double>& field,
   {
     return SideStatus::ZeroLength;
   }
-  weight = 0.5 * (EdgeFieldAngle(pa, pb, da) + EdgeFieldAngle(pa, pb, db));
-  weight += options.LengthWeight * len / unit;
+  weight = 0.5 * (AngleToLine(e, len, da) + AngleToLine(e, len, db));
+  weight += ctx.Options.LengthWeight * len / ctx.Unit;
   return SideStatus::Measured;
 }
 } // namespace
@@ -93,15 +123,7 @@ SideStatus WeighSide(const PolygonSoup& soup, const std::vector<double>& field,
 double EdgeFieldAngle(const double* a, const double* b, const double* d)
 {
   const double e[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double le = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  const double ld = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  if (!(le > 0) || !(ld > 0))
-  {
-    return HalfPi;
-  }
-  // |cos| makes d and -d the same line (Sec. 5: the field's sign is irrelevant).
-  const double c = std::abs(e[0] * d[0] + e[1] * d[1] + e[2] * d[2]) / (le * ld);
-  return std::acos(std::min(1.0, c));
+  return AngleToLine(e, std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]), d);
 }
 
 EdgeWeights ComputeEdgeWeights(const PolygonSoup& soup, const std::vector<double>& field,
@@ -112,6 +134,10 @@ EdgeWeights ComputeEdgeWeights(const PolygonSoup& soup, const std::vector<double
   const double unit = options.LengthWeight != 0.0 ? MeanSideLength(soup) : 1.0;
   std::vector<SideStatus> status(soup.Connectivity.size(), SideStatus::Measured);
   const ParallelFor parallel = options.For ? options.For : ParallelFor(SerialFor);
+  const Id np = soup.NumberOfPoints();
+  const bool hubs = options.UseHubs && static_cast<Id>(singular.size()) == np;
+  const SideContext ctx{ soup, field, hubs ? singular.data() : nullptr, options, unit,
+    static_cast<Id>(field.size() / 3) >= np };
   parallel(soup.NumberOfFaces(),
     [&](Id begin, Id end)
     {
@@ -120,9 +146,9 @@ EdgeWeights ComputeEdgeWeights(const PolygonSoup& soup, const std::vector<double
         const Id first = soup.Offsets[f], n = soup.Offsets[f + 1] - first;
         for (Id i = 0; i < n; ++i)
         {
-          const Id a = soup.Connectivity[first + i], b = soup.Connectivity[first + (i + 1) % n];
-          status[first + i] =
-            WeighSide(soup, field, singular, options, unit, a, b, out.Weights[first + i]);
+          const Id a = soup.Connectivity[first + i],
+                   b = soup.Connectivity[first + NextCorner(i, n)];
+          status[first + i] = WeighSide(ctx, a, b, out.Weights[first + i]);
         }
       }
     });
