@@ -32,6 +32,16 @@ bool IsFinite(const Vec3& v)
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+/** Corner after / before corner i of an n-gon (no integer division in the hot loops). */
+Id NextCorner(Id i, Id n)
+{
+  return i + 1 < n ? i + 1 : 0;
+}
+Id PrevCorner(Id i, Id n)
+{
+  return i > 0 ? i - 1 : n - 1;
+}
+
 /** A deterministic unit tangent: the coordinate axis least aligned with n, made orthogonal. */
 Vec3 AnyTangent(const Vec3& n)
 {
@@ -78,7 +88,7 @@ bool ComputeOneFace(const PolygonSoup& soup, Id f, Vec3& normal, double& area)
   for (Id i = 0; i < n; ++i)
   {
     const Id a = soup.Connectivity[begin + i];
-    const Id b = soup.Connectivity[begin + (i + 1) % n];
+    const Id b = soup.Connectivity[begin + NextCorner(i, n)];
     if (a < 0 || a >= np || b < 0 || b >= np)
     {
       return false;
@@ -141,8 +151,8 @@ double MaxCornerWeight(const PolygonSoup& soup, Id f, Id corner)
   const Id begin = soup.Offsets[f];
   const Id n = soup.Offsets[f + 1] - begin;
   const Vec3 p = Get3(soup.Points, soup.Connectivity[begin + corner]);
-  const Vec3 a = Get3(soup.Points, soup.Connectivity[begin + (corner + 1) % n]) - p;
-  const Vec3 b = Get3(soup.Points, soup.Connectivity[begin + (corner + n - 1) % n]) - p;
+  const Vec3 a = Get3(soup.Points, soup.Connectivity[begin + NextCorner(corner, n)]) - p;
+  const Vec3 b = Get3(soup.Points, soup.Connectivity[begin + PrevCorner(corner, n)]) - p;
   const double la2 = a.squaredNorm(), lb2 = b.squaredNorm();
   if (la2 <= 0.0 || lb2 <= 0.0)
   {
@@ -158,13 +168,28 @@ Vec3 DominantEigenvector(const Mat3& q)
   return eig.eigenvectors().col(2).normalized();
 }
 
+/** Area-weighted covariance of the valid face normals around p (the last-resort normal). */
+Mat3 RingNormalCovariance(const VertexFaces& vf, const FaceGeometry& g, Id p)
+{
+  Mat3 q = Mat3::Zero();
+  for (Id k = vf.Offsets[p]; k < vf.Offsets[p + 1]; ++k)
+  {
+    const Id f = vf.Faces[k];
+    if (g.Valid[f])
+    {
+      const Vec3 nf = Get3(g.Normal, f);
+      q += g.Area[f] * nf * nf.transpose();
+    }
+  }
+  return q;
+}
+
 /** Vertex normal from Max-weighted corner normals, falling back to area weights and then to
  * the normal covariance; false when the point has no usable face. */
 bool ComputeOneNormal(
   const PolygonSoup& soup, const VertexFaces& vf, const FaceGeometry& g, Id p, Vec3& normal)
 {
   Vec3 byMax = Vec3::Zero(), byArea = Vec3::Zero();
-  Mat3 q = Mat3::Zero();
   bool any = false;
   for (Id k = vf.Offsets[p]; k < vf.Offsets[p + 1]; ++k)
   {
@@ -177,7 +202,6 @@ bool ComputeOneNormal(
     const Vec3 nf = Get3(g.Normal, f);
     byMax += MaxCornerWeight(soup, f, CornerOf(soup, f, p)) * nf;
     byArea += g.Area[f] * nf;
-    q += g.Area[f] * nf * nf.transpose();
   }
   if (!any)
   {
@@ -195,47 +219,53 @@ bool ComputeOneNormal(
   }
   else
   {
-    normal = DominantEigenvector(q);
+    // Rare (folded or cancelling corners): the covariance is only built here.
+    normal = DominantEigenvector(RingNormalCovariance(vf, g, p));
   }
   return IsFinite(normal);
 }
 
-/** Per-point frame and second fundamental form (in that frame) of the tensor estimator. */
-struct VertexTensors
+/** The tangent frame (u, v = n x u) of a point with unit normal n. Recomputed where needed
+ * instead of stored: two 3-vectors per point of fresh memory cost more than the few flops. */
+void VertexFrame(const Vec3& n, Vec3& u, Vec3& v)
 {
-  std::vector<double> U;   // 3 per point, unit tangent
-  std::vector<double> V;   // 3 per point, N x U
-  std::vector<double> Kuu; // tensor components in (U, V)
-  std::vector<double> Kuv;
-  std::vector<double> Kvv;
-  std::vector<double> Scale; // mean incident side length h
-};
+  u = AnyTangent(n);
+  v = n.cross(u);
+}
 
-/** Per-face tensor: frame vector T (B = N x T) and components (ku, kuv, kv). */
+/** Per-face tensor components (ku, kuv, kv) in the face frame (FaceTangent, N x T). */
 struct FaceTensors
 {
-  std::vector<double> T;
   std::vector<double> K;
   std::vector<std::uint8_t> Valid;
 };
+
+/** First axis T of the frame of face f with unit normal nf: its first side, made tangent.
+ * Recomputed per corner instead of stored, as VertexFrame: in the benchmark pipeline the
+ * first touches of a face-sized array of fresh memory cost more than the normalisations. */
+Vec3 FaceTangent(const PolygonSoup& soup, Id f, const Vec3& nf)
+{
+  const Id begin = soup.Offsets[f];
+  const Vec3 p0 = Get3(soup.Points, soup.Connectivity[begin]);
+  return TangentPart(Get3(soup.Points, soup.Connectivity[begin + 1]) - p0, nf);
+}
 
 /**
  * Rusinkiewicz 2004, per face: the symmetric II minimising sum_i |II e_i - dn_i|^2 over the
  * polygon sides e_i, where dn_i is the change of the vertex normal along the side.
  */
-bool FitFaceTensor(const PolygonSoup& soup, const std::vector<double>& normals, const Vec3& nf,
-  Id f, Vec3& t, Vec3& k)
+bool FitFaceTensor(
+  const PolygonSoup& soup, const std::vector<double>& normals, const Vec3& nf, Id f, Vec3& k)
 {
   const Id begin = soup.Offsets[f];
   const Id n = soup.Offsets[f + 1] - begin;
-  const Vec3 p0 = Get3(soup.Points, soup.Connectivity[begin]);
-  t = TangentPart(Get3(soup.Points, soup.Connectivity[begin + 1]) - p0, nf);
+  const Vec3 t = FaceTangent(soup, f, nf);
   const Vec3 b = nf.cross(t);
   Mat3 w = Mat3::Zero();
   Vec3 m = Vec3::Zero();
   for (Id i = 0; i < n; ++i)
   {
-    const Id a = soup.Connectivity[begin + i], c = soup.Connectivity[begin + (i + 1) % n];
+    const Id a = soup.Connectivity[begin + i], c = soup.Connectivity[begin + NextCorner(i, n)];
     const Vec3 e = Get3(soup.Points, c) - Get3(soup.Points, a);
     const Vec3 dn = Get3(normals, c) - Get3(normals, a);
     const double u = e.dot(t), v = e.dot(b), dnu = dn.dot(t), dnv = dn.dot(b);
@@ -262,7 +292,6 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
 {
   const Id nf = soup.NumberOfFaces();
   FaceTensors ft;
-  ft.T.assign(3 * static_cast<size_t>(nf), 0.0);
   ft.K.assign(3 * static_cast<size_t>(nf), 0.0);
   ft.Valid.assign(nf, 0);
   parallel(nf,
@@ -270,10 +299,9 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
     {
       for (Id f = begin; f < end; ++f)
       {
-        Vec3 t, k;
-        if (g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, t, k))
+        Vec3 k;
+        if (g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, k))
         {
-          Set3(ft.T, f, t);
           Set3(ft.K, f, k);
           ft.Valid[f] = 1;
         }
@@ -282,10 +310,10 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
   return ft;
 }
 
-/** Rusinkiewicz's rot_coord_sys: rotates the frame (u, v) so its normal becomes newNormal. */
-void RotateFrame(Vec3& u, Vec3& v, const Vec3& newNormal)
+/** Rusinkiewicz's rot_coord_sys: rotates the frame (u, v) so its normal oldNormal = u x v
+ * (passed in: the same for all faces of a vertex) becomes newNormal. */
+void RotateFrame(Vec3& u, Vec3& v, const Vec3& oldNormal, const Vec3& newNormal)
 {
-  const Vec3 oldNormal = u.cross(v);
   const double ndot = oldNormal.dot(newNormal);
   if (ndot <= -1.0 + 1e-12)
   {
@@ -300,9 +328,9 @@ void RotateFrame(Vec3& u, Vec3& v, const Vec3& newNormal)
 }
 
 /** Components of the face tensor (frame t, b) in the vertex frame (u, v) (proj_curv). */
-Vec3 ProjectTensor(const Vec3& t, const Vec3& b, const Vec3& k, Vec3 u, Vec3 v)
+Vec3 ProjectTensor(const Vec3& t, const Vec3& b, const Vec3& k, Vec3 u, Vec3 v, const Vec3& uCrossV)
 {
-  RotateFrame(u, v, t.cross(b));
+  RotateFrame(u, v, uCrossV, t.cross(b));
   const double u1 = u.dot(t), v1 = u.dot(b), u2 = v.dot(t), v2 = v.dot(b);
   return Vec3(k[0] * u1 * u1 + k[1] * 2.0 * u1 * v1 + k[2] * v1 * v1,
     k[0] * u1 * u2 + k[1] * (u1 * v2 + u2 * v1) + k[2] * v1 * v2,
@@ -315,6 +343,7 @@ Vec3 GatherVertexTensor(const PolygonSoup& soup, const VertexFaces& vf, const Fa
 {
   Vec3 sum = Vec3::Zero();
   double weight = 0.0;
+  const Vec3 uCrossV = u.cross(v); // the frame's own normal, the same for every face
   for (Id k = vf.Offsets[p]; k < vf.Offsets[p + 1]; ++k)
   {
     const Id f = vf.Faces[k];
@@ -322,9 +351,9 @@ Vec3 GatherVertexTensor(const PolygonSoup& soup, const VertexFaces& vf, const Fa
     {
       continue;
     }
-    const Vec3 t = Get3(ft.T, f), nf = Get3(g.Normal, f);
+    const Vec3 nf = Get3(g.Normal, f), t = FaceTangent(soup, f, nf);
     const double w = g.Area[f] / (soup.Offsets[f + 1] - soup.Offsets[f]);
-    sum += w * ProjectTensor(t, nf.cross(t), Get3(ft.K, f), u, v);
+    sum += w * ProjectTensor(t, nf.cross(t), Get3(ft.K, f), u, v, uCrossV);
     weight += w;
   }
   return weight > 0 ? Vec3(sum / weight) : Vec3::Zero();
@@ -356,7 +385,6 @@ struct Work
   VertexFaces VF;
   VertexNeighbors VN;
   FaceGeometry Faces;
-  VertexTensors Tensors;
   std::vector<std::uint8_t> PointValid;
   std::vector<std::uint8_t> Flat; // flat or umbilic
 };
@@ -385,35 +413,6 @@ void ComputeNormals(Work& w, CurvatureField& out)
     });
 }
 
-void ComputeVertexTensors(Work& w, const CurvatureField& out)
-{
-  const Id np = w.Soup.NumberOfPoints();
-  const FaceTensors ft = ComputeFaceTensors(w.Soup, w.Faces, out.Normals, w.For);
-  VertexTensors& vt = w.Tensors;
-  vt.U.assign(3 * static_cast<size_t>(np), 0.0);
-  vt.V.assign(3 * static_cast<size_t>(np), 0.0);
-  vt.Kuu.assign(np, 0.0);
-  vt.Kuv.assign(np, 0.0);
-  vt.Kvv.assign(np, 0.0);
-  vt.Scale.assign(np, 0.0);
-  w.For(np,
-    [&](Id begin, Id end)
-    {
-      for (Id p = begin; p < end; ++p)
-      {
-        const Vec3 n = Get3(out.Normals, p), u = AnyTangent(n), v = n.cross(u);
-        Set3(vt.U, p, u);
-        Set3(vt.V, p, v);
-        const Vec3 k =
-          w.PointValid[p] ? GatherVertexTensor(w.Soup, w.VF, w.Faces, ft, p, u, v) : Vec3::Zero();
-        vt.Kuu[p] = k[0];
-        vt.Kuv[p] = k[1];
-        vt.Kvv[p] = k[2];
-        vt.Scale[p] = MeanSideLength(w.Soup, w.VN, p);
-      }
-    });
-}
-
 /** Flat / umbilic test on the two principal magnitudes (already scaled to radians). */
 bool IsFlatOrUmbilic(double sMin, double sMax, const CurvatureFrameOptions& o)
 {
@@ -431,25 +430,51 @@ void SymmetricEigen2(double a, double b, double c, double& l0, double& l1, doubl
   angle = 0.5 * std::atan2(b, half);
 }
 
-/** Tensor estimator: the eigenvector of smaller |k| is the minimum direction. */
-void TensorDirections(Work& w, CurvatureField& out)
+/** Tensor estimator at p: the eigenvector of smaller |k| of the vertex tensor k (in the
+ * frame u, v) is the minimum direction; flat / umbilic on the curvatures times the mean
+ * side length h. */
+void TensorDirectionAt(Work& w, CurvatureField& out, Id p, const Vec3& n, const Vec3& u,
+  const Vec3& v, const Vec3& k, double h)
 {
-  const VertexTensors& vt = w.Tensors;
+  double l0, l1, angle;
+  SymmetricEigen2(k[0], k[1], k[2], l0, l1, angle);
+  const bool firstIsMin = std::abs(l0) <= std::abs(l1);
+  const double theta = firstIsMin ? angle : angle + 0.5 * Pi;
+  const Vec3 d = std::cos(theta) * u + std::sin(theta) * v;
+  Set3(out.MinDirection, p, TangentPart(d, n));
+  const double kMin = firstIsMin ? l0 : l1, kMax = firstIsMin ? l1 : l0;
+  w.Flat[p] = IsFlatOrUmbilic(std::abs(kMin) * h, std::abs(kMax) * h, w.Options);
+}
+
+/**
+ * Vertex tensors (Rusinkiewicz 2004) and, for the tensor estimator, the raw min direction
+ * and the flat flag in the same pass. The tensor of p, components (Kuu, Kuv, Kvv) in the
+ * frame VertexFrame(N_p), is parked in out.MinCurvature[p], out.MaxCurvature[p] and
+ * out.Turbulence[p] until ComputeTurbulenceAndValues replaces it by the final values at p:
+ * three point-sized arrays of fresh memory fewer (first touches are expensive).
+ */
+void ComputeVertexTensors(Work& w, CurvatureField& out)
+{
+  const FaceTensors ft = ComputeFaceTensors(w.Soup, w.Faces, out.Normals, w.For);
+  const bool tensorDirections =
+    w.Options.Method == CurvatureFrameOptions::Estimator::CurvatureTensor;
   w.For(w.Soup.NumberOfPoints(),
     [&](Id begin, Id end)
     {
       for (Id p = begin; p < end; ++p)
       {
-        double l0, l1, angle;
-        SymmetricEigen2(vt.Kuu[p], vt.Kuv[p], vt.Kvv[p], l0, l1, angle);
-        const bool firstIsMin = std::abs(l0) <= std::abs(l1);
-        const double theta = firstIsMin ? angle : angle + 0.5 * Pi;
         const Vec3 n = Get3(out.Normals, p);
-        const Vec3 d = std::cos(theta) * Get3(vt.U, p) + std::sin(theta) * Get3(vt.V, p);
-        Set3(out.MinDirection, p, TangentPart(d, n));
-        const double h = vt.Scale[p];
-        const double kMin = firstIsMin ? l0 : l1, kMax = firstIsMin ? l1 : l0;
-        w.Flat[p] = IsFlatOrUmbilic(std::abs(kMin) * h, std::abs(kMax) * h, w.Options);
+        Vec3 u, v;
+        VertexFrame(n, u, v);
+        const Vec3 k =
+          w.PointValid[p] ? GatherVertexTensor(w.Soup, w.VF, w.Faces, ft, p, u, v) : Vec3::Zero();
+        out.MinCurvature[p] = k[0];
+        out.MaxCurvature[p] = k[1];
+        out.Turbulence[p] = k[2];
+        if (tensorDirections)
+        {
+          TensorDirectionAt(w, out, p, n, u, v, k, MeanSideLength(w.Soup, w.VN, p));
+        }
       }
     });
 }
@@ -549,24 +574,14 @@ Vec3 SmoothedDirection(const Work& w, const CurvatureField& in, Id p)
   return TangentPart(std::cos(theta) * e1 + std::sin(theta) * e2, n);
 }
 
-void CompleteMaxDirections(Work& w, CurvatureField& out)
-{
-  w.For(w.Soup.NumberOfPoints(),
-    [&](Id begin, Id end)
-    {
-      for (Id p = begin; p < end; ++p)
-      {
-        const Vec3 n = Get3(out.Normals, p);
-        Set3(out.MaxDirection, p, n.cross(Get3(out.MinDirection, p)).normalized());
-      }
-    });
-}
-
-/** Jacobi passes: read the previous field, write a new one, so the result is deterministic
- * and the loop is safe to partition. */
+/**
+ * Jacobi passes: read the previous field, write a new one, so the result is deterministic
+ * and the loop is safe to partition. The new field goes to the MaxDirection buffer (the
+ * passes read only MinDirection, and the max field is rebuilt from the final min field in
+ * ComputeTurbulenceAndValues), so no extra buffer is allocated.
+ */
 void SmoothField(Work& w, CurvatureField& out)
 {
-  std::vector<double> next(out.MinDirection.size());
   for (int it = 0; it < w.Options.SmoothingIterations; ++it)
   {
     w.For(w.Soup.NumberOfPoints(),
@@ -574,11 +589,10 @@ void SmoothField(Work& w, CurvatureField& out)
       {
         for (Id p = begin; p < end; ++p)
         {
-          Set3(next, p, SmoothedDirection(w, out, p));
+          Set3(out.MaxDirection, p, SmoothedDirection(w, out, p));
         }
       });
-    out.MinDirection.swap(next);
-    CompleteMaxDirections(w, out);
+    out.MinDirection.swap(out.MaxDirection);
   }
 }
 
@@ -602,13 +616,15 @@ double TurbulenceAt(const Work& w, const CurvatureField& out, Id p)
   return count > 0 ? sum / count : 0.0;
 }
 
-/** Signed normal curvature of the vertex tensor along unit tangent d. */
-double NormalCurvature(const VertexTensors& vt, Id p, const Vec3& d)
+/** Signed normal curvature of the vertex tensor k (in the frame u, v) along unit tangent d. */
+double NormalCurvature(const Vec3& k, const Vec3& u, const Vec3& v, const Vec3& d)
 {
-  const double a = d.dot(Get3(vt.U, p)), b = d.dot(Get3(vt.V, p));
-  return vt.Kuu[p] * a * a + 2.0 * vt.Kuv[p] * a * b + vt.Kvv[p] * b * b;
+  const double a = d.dot(u), b = d.dot(v);
+  return k[0] * a * a + 2.0 * k[1] * a * b + k[2] * b * b;
 }
 
+/** The max field (N x min: orthogonal by construction), the turbulence and the signed
+ * curvature values, in one pass over the final min field. */
 void ComputeTurbulenceAndValues(Work& w, CurvatureField& out)
 {
   w.For(w.Soup.NumberOfPoints(),
@@ -616,9 +632,17 @@ void ComputeTurbulenceAndValues(Work& w, CurvatureField& out)
     {
       for (Id p = begin; p < end; ++p)
       {
+        const Vec3 n = Get3(out.Normals, p), dMin = Get3(out.MinDirection, p);
+        const Vec3 dMax = n.cross(dMin).normalized();
+        Set3(out.MaxDirection, p, dMax);
+        Vec3 u, v;
+        VertexFrame(n, u, v);
+        // The vertex tensor parked here by ComputeVertexTensors; only p's own entries are
+        // read and replaced, so the partitioned loop stays race-free.
+        const Vec3 k(out.MinCurvature[p], out.MaxCurvature[p], out.Turbulence[p]);
         out.Turbulence[p] = TurbulenceAt(w, out, p);
-        out.MinCurvature[p] = NormalCurvature(w.Tensors, p, Get3(out.MinDirection, p));
-        out.MaxCurvature[p] = NormalCurvature(w.Tensors, p, Get3(out.MaxDirection, p));
+        out.MinCurvature[p] = NormalCurvature(k, u, v, dMin);
+        out.MaxCurvature[p] = NormalCurvature(k, u, v, dMax);
       }
     });
 }
@@ -666,23 +690,112 @@ void MarkAndCount(Work& w, CurvatureField& out)
 }
 
 /** Last line of defence: any non-finite value left becomes the documented default frame. */
-void EnforceFinite(CurvatureField& out)
+void EnforceFinite(Work& w, CurvatureField& out)
 {
-  for (Id p = 0; p < static_cast<Id>(out.Turbulence.size()); ++p)
+  w.For(static_cast<Id>(out.Turbulence.size()),
+    [&](Id first, Id last)
+    {
+      for (Id p = first; p < last; ++p)
+      {
+        const Vec3 n = Get3(out.Normals, p), a = Get3(out.MinDirection, p);
+        const Vec3 b = Get3(out.MaxDirection, p);
+        if (!IsFinite(n) || !IsFinite(a) || !IsFinite(b))
+        {
+          Set3(out.Normals, p, Vec3(0, 0, 1));
+          Set3(out.MinDirection, p, Vec3(1, 0, 0));
+          Set3(out.MaxDirection, p, Vec3(0, 1, 0));
+        }
+        for (double* v : { &out.MinCurvature[p], &out.MaxCurvature[p], &out.Turbulence[p] })
+        {
+          *v = std::isfinite(*v) ? *v : 0.0;
+        }
+      }
+    });
+}
+
+/**
+ * The sorted unique neighbours of p, gathered from its faces (the points before and after
+ * each of its corners) into ring, which has room for two per corner; returns their count.
+ * The same row as bucketing every polygon side, but independent per point, so the rows are
+ * built in parallel. Short rings (the common case: about six points, each met twice) stay
+ * unique by a linear scan and are insertion-sorted; long ones go through std::sort.
+ */
+Id GatherRing(const PolygonSoup& soup, const VertexFaces& vf, Id p, Id* ring)
+{
+  constexpr Id ShortRing = 16;
+  const Id np = soup.NumberOfPoints();
+  Id count = 0;
+  for (Id k = vf.Offsets[p]; k < vf.Offsets[p + 1]; ++k)
   {
-    const Vec3 n = Get3(out.Normals, p), a = Get3(out.MinDirection, p);
-    const Vec3 b = Get3(out.MaxDirection, p);
-    if (!IsFinite(n) || !IsFinite(a) || !IsFinite(b))
+    const Id f = vf.Faces[k];
+    if (k > vf.Offsets[p] && vf.Faces[k - 1] == f)
     {
-      Set3(out.Normals, p, Vec3(0, 0, 1));
-      Set3(out.MinDirection, p, Vec3(1, 0, 0));
-      Set3(out.MaxDirection, p, Vec3(0, 1, 0));
+      continue; // a face listing p twice: all its corners were visited already
     }
-    for (double* v : { &out.MinCurvature[p], &out.MaxCurvature[p], &out.Turbulence[p] })
+    const Id begin = soup.Offsets[f], n = soup.Offsets[f + 1] - begin;
+    for (Id i = 0; i < n; ++i)
     {
-      *v = std::isfinite(*v) ? *v : 0.0;
+      if (soup.Connectivity[begin + i] != p)
+      {
+        continue;
+      }
+      const Id next = soup.Connectivity[begin + NextCorner(i, n)];
+      const Id prev = soup.Connectivity[begin + PrevCorner(i, n)];
+      for (const Id q : { next, prev })
+      {
+        if (q != p && q >= 0 && q < np &&
+          (count > ShortRing || std::find(ring, ring + count, q) == ring + count))
+        {
+          ring[count++] = q;
+        }
+      }
     }
   }
+  if (count > ShortRing)
+  {
+    std::sort(ring, ring + count);
+    return static_cast<Id>(std::unique(ring, ring + count) - ring);
+  }
+  for (Id i = 1; i < count; ++i)
+  {
+    const Id x = ring[i];
+    Id j = i;
+    for (; j > 0 && ring[j - 1] > x; --j)
+    {
+      ring[j] = ring[j - 1];
+    }
+    ring[j] = x;
+  }
+  return count;
+}
+
+/** Vertex neighbours in one parallel pass: each row is gathered in place at twice its
+ * corner offset (room for two per corner), then the rows are packed to the front. */
+VertexNeighbors NeighborsFromFaces(
+  const PolygonSoup& soup, const VertexFaces& vf, const ParallelFor& parallel)
+{
+  const Id np = soup.NumberOfPoints();
+  VertexNeighbors vn;
+  vn.Offsets.assign(np + 1, 0);
+  vn.Neighbors.resize(2 * vf.Faces.size());
+  parallel(np,
+    [&](Id begin, Id end)
+    {
+      for (Id p = begin; p < end; ++p)
+      {
+        vn.Offsets[p + 1] =
+          GatherRing(soup, vf, p, vn.Neighbors.data() + 2 * static_cast<size_t>(vf.Offsets[p]));
+      }
+    });
+  // Serial but only a copy: row p moves from 2 * vf.Offsets[p] down to its packed offset.
+  for (Id p = 0; p < np; ++p)
+  {
+    const auto from = vn.Neighbors.begin() + 2 * static_cast<size_t>(vf.Offsets[p]);
+    std::copy(from, from + vn.Offsets[p + 1], vn.Neighbors.begin() + vn.Offsets[p]);
+    vn.Offsets[p + 1] += vn.Offsets[p];
+  }
+  vn.Neighbors.resize(vn.Offsets[np]);
+  return vn;
 }
 
 void AllocateField(CurvatureField& out, Id np)
@@ -737,79 +850,31 @@ VertexFaces BuildVertexFaces(const PolygonSoup& soup)
 
 VertexNeighbors BuildVertexNeighbors(const PolygonSoup& soup)
 {
-  const Id np = soup.NumberOfPoints();
-  // Both directions of every polygon side bucketed by their first point, then each short
-  // row sorted and made unique: the same ascending rows as one global sort of the pairs, in
-  // linear passes (the global sort was the largest serial part of the frame on 500k faces).
-  auto forEachSide = [&](auto&& visit) {
-    for (Id f = 0; f < soup.NumberOfFaces(); ++f)
-    {
-      const Id begin = soup.Offsets[f], n = soup.Offsets[f + 1] - begin;
-      for (Id i = 0; i < n; ++i)
-      {
-        const Id a = soup.Connectivity[begin + i], b = soup.Connectivity[begin + (i + 1) % n];
-        if (a != b && a >= 0 && a < np && b >= 0 && b < np)
-        {
-          visit(a, b);
-        }
-      }
-    }
-  };
-  std::vector<Id> start(np + 1, 0);
-  forEachSide([&](Id a, Id b) {
-    ++start[a + 1];
-    ++start[b + 1];
-  });
-  for (Id p = 0; p < np; ++p)
-  {
-    start[p + 1] += start[p];
-  }
-  std::vector<Id> all(start[np]);
-  std::vector<Id> fill(start.begin(), start.end() - 1);
-  forEachSide([&](Id a, Id b) {
-    all[fill[a]++] = b;
-    all[fill[b]++] = a;
-  });
-  VertexNeighbors vn;
-  vn.Offsets.assign(np + 1, 0);
-  vn.Neighbors.reserve(all.size() / 2 + np);
-  for (Id p = 0; p < np; ++p)
-  {
-    const auto first = all.begin() + start[p], last = all.begin() + start[p + 1];
-    std::sort(first, last);
-    vn.Neighbors.insert(vn.Neighbors.end(), first, std::unique(first, last));
-    vn.Offsets[p + 1] = static_cast<Id>(vn.Neighbors.size());
-  }
-  return vn;
+  return NeighborsFromFaces(soup, BuildVertexFaces(soup), ParallelFor(SerialFor));
 }
 
 CurvatureField ComputeCurvatureFrame(const PolygonSoup& soup, const CurvatureFrameOptions& options)
 {
-  Work w{ soup, options, options.For ? options.For : ParallelFor(SerialFor), {}, {}, {}, {}, {},
-    {} };
+  Work w{ soup, options, options.For ? options.For : ParallelFor(SerialFor), {}, {}, {}, {}, {} };
   const Id np = soup.NumberOfPoints();
   CurvatureField out;
   AllocateField(out, np);
   w.VF = BuildVertexFaces(soup);
-  w.VN = BuildVertexNeighbors(soup);
+  w.VN = NeighborsFromFaces(soup, w.VF, w.For);
   w.Faces = ComputeFaceGeometry(soup, w.For);
   w.Flat.assign(np, 0);
   ComputeNormals(w, out);
-  // The tensor is always built: it gives MinCurvature / MaxCurvature for both estimators.
+  // The tensor is always built: it gives MinCurvature / MaxCurvature for both estimators
+  // (and the raw directions of the tensor estimator).
   ComputeVertexTensors(w, out);
   if (options.Method == CurvatureFrameOptions::Estimator::NormalCovariance)
   {
     NormalCovarianceDirections(w, out);
   }
-  else
-  {
-    TensorDirections(w, out);
-  }
-  CompleteMaxDirections(w, out);
   SmoothField(w, out);
   ComputeTurbulenceAndValues(w, out);
   MarkAndCount(w, out);
-  EnforceFinite(out);
+  EnforceFinite(w, out);
   return out;
 }
 

@@ -5,9 +5,11 @@
 #include "CurvatureFrame.h"
 #include "CurvatureTestMeshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 using namespace curvaturecycles;
 using namespace curvaturecycles::testing;
@@ -309,6 +311,51 @@ void TestAdjacency()
       "vertex neighbours match brute force");
   }
 }
+
+/** Neighbours on bad input (repeated points, out-of-range ids, a point listed twice, a
+ * one-point face) against the side-bucketing oracle: every side (a, b) with a != b and both
+ * ids valid makes a and b neighbours. */
+void TestAdjacencyOnBadInput()
+{
+  PolygonSoup soup;
+  for (int i = 0; i < 8; ++i)
+  {
+    soup.AddPoint(i, i % 3, 0.5 * i);
+  }
+  soup.AddFace(std::vector<Id>{ 0, 1, 2 });
+  soup.AddFace(std::vector<Id>{ 2, 1, 3 });
+  soup.AddFace(std::vector<Id>{ 3, 3, 4 });
+  soup.AddFace(std::vector<Id>{ 4, 5, 99 });
+  soup.AddFace(std::vector<Id>{ 5 });
+  soup.AddFace(std::vector<Id>{ 0, 2, 0, 6 });
+  soup.AddFace(std::vector<Id>{ 6, -3, 7, 5 });
+  const Id np = soup.NumberOfPoints();
+  std::vector<std::vector<Id>> oracle(np);
+  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
+  {
+    const Id b = soup.Offsets[f], n = soup.Offsets[f + 1] - b;
+    for (Id i = 0; i < n; ++i)
+    {
+      const Id x = soup.Connectivity[b + i], y = soup.Connectivity[b + (i + 1) % n];
+      if (x != y && x >= 0 && x < np && y >= 0 && y < np)
+      {
+        oracle[x].push_back(y);
+        oracle[y].push_back(x);
+      }
+    }
+  }
+  const VertexNeighbors vn = BuildVertexNeighbors(soup);
+  Check(static_cast<Id>(vn.Offsets.size()) == np + 1, "one neighbour row per point");
+  for (Id p = 0; p < np && static_cast<Id>(vn.Offsets.size()) == np + 1; ++p)
+  {
+    std::vector<Id>& want = oracle[p];
+    std::sort(want.begin(), want.end());
+    want.erase(std::unique(want.begin(), want.end()), want.end());
+    Check(std::vector<Id>(
+            vn.Neighbors.begin() + vn.Offsets[p], vn.Neighbors.begin() + vn.Offsets[p + 1]) == want,
+      "neighbours on bad input match the side oracle", p);
+  }
+}
 } // namespace
 
 int main()
@@ -322,6 +369,7 @@ int main()
   TestBadInput();
   TestNonManifold();
   TestAdjacency();
+  TestAdjacencyOnBadInput();
   std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
   return Failures ? 1 : 0;
 }
