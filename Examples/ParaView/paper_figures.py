@@ -4,8 +4,9 @@ made with the CurvatureCycles ParaView plugin on the bundled meshes of Testing/D
   fig1_cycles.png         Fig. 1: the six cycles of genus3.off (breadth-first tree, as in the
                           paper), tubes coloured by complementary pair
   fig2_decomposition.png  Fig. 2/4: the tree-cotree decomposition of the quad torus quads.vtp,
-                          edges by EdgeRole (tree red, cotree blue, generators green, dangling
-                          bridges light blue, internal bridges purple), and its two cycles
+                          edges by EdgeRole (tree red, cotree dark blue and thicker, generators
+                          green and thickest, dangling bridges light blue, internal bridges
+                          purple: quads.vtp has none), and its two cycles
   fig6_merged.png         Fig. 6: cycles along the maximum (left) and minimum (middle)
                           curvature directions of genus3.off, the ones the merge picks in
                           colour, and the merged basis (right)
@@ -171,7 +172,9 @@ def figure1(panels, data):
     pairs = updated(CyclePairing(Surface=surface, Cycles=cycles))  # noqa: F821
     categorical("PairId", 3)
     panels.show(surface)
-    panels.show(tubes(pairs, 0.006 * diagonal(surface)), array=("CELLS", "PairId"))
+    # Twice the tubes of Fig. 6: most of each cycle runs inside a hole, and thinner tubes were
+    # hard to see at 400x300 (and moved the baseline comparison's error little).
+    panels.show(tubes(pairs, 0.012 * diagonal(surface)), array=("CELLS", "PairId"))
     bounds = surface.GetDataInformation().GetBounds()
     return panels.join("fig1_cycles.png", [panels.save("fig1.png", bounds)])
 
@@ -185,6 +188,11 @@ def figure2(panels, data):
     categorical("EdgeRole", len(ROLES), ROLE_COLORS)
     panels.show(surface, color=[0.9, 0.9, 0.88])
     panels.show(tubes(cycles, radius, port=1), array=("CELLS", "EdgeRole"))
+    # The cotree (the cograph's edges that are no bridge: 40 of 720 here) lies on two loops,
+    # mostly on the inner wall: at the edges' radius it showed on 62 pixels of a 400x300
+    # panel, so it is drawn thicker, like the generators.
+    cotree = cells_with(cycles, "EdgeRole", 1, port=1)
+    panels.show(tubes(cotree, 2 * radius), color=ROLE_COLORS[1])
     generators = cells_with(cycles, "EdgeRole", 2, port=1)
     panels.show(tubes(generators, 4 * radius), color=ROLE_COLORS[2])
     bounds = surface.GetDataInformation().GetBounds()
