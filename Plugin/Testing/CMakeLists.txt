@@ -40,15 +40,30 @@ if (CURVATURECYCLES_XVFB_RUN)
     ENVIRONMENT "CURVATURECYCLES_PARAVIEW_PREFIX=${curvaturecycles_paraview_prefix}"
     TIMEOUT 180
     LABELS "paraview")
-  # Examples/ParaView/paper_figures.py: the paper's figure types (Fig. 1, 2/4, 6, 7) as PNGs,
-  # each checked to exist, have its size and not be blank (TestPaperFigures.sh).
+  # Examples/ParaView/paper_figures.py: the paper's figure types (Fig. 1, 2/4, 6, 7) as PNGs
+  # with 400x300 panels (the README's), each checked to exist, have its size and not be blank
+  # (TestPaperFigures.sh).
   add_test(NAME CurvatureCycles.Example.ParaView.paper_figures
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestPaperFigures.sh"
       "$<TARGET_FILE:CurvatureCycles>" "${PROJECT_SOURCE_DIR}/Testing/Data"
       "${CMAKE_CURRENT_BINARY_DIR}/PaperFigures")
   set_tests_properties(CurvatureCycles.Example.ParaView.paper_figures PROPERTIES
     ENVIRONMENT "${curvaturecycles_plugin_env}"
+    FIXTURES_SETUP curvaturecycles_paper_figures
     TIMEOUT 300
+    LABELS "paraview;example")
+  # Image regression test of two of those figures against Testing/Data/Baseline/<figure>.png
+  # (vtkImageDifference, thresholded error at most 10 as vtkRegressionTestImage). Fig. 1 and
+  # Fig. 2/4 need no curvature frame (a breadth-first tree; edge lengths), so they change only
+  # with the trees, the cycles and the rendering.
+  add_test(NAME CurvatureCycles.Example.ParaView.paper_figures.Baseline
+    COMMAND ${curvaturecycles_pvpython} "${CMAKE_CURRENT_SOURCE_DIR}/CompareBaselineImages.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/PaperFigures" "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+      fig1_cycles.png fig2_decomposition.png --threshold 10)
+  set_tests_properties(CurvatureCycles.Example.ParaView.paper_figures.Baseline PROPERTIES
+    ENVIRONMENT "${curvaturecycles_plugin_env}"
+    FIXTURES_REQUIRED curvaturecycles_paper_figures
+    TIMEOUT 120
     LABELS "paraview;example")
   # The example picture (Examples/ParaView): tubes colored by pair, one hue per pair.
   foreach (case IN ITEMS "torus.off|1" "genus3.off|3" "multi.vtp|3")

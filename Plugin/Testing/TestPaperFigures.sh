@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs the example Examples/ParaView/paper_figures.py as a user would (under xvfb-run, through
 # run-under-xvfb.sh, which retries when the client cannot reach Xvfb) and checks the figures
-# it writes (CheckPaperFigures.py): each exists, is a row of panels of the requested size, and
-# no panel is blank or shows the grey surface alone.
+# it writes (CheckPaperFigures.py): each exists, is a row of 400x300 panels (the README's size,
+# and that of the baselines of CompareBaselineImages.py), and no panel is blank or shows the
+# grey surface alone.
 #
 #   TestPaperFigures.sh <CurvatureCycles.so> <Testing/Data> <output folder>
 set -euo pipefail
@@ -15,5 +16,5 @@ rm -rf "${out}"
 mkdir -p "${out}"
 XDG_RUNTIME_DIR="${out}" bash "${here}/run-under-xvfb.sh" \
   bash "${source_dir}/Plugin/pvpython.sh" "${source_dir}/Examples/ParaView/paper_figures.py" \
-  --plugin "${plugin}" --data "${data}" --output "${out}" --panel 600 450
-bash "${source_dir}/Plugin/pvpython.sh" "${here}/CheckPaperFigures.py" "${out}" 600 450
+  --plugin "${plugin}" --data "${data}" --output "${out}" --panel 400 300
+bash "${source_dir}/Plugin/pvpython.sh" "${here}/CheckPaperFigures.py" "${out}" 400 300
