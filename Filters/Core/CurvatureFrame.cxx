@@ -233,33 +233,27 @@ void VertexFrame(const Vec3& n, Vec3& u, Vec3& v)
   v = n.cross(u);
 }
 
-/** Per-face tensor components (ku, kuv, kv) in the face frame (FaceTangent, N x T). */
+/** Per-face tensor: frame vector T (B = N x T) and components (ku, kuv, kv). T is stored
+ * (unlike the vertex frame): recomputing it per corner costs a normalisation each, measured
+ * slower than the extra face-sized array even where fresh pages are expensive. */
 struct FaceTensors
 {
+  std::vector<double> T;
   std::vector<double> K;
   std::vector<std::uint8_t> Valid;
 };
-
-/** First axis T of the frame of face f with unit normal nf: its first side, made tangent.
- * Recomputed per corner instead of stored, as VertexFrame: in the benchmark pipeline the
- * first touches of a face-sized array of fresh memory cost more than the normalisations. */
-Vec3 FaceTangent(const PolygonSoup& soup, Id f, const Vec3& nf)
-{
-  const Id begin = soup.Offsets[f];
-  const Vec3 p0 = Get3(soup.Points, soup.Connectivity[begin]);
-  return TangentPart(Get3(soup.Points, soup.Connectivity[begin + 1]) - p0, nf);
-}
 
 /**
  * Rusinkiewicz 2004, per face: the symmetric II minimising sum_i |II e_i - dn_i|^2 over the
  * polygon sides e_i, where dn_i is the change of the vertex normal along the side.
  */
-bool FitFaceTensor(
-  const PolygonSoup& soup, const std::vector<double>& normals, const Vec3& nf, Id f, Vec3& k)
+bool FitFaceTensor(const PolygonSoup& soup, const std::vector<double>& normals, const Vec3& nf,
+  Id f, Vec3& t, Vec3& k)
 {
   const Id begin = soup.Offsets[f];
   const Id n = soup.Offsets[f + 1] - begin;
-  const Vec3 t = FaceTangent(soup, f, nf);
+  const Vec3 p0 = Get3(soup.Points, soup.Connectivity[begin]);
+  t = TangentPart(Get3(soup.Points, soup.Connectivity[begin + 1]) - p0, nf);
   const Vec3 b = nf.cross(t);
   Mat3 w = Mat3::Zero();
   Vec3 m = Vec3::Zero();
@@ -292,6 +286,7 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
 {
   const Id nf = soup.NumberOfFaces();
   FaceTensors ft;
+  ft.T.assign(3 * static_cast<size_t>(nf), 0.0);
   ft.K.assign(3 * static_cast<size_t>(nf), 0.0);
   ft.Valid.assign(nf, 0);
   parallel(nf,
@@ -299,9 +294,10 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
     {
       for (Id f = begin; f < end; ++f)
       {
-        Vec3 k;
-        if (g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, k))
+        Vec3 t, k;
+        if (g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, t, k))
         {
+          Set3(ft.T, f, t);
           Set3(ft.K, f, k);
           ft.Valid[f] = 1;
         }
@@ -351,7 +347,7 @@ Vec3 GatherVertexTensor(const PolygonSoup& soup, const VertexFaces& vf, const Fa
     {
       continue;
     }
-    const Vec3 nf = Get3(g.Normal, f), t = FaceTangent(soup, f, nf);
+    const Vec3 t = Get3(ft.T, f), nf = Get3(g.Normal, f);
     const double w = g.Area[f] / (soup.Offsets[f + 1] - soup.Offsets[f]);
     sum += w * ProjectTensor(t, nf.cross(t), Get3(ft.K, f), u, v, uCrossV);
     weight += w;
