@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <type_traits>
+#include <utility>
 
 namespace curvaturecycles
 {
@@ -15,12 +18,14 @@ using Mat3 = Eigen::Matrix3d;
 
 constexpr double Pi = 3.14159265358979323846;
 
-Vec3 Get3(const std::vector<double>& a, Id i)
+template<typename Array>
+Vec3 Get3(const Array& a, Id i)
 {
   return Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
 }
 
-void Set3(std::vector<double>& a, Id i, const Vec3& v)
+template<typename Array>
+void Set3(Array& a, Id i, const Vec3& v)
 {
   a[3 * i] = v[0];
   a[3 * i + 1] = v[1];
@@ -66,12 +71,48 @@ Vec3 TangentPart(const Vec3& t, const Vec3& n)
   return (len > 1e-12 && std::isfinite(len)) ? Vec3(p / len) : AnyTangent(n);
 }
 
+/**
+ * An allocator that default-initialises (leaves numbers unset) where std::allocator zeroes.
+ * For the face-sized scratch arrays that a parallel loop then writes entry by entry: that
+ * loop becomes the first touch of the fresh pages, so the page faults (about 15 us each in
+ * the benchmark VM, most of these arrays' cost) are shared by the threads instead of paid
+ * by one serial zero-fill.
+ */
+template<typename T>
+struct FirstTouchAllocator : std::allocator<T>
+{
+  template<typename U>
+  struct rebind
+  {
+    using other = FirstTouchAllocator<U>;
+  };
+  FirstTouchAllocator() = default;
+  template<typename U>
+  FirstTouchAllocator(const FirstTouchAllocator<U>&) noexcept
+  {
+  }
+  template<typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template<typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/** A face-sized array whose every entry the filling loop writes (see FirstTouchAllocator). */
+template<typename T>
+using ScratchArray = std::vector<T, FirstTouchAllocator<T>>;
+
 /** Per-face Newell normal (unit), area and usability. */
 struct FaceGeometry
 {
-  std::vector<double> Normal;
-  std::vector<double> Area;
-  std::vector<std::uint8_t> Valid;
+  ScratchArray<double> Normal;
+  ScratchArray<double> Area;
+  ScratchArray<std::uint8_t> Valid;
 };
 
 bool ComputeOneFace(const PolygonSoup& soup, Id f, Vec3& normal, double& area)
@@ -111,9 +152,9 @@ FaceGeometry ComputeFaceGeometry(const PolygonSoup& soup, const ParallelFor& par
 {
   const Id nf = soup.NumberOfFaces();
   FaceGeometry g;
-  g.Normal.assign(3 * static_cast<size_t>(nf), 0.0);
-  g.Area.assign(nf, 0.0);
-  g.Valid.assign(nf, 0);
+  g.Normal.resize(3 * static_cast<size_t>(nf));
+  g.Area.resize(nf);
+  g.Valid.resize(nf);
   parallel(nf,
     [&](Id begin, Id end)
     {
@@ -121,12 +162,10 @@ FaceGeometry ComputeFaceGeometry(const PolygonSoup& soup, const ParallelFor& par
       {
         Vec3 normal;
         double area = 0.0;
-        if (ComputeOneFace(soup, f, normal, area))
-        {
-          Set3(g.Normal, f, normal);
-          g.Area[f] = area;
-          g.Valid[f] = 1;
-        }
+        const bool valid = ComputeOneFace(soup, f, normal, area);
+        Set3(g.Normal, f, valid ? normal : Vec3::Zero());
+        g.Area[f] = valid ? area : 0.0;
+        g.Valid[f] = valid ? 1 : 0;
       }
     });
   return g;
@@ -238,9 +277,9 @@ void VertexFrame(const Vec3& n, Vec3& u, Vec3& v)
  * slower than the extra face-sized array even where fresh pages are expensive. */
 struct FaceTensors
 {
-  std::vector<double> T;
-  std::vector<double> K;
-  std::vector<std::uint8_t> Valid;
+  ScratchArray<double> T;
+  ScratchArray<double> K;
+  ScratchArray<std::uint8_t> Valid;
 };
 
 /**
@@ -286,21 +325,19 @@ FaceTensors ComputeFaceTensors(const PolygonSoup& soup, const FaceGeometry& g,
 {
   const Id nf = soup.NumberOfFaces();
   FaceTensors ft;
-  ft.T.assign(3 * static_cast<size_t>(nf), 0.0);
-  ft.K.assign(3 * static_cast<size_t>(nf), 0.0);
-  ft.Valid.assign(nf, 0);
+  ft.T.resize(3 * static_cast<size_t>(nf));
+  ft.K.resize(3 * static_cast<size_t>(nf));
+  ft.Valid.resize(nf);
   parallel(nf,
     [&](Id begin, Id end)
     {
       for (Id f = begin; f < end; ++f)
       {
         Vec3 t, k;
-        if (g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, t, k))
-        {
-          Set3(ft.T, f, t);
-          Set3(ft.K, f, k);
-          ft.Valid[f] = 1;
-        }
+        const bool valid = g.Valid[f] && FitFaceTensor(soup, normals, Get3(g.Normal, f), f, t, k);
+        Set3(ft.T, f, valid ? t : Vec3::Zero());
+        Set3(ft.K, f, valid ? k : Vec3::Zero());
+        ft.Valid[f] = valid ? 1 : 0;
       }
     });
   return ft;
