@@ -646,11 +646,19 @@ void PrintGoals(const std::vector<MeshReport>& reports)
     const MeshReport* gh = Find(reports, name);
     if (g4 && gh)
     {
-      const double a = g4->T[1].Get("  selection, matroid (default)") / g4->Faces;
-      const double b = gh->T[1].Get("  selection, matroid (default)") / gh->Faces;
+      // The selection is serial: the 1-thread and the all-core runs time the same code, so
+      // the best of both (the least disturbed by other processes) is compared.
+      auto best = [](const MeshReport* r)
+      {
+        return std::min(r->T[0].Get("  selection, matroid (default)"),
+                 r->T[1].Get("  selection, matroid (default)")) /
+          r->Faces;
+      };
+      const double a = best(g4), b = best(gh);
       const double pa = gh->T[0].Get("  selection, paper's repeated bridges");
       const double ma = gh->T[0].Get("  selection, matroid (default)");
-      std::printf("- selection per face, %s / genus4: %.1f / %.1f ns = %.2fx (goal <= 1.5x at "
+      std::printf("- selection per face (best of the 1-thread and all-core runs), %s / genus4: "
+                  "%.1f / %.1f ns = %.2fx (goal <= 1.5x at "
                   "genus 1000): %s; paper's reference %.0f ms%s = %.0fx the matroid\n",
         name, 1e6 * b, 1e6 * a, b / a, b / a <= 1.5 ? "within" : "NOT within", pa,
         gh->Info.PaperExtrapolated
