@@ -44,44 +44,49 @@ struct Walk
   }
 };
 
-/** Third vertex w of a real triangle on either side of edge u-v, if the walk goes u-v-w. */
-bool TriangleShortcut(const SurfaceMesh& m, Id u, Id v, Id w)
+/**
+ * The star of v, gathered by one walk around its rotation: the ring of neighbours in ccw
+ * order, and for each ring[i] the third vertex of the face of the half-edge v -> ring[i]
+ * when that face is a real triangle (NoId otherwise). Both local moves read it, so each
+ * popped walk vertex costs one rotation instead of three.
+ */
+struct Star
 {
-  const Id e = FindEdge(m, u, v);
-  if (e == NoId)
+  std::vector<Id> Ring, Third;
+  bool AllTriangles = true; ///< every face at v is a real triangle: the star is a disk
+
+  void Gather(const SurfaceMesh& m, Id v)
   {
+    this->Ring.clear();
+    this->Third.clear();
+    this->AllTriangles = true;
+    const Id h0 = m.VertexHalfEdge[v];
+    Id h = h0;
+    do
+    {
+      const Id f = m.HalfEdgeFace[h];
+      const bool triangle = !m.IsVirtualFace(f) && m.FaceOffsets[f + 1] - m.FaceOffsets[f] == 3;
+      this->AllTriangles = this->AllTriangles && triangle;
+      this->Ring.push_back(m.Target(h));
+      this->Third.push_back(triangle ? m.Target(m.Next(h)) : NoId);
+      h = m.RotateCcw(h);
+    } while (h != h0);
+  }
+
+  /** The paper's rule: u, v, w span a real triangle (the edges u-v and v-w are two of its
+   * sides), so the walk u-v-w may go u-w. */
+  bool Shortcut(Id u, Id w) const
+  {
+    for (size_t i = 0; i < this->Ring.size(); ++i)
+    {
+      if ((this->Ring[i] == u && this->Third[i] == w) || (this->Ring[i] == w && this->Third[i] == u))
+      {
+        return true;
+      }
+    }
     return false;
   }
-  for (Id h : m.EdgeHalfEdges[e])
-  {
-    const Id f = m.HalfEdgeFace[h];
-    if (!m.IsVirtualFace(f) && m.FaceOffsets[f + 1] - m.FaceOffsets[f] == 3 &&
-      m.Origin(m.Prev(h)) == w)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-/** Ring neighbours of v in ccw order, or empty if a face at v is virtual or not a triangle. */
-bool TriangleRing(const SurfaceMesh& m, Id v, std::vector<Id>& ring)
-{
-  ring.clear();
-  const Id h0 = m.VertexHalfEdge[v];
-  Id h = h0;
-  do
-  {
-    const Id f = m.HalfEdgeFace[h];
-    if (m.IsVirtualFace(f) || m.FaceOffsets[f + 1] - m.FaceOffsets[f] != 3)
-    {
-      return false;
-    }
-    ring.push_back(m.Target(h));
-    h = m.RotateCcw(h);
-  } while (h != h0);
-  return true;
-}
+};
 
 /**
  * Shorter ring arc from u to w around v (excluding u and w), if shorter than u-v-w. The
@@ -90,13 +95,14 @@ bool TriangleRing(const SurfaceMesh& m, Id v, std::vector<Id>& ring)
  * of the walk (along an arc, across, and back along the next arc) shrink one vertex at a
  * time, where the arc alone is no shorter than u-v-w.
  */
-bool ShorterRingArc(const SurfaceMesh& m, Id t, Id u, Id v, Id w, Id s, std::vector<Id>& ring,
+bool ShorterRingArc(const SurfaceMesh& m, Id t, Id u, Id v, Id w, Id s, const Star& star,
   std::vector<Id>& arc, bool& cancelFirst, bool& cancelLast)
 {
-  if (!TriangleRing(m, v, ring))
+  if (!star.AllTriangles)
   {
     return false;
   }
+  const std::vector<Id>& ring = star.Ring;
   const Id n = static_cast<Id>(ring.size());
   Id iu = NoId, iw = NoId;
   for (Id i = 0; i < n; ++i)
@@ -186,7 +192,8 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
   {
     work[i] = n - 1 - i;
   }
-  std::vector<Id> ring, arc;
+  Star star;
+  std::vector<Id> arc;
   bool cancelFirst = false, cancelLast = false;
   Id moves = 0;
   const Id budget = 64 * n + 4096; // strict shortening terminates; this guards rounding
@@ -209,8 +216,10 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
       work.push_back(p);
       work.push_back(walk.Next[p]);
       ++moves;
+      continue;
     }
-    else if (TriangleShortcut(m, u, v, w))
+    star.Gather(m, v);
+    if (star.Shortcut(u, w))
     {
       walk.Kill(x);
       walk.Link(p, q);
@@ -220,7 +229,7 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
     }
     else if (widerSearch &&
       ShorterRingArc(m, walk.Live > 5 ? walk.Vertex[walk.Prev[p]] : NoId, u, v, w,
-        walk.Live > 5 ? walk.Vertex[walk.Next[q]] : NoId, ring, arc, cancelFirst, cancelLast))
+        walk.Live > 5 ? walk.Vertex[walk.Next[q]] : NoId, star, arc, cancelFirst, cancelLast))
     {
       walk.Kill(x);
       Id last = p, first = NoId;
