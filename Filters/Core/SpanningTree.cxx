@@ -43,22 +43,25 @@ std::vector<Id> ChooseRoots(const SurfaceMesh& mesh, const std::vector<Id>& want
   return roots;
 }
 
-/** Hops from the root of its component, per vertex (NoId outside valid components). */
-std::vector<Id> HopDepths(const SurfaceMesh& mesh, const std::vector<Id>& roots)
+/**
+ * Breadth-first search from each root through the rotation of every vertex (neighbours in
+ * ccw order); discover(v, x, h) is called once per vertex x first reached, by half-edge h
+ * from v. Shared by the breadth-first tree and the hop depths of the weight tolerance.
+ */
+template <typename Discover>
+void VisitBreadthFirst(const SurfaceMesh& mesh, const std::vector<Id>& roots, Discover discover)
 {
-  std::vector<Id> depth(mesh.NumberOfPoints, NoId);
+  std::vector<unsigned char> seen(mesh.NumberOfPoints, 0);
   std::vector<Id> queue;
-  queue.reserve(mesh.NumberOfPoints);
   for (Id r : roots)
   {
     if (r == NoId)
     {
       continue;
     }
-    depth[r] = 0;
-    const size_t first = queue.size();
-    queue.push_back(r);
-    for (size_t qi = first; qi < queue.size(); ++qi)
+    queue.assign(1, r);
+    seen[r] = 1;
+    for (size_t qi = 0; qi < queue.size(); ++qi)
     {
       const Id v = queue[qi];
       const Id h0 = mesh.VertexHalfEdge[v];
@@ -66,16 +69,16 @@ std::vector<Id> HopDepths(const SurfaceMesh& mesh, const std::vector<Id>& roots)
       do
       {
         const Id x = mesh.Target(h);
-        if (depth[x] == NoId)
+        if (!seen[x])
         {
-          depth[x] = depth[v] + 1;
+          seen[x] = 1;
+          discover(v, x, h);
           queue.push_back(x);
         }
         h = mesh.RotateCcw(h);
       } while (h != h0);
     }
   }
-  return depth;
 }
 
 /**
@@ -87,71 +90,72 @@ std::vector<KeyedId> KruskalOrder(const SurfaceMesh& mesh, const std::vector<dou
   const std::vector<Id>& roots, double tolerance)
 {
   const Id ne = mesh.NumberOfEdges();
-  std::vector<KeyedId> order;
-  order.reserve(ne);
-  if (w.empty())
-  {
-    for (Id e = 0; e < ne; ++e)
-    {
-      if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
-      {
-        order.push_back({ 0, e });
-      }
-    }
-    return order;
-  }
-  if (!(tolerance > 0.0))
-  {
-    for (Id e = 0; e < ne; ++e)
-    {
-      if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
-      {
-        order.push_back({ OrderedKey(w[e]), e });
-      }
-    }
-    RadixSortByKey(order);
-    return order;
-  }
+  const bool classes = !w.empty() && tolerance > 0.0;
+  // Weight classes: multiples of tolerance * (max - min) above the least finite weight, a
+  // non-finite weight in the last class; ties by the hop depths of the two ends.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (Id e = 0; e < ne; ++e)
+  std::vector<Id> depth;
+  std::uint64_t last = 0, stride = 1;
+  double width = 0.0;
+  if (classes)
   {
-    if (ValidVertex(mesh, mesh.EdgeVertices[e][0]) && std::isfinite(w[e]))
+    for (Id e = 0; e < ne; ++e)
     {
-      lo = std::min(lo, w[e]);
-      hi = std::max(hi, w[e]);
+      if (ValidVertex(mesh, mesh.EdgeVertices[e][0]) && std::isfinite(w[e]))
+      {
+        lo = std::min(lo, w[e]);
+        hi = std::max(hi, w[e]);
+      }
     }
+    depth.assign(mesh.NumberOfPoints, 0);
+    Id maxDepth = 0;
+    VisitBreadthFirst(mesh, roots,
+      [&](Id v, Id x, Id)
+      {
+        depth[x] = depth[v] + 1;
+        maxDepth = std::max(maxDepth, depth[x]);
+      });
+    // Keys fit 64 bits: at most 2^20 + 1 classes, and 2 * maxDepth + 1 < 2^40 on any mesh
+    // that fits memory.
+    width = tolerance * (hi - lo);
+    last = width > 0.0 ? static_cast<std::uint64_t>(std::min(1.0 / tolerance, 1048575.0)) + 1 : 0;
+    stride = 2 * static_cast<std::uint64_t>(maxDepth) + 1;
   }
-  const std::vector<Id> depth = HopDepths(mesh, roots);
-  Id maxDepth = 0;
-  for (Id d : depth)
+  auto key = [&](Id e) -> std::uint64_t
   {
-    maxDepth = std::max(maxDepth, d);
-  }
-  // Classes 0 .. classes - 1 (a non-finite weight goes last); keys fit 64 bits because
-  // classes is bounded by 2^20 and 2 * maxDepth + 1 by 2^40 on any mesh that fits memory.
-  const double width = tolerance * (hi - lo);
-  const std::uint64_t classes =
-    width > 0.0 ? static_cast<std::uint64_t>(std::min(1.0 / tolerance, 1048575.0)) + 2 : 1;
-  const std::uint64_t stride = 2 * static_cast<std::uint64_t>(maxDepth) + 1;
-  for (Id e = 0; e < ne; ++e)
-  {
-    const auto [a, b] = mesh.EdgeVertices[e];
-    if (!ValidVertex(mesh, a))
+    if (w.empty())
     {
-      continue;
+      return 0;
+    }
+    if (!classes)
+    {
+      return OrderedKey(w[e]);
     }
     std::uint64_t cls = 0;
     if (!std::isfinite(w[e]))
     {
-      cls = classes - 1;
+      cls = last;
     }
     else if (width > 0.0)
     {
-      cls = std::min(static_cast<std::uint64_t>((w[e] - lo) / width), classes - 2);
+      cls = std::min(static_cast<std::uint64_t>((w[e] - lo) / width), last - 1);
     }
-    order.push_back({ cls * stride + static_cast<std::uint64_t>(depth[a] + depth[b]), e });
+    const auto [a, b] = mesh.EdgeVertices[e];
+    return cls * stride + static_cast<std::uint64_t>(depth[a] + depth[b]);
+  };
+  std::vector<KeyedId> order;
+  order.reserve(ne);
+  for (Id e = 0; e < ne; ++e)
+  {
+    if (ValidVertex(mesh, mesh.EdgeVertices[e][0]))
+    {
+      order.push_back({ key(e), e });
+    }
   }
-  RadixSortByKey(order);
+  if (!w.empty())
+  {
+    RadixSortByKey(order);
+  }
   return order;
 }
 
@@ -224,36 +228,13 @@ void MinimumSpanningTree(
 /** Paper Fig. 1: breadth-first tree, neighbours taken in rotation order. */
 void BreadthFirstTree(const SurfaceMesh& mesh, RootedTree& t)
 {
-  std::vector<unsigned char> seen(mesh.NumberOfPoints, 0);
-  std::vector<Id> queue;
-  for (Id r : t.Roots)
-  {
-    if (r == NoId)
+  VisitBreadthFirst(mesh, t.Roots,
+    [&](Id v, Id x, Id h)
     {
-      continue;
-    }
-    queue.assign(1, r);
-    seen[r] = 1;
-    for (size_t qi = 0; qi < queue.size(); ++qi)
-    {
-      const Id v = queue[qi];
-      const Id h0 = mesh.VertexHalfEdge[v];
-      Id h = h0;
-      do
-      {
-        const Id x = mesh.Target(h);
-        if (!seen[x])
-        {
-          seen[x] = 1;
-          t.Parent[x] = v;
-          t.ParentEdge[x] = mesh.HalfEdgeEdge[h];
-          t.InTree[mesh.HalfEdgeEdge[h]] = 1;
-          queue.push_back(x);
-        }
-        h = mesh.RotateCcw(h);
-      } while (h != h0);
-    }
-  }
+      t.Parent[x] = v;
+      t.ParentEdge[x] = mesh.HalfEdgeEdge[h];
+      t.InTree[mesh.HalfEdgeEdge[h]] = 1;
+    });
 }
 
 /** Shortest-path tree (Dijkstra, ties by vertex id); edge costs `cost`, or Euclidean length. */
