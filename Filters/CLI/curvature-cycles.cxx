@@ -201,11 +201,12 @@ int main(int argc, char* argv[])
   {
     frame->SetSmoothingIterations(o.Smoothing);
   }
-  auto cycleSet = [&](const std::string& weights) {
+  auto cycleSet = [&](const std::string& weights, const std::string& tree) {
     auto cycles = vtkSmartPointer<vtkFundamentalCycles>::New();
     log.Watch(cycles);
     Options oo = o;
     oo.Weights = weights;
+    oo.Tree = tree;
     Configure(cycles, oo);
     if (weights == "min" || weights == "max")
     {
@@ -221,16 +222,12 @@ int main(int argc, char* argv[])
     }
     return cycles;
   };
-  vtkSmartPointer<vtkFundamentalCycles> cycles = cycleSet(o.Merge ? "min" : o.Weights);
-  vtkSmartPointer<vtkFundamentalCycles> second = o.Merge ? cycleSet("max") : nullptr;
+  vtkSmartPointer<vtkFundamentalCycles> cycles = cycleSet(o.Merge ? "min" : o.Weights, o.Tree);
+  vtkSmartPointer<vtkFundamentalCycles> second = o.Merge ? cycleSet("max", o.Tree) : nullptr;
   if (o.Partners == "shortest")
   {
     // Euclidean shortest-path tree, no weights: short cycles of every class, no spirals.
-    Options shortest = o;
-    shortest.Tree = "spt";
-    shortest.Weights = "uniform";
-    second = cycleSet("uniform");
-    Configure(second, shortest);
+    second = cycleSet("uniform", "spt");
   }
   const bool merging = second != nullptr;
   const int ok = cycles->GetExecutive()->Update() && (!second || second->GetExecutive()->Update());
