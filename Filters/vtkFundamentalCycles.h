@@ -95,9 +95,9 @@ public:
    * (default), breadth-first from the root (paper Fig. 1), or shortest paths from the root
    * (the greedy basis of Erickson and Whittlesey): by Euclidean length without an edge
    * weight array, else by edge costs length * (WeightedLengthEpsilon + weight). With
-   * curvature weights the shortest-path tree avoids the long spirals the minimum spanning
-   * tree gives (right homology classes, cycles 3-5 times shorter), but its cycles follow
-   * the field less closely edge by edge (see Testing/Benchmarks/README.md, "Cycle alignment").
+   * curvature weights the shortest-path tree gives short cycles in the right classes, but
+   * they follow the field less closely edge by edge than the minimum spanning tree's (see
+   * WeightTolerance and Testing/Benchmarks/README.md, "Cycle alignment").
    */
   vtkSetClampMacro(TreeType, int, MINIMUM_SPANNING_TREE, SHORTEST_PATH_TREE);
   vtkGetMacro(TreeType, int);
@@ -152,8 +152,10 @@ public:
    * tree keeps the alignment of the minimum spanning tree but joins its aligned arcs near
    * the root instead of wherever a connector happens to be lightest, so no tree path winds
    * around a handle: on a torus with min-curvature weights the cycles are a parallel and a
-   * meridian instead of a parallel and a spiral. Default 0.0625 (measured best of 0.01-0.5 in
-   * Testing/Benchmarks/README.md, "Cycle alignment"); 1 or more gives one class, a
+   * meridian instead of a parallel and a spiral. A heuristic: default 0.0625, the smallest
+   * value of the sweep in Testing/Benchmarks/README.md ("Cycle alignment") that gets both
+   * sets of the analytic torus right; a jittered grid torus can still spiral (merging with
+   * vtkCyclePairing is the dependable remedy). 1 or more gives one class, a
    * breadth-first-like tree.
    */
   vtkSetClampMacro(WeightTolerance, double, 0.0, VTK_DOUBLE_MAX);

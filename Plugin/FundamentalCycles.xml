@@ -71,8 +71,9 @@
           The spanning tree T (Sec. 3.2): the paper's minimum spanning tree on the edge weights
           (default), breadth-first from the root (paper Fig. 1), or shortest paths from the root
           (the greedy basis of Erickson and Whittlesey): by Euclidean length without an edge
-          weight array, else by costs length * (WeightedLengthEpsilon + weight), which avoids
-          the spirals of the minimum spanning tree on curvature weights.
+          weight array, else by costs length * (WeightedLengthEpsilon + weight): short cycles
+          in the right classes, less closely aligned edge by edge than the minimum spanning
+          tree's.
         </Documentation>
       </IntVectorProperty>
 
