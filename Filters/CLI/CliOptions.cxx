@@ -575,7 +575,8 @@ std::string Usage()
   return text +
     "\n"
     "exit status: 0 success, 1 bad input or usage, 3 some components were skipped\n"
-    "(non-manifold, non-orientable or non-finite; the others were processed). With\n"
+    "(non-manifold, non-orientable or non-finite; for --loops handle-tunnel and\n"
+    "--remove-handles also bounded or self-intersecting; the others were processed). With\n"
     "--json, stdout is a JSON object in every case, with \"error\" when the run failed.\n";
 }
 

@@ -285,6 +285,10 @@ struct LoopStages
   std::vector<std::string> Notes; ///< one line each, printed after the report
   StageTimes Before;              ///< StageNames::HandleRemoval, when it ran
   StageTimes After;               ///< StageNames::Loops and StageNames::Cut, when they ran
+  /** Some component's loops were refused (bounded, self-intersecting, no complete basis):
+   * LoopProblems of the removal or the loops is not empty. Exit status 3, as for the
+   * components the chain skips. */
+  bool Refused = false;
 };
 
 /** Prints the problems, writes the files, prints the report; the exit status. `process`
@@ -396,13 +400,20 @@ int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopSta
                 << (i + 1 == written.size() ? "\n" : "");
     }
   }
-  return errors == 0 ? 0 : 3;
+  return errors == 0 && !stages.Refused ? 0 : 3;
 }
 
 double Field(vtkPolyData* data, const char* name)
 {
   vtkDataArray* a = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
+}
+
+/** Did the loop filter that made `data` refuse some component (LoopProblems)? */
+bool RefusedSome(vtkPolyData* data)
+{
+  vtkAbstractArray* a = data->GetFieldData()->GetAbstractArray(ArrayNames::LoopProblems);
+  return a != nullptr && a->GetNumberOfTuples() > 0;
 }
 
 /** --remove-handles: the repaired surface (the chain then runs on it). */
@@ -423,6 +434,7 @@ bool RemoveHandles(
   }
   clock.Lap(StageNames::HandleRemoval, stages.Before);
   vtkPolyData* repaired = stages.Removal->GetOutput();
+  stages.Refused = stages.Refused || RefusedSome(repaired);
   std::ostringstream note;
   note << "removed " << Field(repaired, ArrayNames::RemovedLoops) << " loops shorter than "
        << o.Removal.MaximumLoopLength << ": genus " << Field(repaired, ArrayNames::GenusBefore)
@@ -443,6 +455,7 @@ bool LoopsAndCut(const Options& o, vtkPolyData* surface, vtkPolyData* cycles, Me
     stages.Loops->SetInputData(surface);
     stages.Loops->Update();
     cycles = stages.Loops->GetOutput();
+    stages.Refused = stages.Refused || RefusedSome(cycles);
     clock.Lap(StageNames::Loops, stages.After);
   }
   if (!o.Cut.empty())

@@ -10,7 +10,12 @@ import sys
 
 from checker import Checker
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from curvaturecycles import vtkOFFReader, vtkSurfacePLYReader
+
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 CLI = os.environ["CURVATURECYCLES_CLI"]
 DATA = os.environ["CURVATURECYCLES_DATA"]
@@ -43,6 +48,28 @@ def euler_and_boundary(pd):
             edges[e] = edges.get(e, 0) + 1
     used = {p for e in edges for p in e}
     return len(used) - len(edges) + pd.GetNumberOfCells(), sum(1 for c in edges.values() if c == 1)
+
+
+def boundary_loops(pd):
+    """Connected components of the boundary edges (each a closed loop on a manifold)."""
+    edges = {}
+    for c in range(pd.GetNumberOfCells()):
+        ids = pd.GetCell(c).GetPointIds()
+        n = ids.GetNumberOfIds()
+        for k in range(n):
+            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % n))))
+            edges[e] = edges.get(e, 0) + 1
+    parent = {}
+
+    def find(x):
+        while parent.setdefault(x, x) != x:
+            x = parent[x]
+        return x
+
+    for (a, b), count in edges.items():
+        if count == 1:
+            parent[find(a)] = find(b)
+    return len({find(x) for x in list(parent)})
 
 
 def main():
@@ -78,14 +105,53 @@ def main():
     check(code == 0 and "cut to disks" in out and euler_and_boundary(read(disk))[0] == 1,
           "--cut on genus3.off: %s %s" % (out, err))
 
-    # A bounded surface: no loop is labelled or cut, and stderr says why (no label guessed).
+    # A bounded surface: no loop is labelled or cut, stderr says why (no label guessed), and
+    # the component counts as refused: exit status 3 (README, bad-input table). Cutting a
+    # bounded surface to a disk is well defined: exit 0 and one disk.
     bounded = os.path.join(DATA, "bounded.ply")
     code, out, err = run(bounded, "--loops", "handle-tunnel", "-o", cycles)
-    if code != 0 or "0 cycles" not in out or "closed surfaces only" not in err:
-        failures.append("--loops handle-tunnel on bounded.ply: %d %s %s" % (code, out, err))
+    check(code == 3 and "0 cycles" in out and "closed surfaces only" in err,
+          "--loops handle-tunnel on bounded.ply: exit 3, 0 loops, why: %d %s %s" % (code, out, err))
     code, out, err = run(bounded, "--remove-handles", "5", "--repaired", repaired, "-o", cycles)
-    if code != 0 or "removed 0 loops" not in out or "left alone" not in err:
-        failures.append("--remove-handles on bounded.ply: %d %s %s" % (code, out, err))
+    check(code == 3 and "removed 0 loops" in out and "left alone" in err,
+          "--remove-handles on bounded.ply: exit 3, nothing cut: %d %s %s" % (code, out, err))
+    code, out, err = run(bounded, "--cut", disk, "-o", cycles)
+    got = (euler_and_boundary(read(disk))[0], boundary_loops(read(disk))) if code == 0 else ()
+    check(code == 0 and got == (1, 1),
+          "--cut on bounded.ply: exit 0 and one disk (Euler 1, one boundary loop), got %d %s %s"
+          % (code, got, err))
+
+    # A closed torus and a bounded surface in one file: the torus gets its handle and its
+    # tunnel loop, the bounded component is refused by name, exit status 3.
+    append = vtkAppendPolyData()
+    for name in ("torus.off", "bounded.ply"):
+        reader = vtkOFFReader() if name.endswith(".off") else vtkSurfacePLYReader()
+        reader.SetFileName(os.path.join(DATA, name))
+        reader.Update()
+        # Side by side, far apart: the push-offs of one never meet the other.
+        bounds = reader.GetOutput().GetBounds()
+        shift = vtkTransform()
+        shift.Translate(0.0 if name.endswith(".off") else 3.0 * (bounds[1] - bounds[0]), 0.0, 0.0)
+        moved = vtkTransformPolyDataFilter()
+        moved.SetTransform(shift)
+        moved.SetInputData(reader.GetOutput())
+        moved.Update()
+        append.AddInputData(moved.GetOutput())
+    append.Update()
+    mixed = os.path.join(TMP, "loops-cli-closed-and-bounded.vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(mixed)
+    writer.SetInputData(append.GetOutput())
+    writer.Write()
+    code, out, err = run(mixed, "--loops", "handle-tunnel", "--json", "-o", cycles)
+    report = json.loads(out) if out.strip().startswith("{") else {}
+    types = sorted(str(c.get("loop_type")) for c in report.get("cycles", []))
+    check(code == 3 and types == ["handle", "tunnel"] and "component 1 has 2 boundary loops" in err,
+          "--loops on a closed and a bounded component: exit 3, the torus labelled: %d %s %s"
+          % (code, types, err))
+    code, out, err = run(mixed, "--cut", disk, "-o", cycles)
+    check(code == 0 and "cut to disks" in out,
+          "--cut on a closed and a bounded component: exit 0, got %d %s" % (code, err))
 
     for bad in (["--remove-handles", "-1"], ["--remove-handles", "x"], ["--loops", "foo"],
                 ["--remove-kinds", "all"]):
