@@ -3,11 +3,14 @@
 
 #include "ArrayNames.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -16,6 +19,50 @@
 
 namespace curvaturecycles
 {
+
+void FillLoopInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+}
+
+bool LoopFilterInputs(vtkAlgorithm* self, vtkInformationVector** inputVector, bool cyclesPort,
+  const char* noPolygons, LoopInputs& inputs, int& status)
+{
+  status = 0;
+  inputs.Surface = vtkPolyData::GetData(inputVector[0], 0);
+  inputs.Cycles = cyclesPort && inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  if (inputs.Surface == nullptr)
+  {
+    vtkErrorWithObjectMacro(
+      self, << "Connect a surface (vtkPolyData with polygons) to input port 0.");
+    return false;
+  }
+  status = 1;
+  if (!UseWholeSurfaces(self, { &inputs.Surface, &inputs.Cycles }, inputs.Gathered, status))
+  {
+    return false;
+  }
+  // Cycles name points of the surface they were computed on: repair it the same way.
+  inputs.Prepared = PrepareInput(
+    inputs.Surface, inputs.Cycles != nullptr ? RepairsOfCycles(inputs.Cycles) : PrepareOptions());
+  if (inputs.Prepared.Surface.Soup.NumberOfFaces() == 0)
+  {
+    vtkErrorWithObjectMacro(self, << noPolygons);
+    status = 0;
+    return false;
+  }
+  for (const std::string& w : SurfaceMessages(inputs.Prepared, OptionNames()).Warnings)
+  {
+    vtkWarningWithObjectMacro(self, << w);
+  }
+  return true;
+}
 
 void WriteLoops(const PreparedInput& prepared, const std::vector<Cycle>& loops, vtkPolyData* out)
 {

@@ -81,46 +81,25 @@ vtkCutToDisk::~vtkCutToDisk() = default;
 
 int vtkCutToDisk::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
+  FillLoopInputPortInformation(port, info);
   return 1;
 }
 
 int vtkCutToDisk::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* cycles = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkPolyData::GetData(inputVector[1], 0)
-    : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* seams = vtkPolyData::GetData(outputVector, 1);
-  if (surface == nullptr || output == nullptr || seams == nullptr)
-  {
-    vtkErrorMacro(<< "Connect a surface (vtkPolyData with polygons) to input port 0.");
-    return 0;
-  }
-  GatheredSurfaces gathered;
-  int status = 1;
-  if (!UseWholeSurfaces(this, { &surface, &cycles }, gathered, status))
+  LoopInputs inputs;
+  int status = 0;
+  if (output == nullptr || seams == nullptr ||
+    !LoopFilterInputs(this, inputVector, true, "The input has no polygons.", inputs, status))
   {
     return status;
   }
-  const PreparedInput prepared =
-    PrepareInput(surface, cycles != nullptr ? RepairsOfCycles(cycles) : PrepareOptions());
+  vtkPolyData* cycles = inputs.Cycles;
+  const PreparedInput& prepared = inputs.Prepared;
   const SurfaceMesh& mesh = prepared.Surface.Mesh;
-  if (prepared.Surface.Soup.NumberOfFaces() == 0)
-  {
-    vtkErrorMacro(<< "The input has no polygons.");
-    return 0;
-  }
-  for (const std::string& w : SurfaceMessages(prepared, OptionNames()).Warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
   CutGraph graph;
   if (cycles != nullptr)
   {

@@ -89,36 +89,22 @@ vtkRemoveSmallHandles::~vtkRemoveSmallHandles() = default;
 int vtkRemoveSmallHandles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* loops = vtkPolyData::GetData(outputVector, 1);
-  if (input == nullptr || output == nullptr || loops == nullptr)
-  {
-    vtkErrorMacro(<< "Connect a surface (vtkPolyData with polygons) to input port 0.");
-    return 0;
-  }
-  GatheredSurfaces gathered;
-  int status = 1;
-  if (!UseWholeSurfaces(this, { &input }, gathered, status))
-  {
-    return status;
-  }
   if (!(this->MaximumLoopLength > 0.0))
   {
     vtkErrorMacro(<< "Set MaximumLoopLength (> 0): loops shorter than it are cut. A tenth of "
                      "the surface's size is a start; the loops of real features are longer.");
     return 0;
   }
-  const PreparedInput prepared = PrepareInput(input, PrepareOptions());
-  if (prepared.Surface.Soup.NumberOfFaces() == 0)
+  LoopInputs inputs;
+  int status = 0;
+  if (output == nullptr || loops == nullptr ||
+    !LoopFilterInputs(this, inputVector, false, "The input has no polygons.", inputs, status))
   {
-    vtkErrorMacro(<< "The input has no polygons.");
-    return 0;
+    return status;
   }
-  for (const std::string& w : SurfaceMessages(prepared, OptionNames()).Warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
+  const PreparedInput& prepared = inputs.Prepared;
   HandleRemovalOptions options;
   options.MaximumLoopLength = this->MaximumLoopLength;
   options.Kinds = static_cast<curvaturecycles::LoopKinds>(this->LoopKinds);
