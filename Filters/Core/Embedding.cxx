@@ -365,15 +365,59 @@ void AppendFaceTriangles(const SurfaceMesh& mesh, Id f, FaceTriangles& t)
     t.Vertices.push_back(
       { mesh.FaceVertices[begin], mesh.FaceVertices[h], mesh.FaceVertices[h + 1] });
     t.Face.push_back(f);
+    t.WholeFace.push_back(end - begin == 3);
   }
 }
 
-std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent)
+namespace
 {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  double longest = 0.0;
+
+/** ComponentVolumes over faces [begin, end): sums per component, box and longest edge. */
+struct VolumeBlock
+{
+  std::vector<ComponentVolume> Volumes;
+  Vec3 Lo = Vec3::Constant(std::numeric_limits<double>::infinity()), Hi = -Lo;
+  double Longest = 0.0; ///< squared
+};
+
+void SumVolumes(const SurfaceMesh& mesh, const std::vector<Vec3>& origin, Id begin, Id end,
+  bool extent, VolumeBlock& block)
+{
+  for (Id f = begin; f < end; ++f)
+  {
+    const Id c = mesh.FaceComponent[f];
+    const Id first = mesh.FaceOffsets[f], last = mesh.FaceOffsets[f + 1];
+    const Vec3 a = PointOf(mesh, mesh.FaceVertices[first]) - origin[c];
+    Vec3 b = PointOf(mesh, mesh.FaceVertices[first + 1]) - origin[c];
+    if (extent)
+    {
+      Vec3 prev = PointOf(mesh, mesh.FaceVertices[last - 1]);
+      for (Id h = first; h < last; ++h)
+      {
+        const Vec3 p = PointOf(mesh, mesh.FaceVertices[h]);
+        block.Lo = block.Lo.cwiseMin(p);
+        block.Hi = block.Hi.cwiseMax(p);
+        block.Longest = std::max(block.Longest, (p - prev).squaredNorm());
+        prev = p;
+      }
+    }
+    for (Id h = first + 2; h < last; ++h)
+    {
+      const Vec3 d = PointOf(mesh, mesh.FaceVertices[h]) - origin[c];
+      const Vec3 n = (b - a).cross(d - a);
+      block.Volumes[c].SignedVolume += a.dot(b.cross(d)) / 6.0;
+      block.Volumes[c].Area += 0.5 * n.norm();
+      b = d;
+    }
+  }
+}
+
+} // namespace
+
+std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent,
+  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor)
+{
   const size_t nc = mesh.Components.size();
-  std::vector<ComponentVolume> result(nc);
   std::vector<Vec3> origin(nc, Vec3::Zero());
   for (size_t c = 0; c < nc; ++c)
   {
@@ -382,40 +426,49 @@ std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExten
       origin[c] = PointOf(mesh, mesh.Components[c].FirstVertex);
     }
   }
-  for (Id f = 0; f < mesh.NumberOfRealFaces; ++f)
+  // Fixed blocks (not the threads' ranges), summed in order: deterministic sums. Many
+  // components would make the per-block sums large: then one block.
+  const Id faces = mesh.NumberOfRealFaces;
+  constexpr Id BlockSize = 16384;
+  const Id blocks = nc <= 64 ? std::max<Id>(1, (faces + BlockSize - 1) / BlockSize) : 1;
+  std::vector<VolumeBlock> partial(blocks);
+  const auto body = [&](Id begin, Id end)
   {
-    const Id c = mesh.FaceComponent[f];
-    const Id begin = mesh.FaceOffsets[f], end = mesh.FaceOffsets[f + 1];
-    const Vec3 a = PointOf(mesh, mesh.FaceVertices[begin]) - origin[c];
-    Vec3 b = PointOf(mesh, mesh.FaceVertices[begin + 1]) - origin[c];
-    if (extent)
+    for (Id k = begin; k < end; ++k)
     {
-      Vec3 prev = PointOf(mesh, mesh.FaceVertices[end - 1]);
-      for (Id h = begin; h < end; ++h)
-      {
-        const Vec3 p = PointOf(mesh, mesh.FaceVertices[h]);
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-        longest = std::max(longest, (p - prev).squaredNorm());
-        prev = p;
-      }
+      partial[k].Volumes.assign(nc, ComponentVolume());
+      const Id from = blocks == 1 ? 0 : k * BlockSize;
+      const Id to = blocks == 1 ? faces : std::min(faces, from + BlockSize);
+      SumVolumes(mesh, origin, from, to, extent != nullptr, partial[k]);
     }
-    for (Id h = begin + 2; h < end; ++h)
+  };
+  if (pfor && blocks > 1)
+  {
+    pfor(blocks, body);
+  }
+  else
+  {
+    body(0, blocks);
+  }
+  VolumeBlock total = std::move(partial[0]);
+  for (Id k = 1; k < blocks; ++k)
+  {
+    for (size_t c = 0; c < nc; ++c)
     {
-      const Vec3 d = PointOf(mesh, mesh.FaceVertices[h]) - origin[c];
-      const Vec3 n = (b - a).cross(d - a);
-      result[c].SignedVolume += a.dot(b.cross(d)) / 6.0;
-      result[c].Area += 0.5 * n.norm();
-      b = d;
+      total.Volumes[c].SignedVolume += partial[k].Volumes[c].SignedVolume;
+      total.Volumes[c].Area += partial[k].Volumes[c].Area;
     }
+    total.Lo = total.Lo.cwiseMin(partial[k].Lo);
+    total.Hi = total.Hi.cwiseMax(partial[k].Hi);
+    total.Longest = std::max(total.Longest, partial[k].Longest);
   }
   if (extent)
   {
-    extent->Lo = mesh.NumberOfRealFaces > 0 ? lo : Vec3::Zero();
-    extent->Hi = mesh.NumberOfRealFaces > 0 ? hi : Vec3::Zero();
-    extent->LongestEdge = std::sqrt(longest);
+    extent->Lo = faces > 0 ? total.Lo : Vec3::Zero();
+    extent->Hi = faces > 0 ? total.Hi : Vec3::Zero();
+    extent->LongestEdge = std::sqrt(total.Longest);
   }
-  return result;
+  return total.Volumes;
 }
 
 FaceTriangles TriangulateFaces(const SurfaceMesh& mesh, const std::vector<unsigned char>& include)
@@ -553,7 +606,7 @@ std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
 {
   const size_t nc = mesh.Components.size();
   std::vector<ComponentEmbedding> result(nc);
-  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh);
+  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, nullptr, For);
   for (size_t c = 0; c < nc; ++c)
   {
     result[c].Checked = check[c] != 0;

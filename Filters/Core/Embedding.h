@@ -46,6 +46,9 @@ struct FaceTriangles
 {
   std::vector<std::array<Id, 3>> Vertices; ///< point ids
   std::vector<Id> Face;                    ///< mesh face of each triangle
+  /** 1 when the triangle is its whole face (a triangular face): then the face's corners
+   * are the triangle's, and adjacency tests need not read the face. */
+  std::vector<unsigned char> WholeFace;
 };
 
 /** The triangles of the real faces of the components with include[c] != 0. */
@@ -67,9 +70,10 @@ struct MeshExtent
   double LongestEdge = 0.0;
 };
 /** Signed volume and area per component, in one pass over the faces (which also gives the
- * extent, when asked for). */
-std::vector<ComponentVolume> ComponentVolumes(
-  const SurfaceMesh& mesh, MeshExtent* extent = nullptr);
+ * extent, when asked for). pfor: a parallel loop over fixed blocks of faces, summed in block
+ * order, so the sums are the same for any number of threads (empty: serial). */
+std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent = nullptr,
+  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor = {});
 
 /**
  * Uniform grid over the bounding boxes of triangles. Each triangle is listed in every cell

@@ -306,7 +306,9 @@ struct Star
   std::vector<Id> Face;
 };
 
-void GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
+/** The star of v; returns the squared length of the shortest edge at v (each edge at v is
+ * the edge of one outgoing half-edge), computed as SurfaceMesh::EdgeLength does. */
+double GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
 {
   // Cleared, not freed: the frames of PushOff are reused (thread_local), so after the
   // first cycles no allocation happens here.
@@ -317,12 +319,21 @@ void GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
   star.Face.clear();
   const Id h0 = m.VertexHalfEdge[v];
   Id h = h0;
+  double shortest = std::numeric_limits<double>::infinity();
   do
   {
     const Id f = m.HalfEdgeFace[h];
+    const Id begin = m.FaceOffsets[f], end = m.FaceOffsets[f + 1];
+    {
+      const Id w = m.FaceVertices[h + 1 < end ? h + 1 : begin];
+      const double* a = &m.Points[3 * static_cast<size_t>(std::min(v, w))];
+      const double* b = &m.Points[3 * static_cast<size_t>(std::max(v, w))];
+      shortest = std::min(shortest,
+        (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2]));
+    }
     if (!m.IsVirtualFace(f))
     {
-      const Id begin = m.FaceOffsets[f], end = m.FaceOffsets[f + 1];
       for (Id k = begin + 1; k + 1 < end; ++k)
       {
         const std::array<Id, 3> ids{ m.FaceVertices[begin], m.FaceVertices[k],
@@ -339,6 +350,7 @@ void GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
     }
     h = m.RotateCcw(h);
   } while (h != h0 && h != NoId);
+  return shortest;
 }
 
 /**
@@ -493,7 +505,7 @@ LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& op
     const ComponentInfo& ci = mesh.Components[c];
     this->Closed[c] = ci.Valid() && ci.BoundaryLoops == 0 && ci.Faces > 0;
   }
-  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, &this->Extent);
+  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, &this->Extent, options.For);
   if (options.CheckEmbedding)
   {
     // The embedding check needs every triangle in a grid: keep it for the push-offs.
@@ -737,21 +749,13 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
     const Id v = cycle.Vertices[i];
     PushFrame& f = frame[i];
     f.Point = PointOf(this->M, v);
-    GatherStar(this->M, v, this->Outward[c], f.Around);
+    const double shortest = std::sqrt(GatherStar(this->M, v, this->Outward[c], f.Around));
     if (!PushDirection(f.Around, f.Direction, f.Kappa))
     {
       why << "no direction at vertex " << v << " points out of all its faces (a fold)";
       problem = why.str();
       return false;
     }
-    double shortest = std::numeric_limits<double>::infinity();
-    const Id h0 = this->M.VertexHalfEdge[v];
-    Id h = h0;
-    do
-    {
-      shortest = std::min(shortest, this->M.EdgeLength(this->M.HalfEdgeEdge[h]));
-      h = this->M.RotateCcw(h);
-    } while (h != h0);
     f.Want = this->Opt.OffsetFraction * shortest * f.Kappa;
   }
   // Clearance of each edge: the distance to the nearest triangle of a face touching neither
@@ -768,7 +772,8 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
       [&](Id t)
       {
         const auto& tv = index.Triangles.Vertices[t];
-        if (FaceTouches(this->M, index.Triangles.Face[t], a, b))
+        if (Contains(tv, a) || Contains(tv, b) ||
+          (!index.Triangles.WholeFace[t] && FaceTouches(this->M, index.Triangles.Face[t], a, b)))
         {
           return; // adjacent: the ribbon test handles it
         }

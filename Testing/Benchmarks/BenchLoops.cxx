@@ -16,7 +16,8 @@
 //     --loops handle-tunnel, --remove-handles, --cut (wall time, peak RSS by wait4).
 //
 // Usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] [--workdir DIR]
-//                   [--no-seams] [--smoke]
+//                   [--no-seams] [--classification] [--smoke]
+// --classification: part 1's cycle stage and classification rows only (for profiling).
 // --smoke (the CTest run): the tiny mesh, asserts labels on every cycle, the checks passed,
 // one disk per component for every cut graph; no time is asserted.
 #include "BenchMeshes.h"
@@ -162,7 +163,7 @@ void Row(const char* what, const Timing& t, double reference)
 }
 
 /** Part 1 on one mesh. */
-void BenchmarkClassification(const std::string& name, int repeat, bool smoke)
+void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bool filters)
 {
   const bench::BenchMesh bm = bench::MakeBenchMesh(name);
   const SurfaceMesh mesh = BuildSurfaceMesh(bm.Soup);
@@ -212,7 +213,7 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke)
   Row("classification: push-offs, linking numbers, checks", classify, cycles.Wall);
   Row("classification, total", sum, cycles.Wall);
   Row("self-intersection search (CheckEmbedding), alone", embedding, cycles.Wall);
-  if (smoke)
+  if (smoke || !filters)
   {
     return;
   }
@@ -481,7 +482,7 @@ int main(int argc, char* argv[])
 {
   std::string mesh = "genus4", cli = CURVATURECYCLES_CLI_PATH, dir = "/tmp/curvaturecycles-loops";
   int repeat = 3;
-  bool smoke = false, seams = true;
+  bool smoke = false, seams = true, filters = true;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -492,6 +493,11 @@ int main(int argc, char* argv[])
     else if (a == "--no-seams")
     {
       seams = false;
+    }
+    else if (a == "--classification")
+    {
+      seams = filters = false;
+      cli = "none";
     }
     else if (i + 1 < argc && a == "--mesh")
     {
@@ -513,7 +519,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] "
-        "[--workdir DIR] [--no-seams] [--smoke]\n");
+        "[--workdir DIR] [--no-seams] [--classification] [--smoke]\n");
       return 2;
     }
   }
@@ -523,7 +529,7 @@ int main(int argc, char* argv[])
     repeat = 1;
   }
   std::printf("threads: %d\n", vtkSMPTools::GetEstimatedNumberOfThreads());
-  BenchmarkClassification(mesh, repeat, smoke);
+  BenchmarkClassification(mesh, repeat, smoke, filters);
   if (seams)
   {
     BenchmarkSeams(smoke);
