@@ -115,14 +115,7 @@ int vtkCurvatureCycles::RequestData(
     : this->Weighting == MAXIMUM_CURVATURE              ? "min"
                                                         : "max";
   const ChainResult run = RunChain(input, OptionsOf(this), names);
-  for (const std::string& error : run.Messages.Errors)
-  {
-    vtkErrorMacro(<< error);
-  }
-  for (const std::string& warning : run.Messages.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
+  ReportMessages(this, run.Messages);
   if (!run.Computed)
   {
     return 0;

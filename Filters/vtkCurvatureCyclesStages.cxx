@@ -4,6 +4,7 @@
 #include "ArrayNames.h"
 #include "Intersection.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
@@ -95,6 +96,23 @@ std::string SeamWarning(
 }
 
 } // namespace
+
+void ReportMessages(vtkAlgorithm* algorithm, const StageMessages& messages)
+{
+  for (const std::string& error : messages.Errors)
+  {
+    vtkErrorWithObjectMacro(algorithm, << error);
+  }
+  ReportWarnings(algorithm, messages);
+}
+
+void ReportWarnings(vtkAlgorithm* algorithm, const StageMessages& messages)
+{
+  for (const std::string& warning : messages.Warnings)
+  {
+    vtkWarningWithObjectMacro(algorithm, << warning);
+  }
+}
 
 StageMessages SurfaceMessages(const PreparedInput& prepared, const OptionNames& names)
 {

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkPointData;
 class vtkPolyData;
@@ -80,6 +81,19 @@ struct StageMessages
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
 };
+
+/**
+ * The messages as `algorithm`'s own: each error with vtkErrorMacro, then each warning with
+ * vtkWarningMacro (the class name shown is the algorithm's). The filters forward their
+ * stages' messages this way, so the texts are composed once, in this file.
+ */
+CURVATURECYCLESFILTERS_EXPORT void ReportMessages(
+  vtkAlgorithm* algorithm, const StageMessages& messages);
+
+/** The warnings of `messages` only, as ReportMessages does (the loop filters report the
+ * surface's repairs, and refuse bad input with their own errors). */
+CURVATURECYCLESFILTERS_EXPORT void ReportWarnings(
+  vtkAlgorithm* algorithm, const StageMessages& messages);
 
 /**
  * What is wrong with the prepared surface: an error naming the components skipped

@@ -117,10 +117,7 @@ int vtkCutToDisk::RequestData(
     vtkErrorMacro(<< "The input has no polygons.");
     return 0;
   }
-  for (const std::string& w : SurfaceMessages(prepared, OptionNames()).Warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
+  ReportWarnings(this, SurfaceMessages(prepared, OptionNames()));
   CutGraph graph;
   if (cycles != nullptr)
   {

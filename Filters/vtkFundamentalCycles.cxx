@@ -177,14 +177,7 @@ int vtkFundamentalCycles::RequestData(
   const std::vector<double> weights =
     TreeWeightsOfArray(pm, this->GetInputArrayToProcess(0, input), options, messages);
   RootMessage(mesh, this->RootPointId, OptionNames(), messages);
-  for (const std::string& error : messages.Errors)
-  {
-    vtkErrorMacro(<< error);
-  }
-  for (const std::string& warning : messages.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
+  ReportMessages(this, messages);
   const CycleBasisOptions basis = BasisOptions(this);
   // The basis metric: the same array's weights (its per-edge averages), else WeightMode.
   vtkDataArray* array = this->GetInputArrayToProcess(0, input);

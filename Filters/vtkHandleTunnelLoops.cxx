@@ -128,10 +128,7 @@ int vtkHandleTunnelLoops::RequestData(
                      "loops on a closed surface.");
     return 0;
   }
-  for (const std::string& w : SurfaceMessages(prepared, OptionNames()).Warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
+  ReportWarnings(this, SurfaceMessages(prepared, OptionNames()));
   LinkingOptions options;
   options.OffsetFraction = this->OffsetFraction;
   options.ClearanceFraction = this->ClearanceFraction;

@@ -115,10 +115,7 @@ int vtkRemoveSmallHandles::RequestData(
     vtkErrorMacro(<< "The input has no polygons.");
     return 0;
   }
-  for (const std::string& w : SurfaceMessages(prepared, OptionNames()).Warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
+  ReportWarnings(this, SurfaceMessages(prepared, OptionNames()));
   HandleRemovalOptions options;
   options.MaximumLoopLength = this->MaximumLoopLength;
   options.Kinds = static_cast<curvaturecycles::LoopKinds>(this->LoopKinds);
