@@ -84,6 +84,11 @@ common=(
   "--merge-points"
   "--split-non-manifold"
   "--edges"
+  "--basis shortest"
+  "--merge --basis shortest"
+  "--weights min --basis shortest --basis-tolerance 0.0625"
+  "--curvature"
+  "--loops handle-tunnel"
 )
 # Options where they mean something: boundaries, seams, non-manifold points.
 special=(
