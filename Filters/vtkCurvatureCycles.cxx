@@ -73,8 +73,7 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Prepare.MergeTolerance = self->GetMergeTolerance();
   o.Prepare.SplitNonManifold = self->GetSplitNonManifold();
   o.Merge.SearchVerifiedChoice = self->GetSearchVerifiedChoice();
-  o.Basis.Method = static_cast<BasisMethod>(self->GetBasisMethod());
-  o.Basis.Shortest.Tolerance = self->GetShortestBasisTolerance();
+  o.Basis = BasisOptionsOf(self->GetBasisMethod(), self->GetShortestBasisTolerance());
   return o;
 }
 

@@ -321,6 +321,14 @@ const char* SelectionMethodName(SelectionMethod selection)
   return selection == SelectionMethod::Matroid ? "Matroid" : "RepeatedBridges";
 }
 
+CycleBasisOptions BasisOptionsOf(int method, double shortestTolerance)
+{
+  CycleBasisOptions options;
+  options.Method = static_cast<BasisMethod>(method);
+  options.Shortest.Tolerance = shortestTolerance;
+  return options;
+}
+
 const char* BasisMethodName(BasisMethod method)
 {
   return method == BasisMethod::Shortest ? "Shortest" : "TreeCotree";

@@ -124,6 +124,12 @@ CURVATURECYCLESFILTERS_EXPORT std::vector<double> MetricWeightsOfArray(
 CURVATURECYCLESFILTERS_EXPORT std::string DescribeBasisError(
   const PreparedInput& prepared, const CycleBasisReport& report);
 
+/** The core's basis options of a filter's BasisMethod (each filter static_asserts its enum
+ * against the core's BasisMethod) and ShortestBasisTolerance; the rest keeps the core's
+ * defaults. */
+CURVATURECYCLESFILTERS_EXPORT CycleBasisOptions BasisOptionsOf(
+  int method, double shortestTolerance);
+
 /** The core's RootPoint of a front end's root id (-1: none; beyond the core's ids: NoId). */
 CURVATURECYCLESFILTERS_EXPORT Id RootPointOf(long long root);
 

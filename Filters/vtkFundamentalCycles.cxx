@@ -123,14 +123,6 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self)
   return options;
 }
 
-CycleBasisOptions BasisOptions(vtkFundamentalCycles* self)
-{
-  CycleBasisOptions options;
-  options.Method = static_cast<BasisMethod>(self->GetBasisMethod());
-  options.Shortest.Tolerance = self->GetShortestBasisTolerance();
-  return options;
-}
-
 } // namespace
 
 int vtkFundamentalCycles::RequestData(
@@ -178,7 +170,7 @@ int vtkFundamentalCycles::RequestData(
     TreeWeightsOfArray(pm, this->GetInputArrayToProcess(0, input), options, messages);
   RootMessage(mesh, this->RootPointId, OptionNames(), messages);
   ReportMessages(this, messages);
-  const CycleBasisOptions basis = BasisOptions(this);
+  const CycleBasisOptions basis = BasisOptionsOf(this->BasisMethod, this->ShortestBasisTolerance);
   // The basis metric: the same array's weights (its per-edge averages), else WeightMode.
   vtkDataArray* array = this->GetInputArrayToProcess(0, input);
   const std::vector<double> metric = MetricWeightsOfArray(pm, array);
