@@ -21,6 +21,16 @@ static_assert(vtkCurvatureCycles::NEARER_ANGLE == static_cast<int>(WeightField::
 static_assert(vtkCurvatureCycles::SHORTEST == static_cast<int>(BasisMethod::Shortest) &&
     vtkCurvatureCycles::TREE_COTREE == static_cast<int>(BasisMethod::TreeCotree),
   "vtkCurvatureCycles::BasisMethods follows the core's BasisMethod");
+static_assert(vtkCurvatureCycles::NORMAL_COVARIANCE ==
+      static_cast<int>(CurvatureFrameOptions::Estimator::NormalCovariance) &&
+    vtkCurvatureCycles::CURVATURE_TENSOR ==
+      static_cast<int>(CurvatureFrameOptions::Estimator::CurvatureTensor),
+  "vtkCurvatureCycles::Estimators follows the core's CurvatureFrameOptions::Estimator");
+static_assert(
+  vtkCurvatureCycles::LAPLACIAN == static_cast<int>(CurvatureFrameOptions::Smoothing::Laplacian) &&
+    vtkCurvatureCycles::GLOBALLY_OPTIMAL ==
+      static_cast<int>(CurvatureFrameOptions::Smoothing::GloballyOptimal),
+  "vtkCurvatureCycles::FieldSmoothings follows the core's CurvatureFrameOptions::Smoothing");
 
 vtkCurvatureCycles::vtkCurvatureCycles()
 {
@@ -31,11 +41,15 @@ vtkCurvatureCycles::vtkCurvatureCycles()
   const CycleMergeOptions merge;
   const CycleBasisOptions basis;
   const ShortestBasisOptions shortest;
+  const CrossFieldOptions cross;
   this->BasisMethod = static_cast<int>(basis.Method);
   this->ShortestBasisTolerance = shortest.Tolerance;
   this->Weighting = static_cast<int>(pipeline.Weighting);
   this->SecondSet = static_cast<int>(pipeline.SecondSet);
   this->Pair = pipeline.Pair;
+  this->Estimator = static_cast<int>(frame.Method);
+  this->FieldSmoothing = static_cast<int>(frame.FieldSmoothing);
+  this->FieldAlignment = cross.FieldAlignment;
   this->SmoothingIterations = frame.SmoothingIterations;
   this->TreeType = static_cast<int>(cycles.Tree);
   this->Tighten = cycles.Tighten;
@@ -65,6 +79,9 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Weighting = static_cast<WeightField>(self->GetWeighting());
   o.SecondSet = static_cast<SecondSetKind>(self->GetSecondSet());
   o.Pair = self->GetPair() && o.SecondSet == SecondSetKind::None;
+  o.Frame.Method = static_cast<CurvatureFrameOptions::Estimator>(self->GetEstimator());
+  o.Frame.FieldSmoothing = static_cast<CurvatureFrameOptions::Smoothing>(self->GetFieldSmoothing());
+  o.Frame.CrossField.FieldAlignment = self->GetFieldAlignment();
   o.Frame.SmoothingIterations = self->GetSmoothingIterations();
   o.Cycles.Tree = static_cast<TreeKind>(self->GetTreeType());
   o.Cycles.Tighten = self->GetTighten();
@@ -140,6 +157,11 @@ void vtkCurvatureCycles::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BasisMethod: " << this->BasisMethod << "\n";
   os << indent << "ShortestBasisTolerance: " << this->ShortestBasisTolerance << "\n";
   os << indent << "Pair: " << this->Pair << "\n";
+  os << indent << "Estimator: "
+     << (this->Estimator == NORMAL_COVARIANCE ? "NormalCovariance" : "CurvatureTensor") << "\n";
+  os << indent << "FieldSmoothing: "
+     << (this->FieldSmoothing == GLOBALLY_OPTIMAL ? "GloballyOptimal" : "Laplacian") << "\n";
+  os << indent << "FieldAlignment: " << this->FieldAlignment << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "TreeType: " << this->TreeType << "\n";
   os << indent << "Tighten: " << this->Tighten << "\n";

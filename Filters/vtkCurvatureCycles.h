@@ -111,8 +111,47 @@ public:
   vtkBooleanMacro(Pair, bool);
   ///@}
 
+  enum Estimators
+  {
+    NORMAL_COVARIANCE = 0,
+    CURVATURE_TENSOR = 1
+  };
   ///@{
-  /** Passes of line-field smoothing of the frame (vtkCurvatureFrame's, Sec. 5). */
+  /** The principal direction estimator of the frame (vtkCurvatureFrame's Estimator, Sec. 5):
+   * the paper's normal covariance or the per-face curvature tensor (default, Rusinkiewicz
+   * 2004). */
+  vtkSetClampMacro(Estimator, int, NORMAL_COVARIANCE, CURVATURE_TENSOR);
+  vtkGetMacro(Estimator, int);
+  void SetEstimatorToNormalCovariance() { this->SetEstimator(NORMAL_COVARIANCE); }
+  void SetEstimatorToCurvatureTensor() { this->SetEstimator(CURVATURE_TENSOR); }
+  ///@}
+
+  enum FieldSmoothings
+  {
+    LAPLACIAN = 0,
+    GLOBALLY_OPTIMAL = 1
+  };
+  ///@{
+  /** How the raw directions become the field (vtkCurvatureFrame's FieldSmoothing): the
+   * paper's Laplacian passes (default, Sec. 5) or the globally optimal cross field (Knoppel
+   * et al. 2013; the corners of its faces of non-zero index are the hubs). Under MPI this
+   * filter gathers the surface onto rank 0 first, so both work there. */
+  vtkSetClampMacro(FieldSmoothing, int, LAPLACIAN, GLOBALLY_OPTIMAL);
+  vtkGetMacro(FieldSmoothing, int);
+  void SetFieldSmoothingToLaplacian() { this->SetFieldSmoothing(LAPLACIAN); }
+  void SetFieldSmoothingToGloballyOptimal() { this->SetFieldSmoothing(GLOBALLY_OPTIMAL); }
+  ///@}
+
+  ///@{
+  /** GloballyOptimal: fidelity to the curvature tensor against smoothness, in [0, 1]
+   * (vtkCurvatureFrame's FieldAlignment). */
+  vtkSetClampMacro(FieldAlignment, double, 0.0, 1.0);
+  vtkGetMacro(FieldAlignment, double);
+  ///@}
+
+  ///@{
+  /** Laplacian: passes of line-field smoothing of the frame (vtkCurvatureFrame's, Sec. 5);
+   * GloballyOptimal does not use it. */
   vtkSetClampMacro(SmoothingIterations, int, 0, VTK_INT_MAX);
   vtkGetMacro(SmoothingIterations, int);
   ///@}
@@ -174,6 +213,9 @@ private:
   int BasisMethod;
   double ShortestBasisTolerance;
   bool Pair;
+  int Estimator;
+  int FieldSmoothing;
+  double FieldAlignment;
   int SmoothingIterations;
   int TreeType;
   bool Tighten;

@@ -111,11 +111,65 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Estimator"
+                         command="SetEstimator"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Normal Covariance"/>
+          <Entry value="1" text="Curvature Tensor"/>
+        </EnumerationDomain>
+        <Documentation
+          long_help="Principal direction estimator of the frame, as Curvature Frame's. Normal Covariance (the paper, after Garland and Heckbert): the eigenvectors of the sum of N N^T over the incident faces. Curvature Tensor (default, Rusinkiewicz 2004): a least-squares second fundamental form per face, averaged at each vertex; markedly more accurate on smooth surfaces.">
+          Principal direction estimator (as Curvature Frame's): Curvature Tensor (default,
+          Rusinkiewicz 2004) or Normal Covariance (the paper's).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FieldSmoothing"
+                         command="SetFieldSmoothing"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Laplacian"/>
+          <Entry value="1" text="Globally Optimal"/>
+        </EnumerationDomain>
+        <Documentation
+          long_help="How the raw principal directions become the field, as Curvature Frame's Field Smoothing. Laplacian (default, the paper's Sec. 5): Smoothing Iterations passes, twirls by turbulence. Globally Optimal: the cross field of Knoppel, Crane, Pinkall and Schroder (2013), one quadratic energy of smoothness and alignment with the curvature tensor per component; the corners of its polygons of non-zero index (quarter turns) are the hubs of the spanning tree.">
+          Laplacian (default, the paper's passes) or Globally Optimal (Knoppel et al. 2013
+          cross field; the corners of its singular polygons become the hubs).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FieldAlignment"
+                            command="SetFieldAlignment"
+                            number_of_elements="1"
+                            default_values="0.3">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldSmoothing"
+                                   value="1"/>
+        </Hints>
+        <Documentation>
+          Globally Optimal: fidelity to the curvature tensor against smoothness, from 0 (the
+          smoothest field, turned as a whole) to 1 (the tensor's own directions wherever it is
+          anisotropic).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="SmoothingIterations"
                          command="SetSmoothingIterations"
                          number_of_elements="1"
                          default_values="3">
         <IntRangeDomain name="range" min="0" max="50"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldSmoothing"
+                                   value="0"/>
+        </Hints>
         <Documentation>
           Passes of line-field smoothing of the curvature frame (Sec. 5, as Curvature Frame's);
           0 keeps the raw estimate.
