@@ -682,7 +682,60 @@ void AppendCycles(const ComponentSolver& solver, ShortestBasisResult& result)
   result.Components.push_back(report);
 }
 
+/** Per vertex: the cost of its tree path from the root (-1 outside the tree). */
+std::vector<double> TreeCostDistance(const RootedTree& tree, const std::vector<double>& costs)
+{
+  std::vector<double> dist(tree.Parent.size(), -1.0);
+  for (Id v : tree.Preorder)
+  {
+    dist[v] = tree.Parent[v] == NoId ? 0.0 : dist[tree.Parent[v]] + costs[tree.ParentEdge[v]];
+  }
+  return dist;
+}
+
+/** Per component: its farthest vertex from the tree's root (ties: lowest id). */
+std::vector<Id> FarthestVertices(
+  const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<double>& dist)
+{
+  std::vector<Id> far(tree.Roots.size(), NoId);
+  for (Id v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    const Id c = mesh.VertexComponent[v];
+    if (c != NoId && c < static_cast<Id>(far.size()) && tree.Roots[c] != NoId && dist[v] >= 0.0 &&
+      (far[c] == NoId || dist[v] > dist[far[c]]))
+    {
+      far[c] = v;
+    }
+  }
+  return far;
+}
+
 } // namespace
+
+std::vector<Id> CentralVertices(
+  const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<double>& costs)
+{
+  const std::vector<Id> a = FarthestVertices(mesh, tree, TreeCostDistance(tree, costs));
+  const RootedTree fromA = BuildSpanningTree(mesh, TreeKind::ShortestPath, costs, a);
+  const std::vector<double> dist = TreeCostDistance(fromA, costs);
+  std::vector<Id> center = FarthestVertices(mesh, fromA, dist);
+  for (Id& v : center)
+  {
+    if (v == NoId)
+    {
+      continue;
+    }
+    const double half = 0.5 * dist[v];
+    while (fromA.Parent[v] != NoId && dist[fromA.Parent[v]] >= half)
+    {
+      v = fromA.Parent[v];
+    }
+    // v is the last vertex of the path at or beyond the middle; its parent may be nearer.
+    const Id p = fromA.Parent[v];
+    v = p != NoId && half - dist[p] < dist[v] - half ? p : v;
+  }
+  return center;
+}
 
 std::vector<Id> CutGraphVertices(
   const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<Id>& generators, Id c)
@@ -820,6 +873,13 @@ ShortestBasisResult ComputeShortestBasisWithCosts(const SurfaceMesh& mesh,
     cutTree = BuildSpanningTree(mesh, TreeKind::BreadthFirst, {});
     cutGenerators = SelectGeneratorsByMatroid(
       BuildCograph(mesh, cutTree), CandidateCycleLengths(mesh, cutTree, false));
+  }
+  else if (options.Roots == ShortestBasisRoots::CentralLoopCutGraph)
+  {
+    cutTree = BuildSpanningTree(
+      mesh, TreeKind::ShortestPath, costs, CentralVertices(mesh, seed.Tree, costs));
+    cutGenerators = SelectGeneratorsByMatroid(
+      BuildCograph(mesh, cutTree), CandidateCycleCosts(mesh, cutTree, costs));
   }
   std::vector<double> searched(mesh.NumberOfPoints, -1.0);
   const Id nc = static_cast<Id>(mesh.Components.size());

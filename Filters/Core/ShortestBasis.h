@@ -9,10 +9,10 @@
  * shortest first, kept when its class is independent of those kept. It is found among the
  * sigma(x, e) of SigmaSearch.h, and only roots x that non-trivial cycles must meet matter:
  *
- * - Cut graph roots (TreeCotreeCutGraph, LoopCutGraph): cutting along a cut graph leaves a
- *   disk, where every cycle is trivial, so every non-trivial cycle meets it. Each search is
- *   stopped at radius U / 2, U the longest cycle of the best basis so far: the greedy basis
- *   is bottleneck-optimal, so no optimal cycle is longer than U.
+ * - Cut graph roots (TreeCotreeCutGraph, LoopCutGraph, CentralLoopCutGraph): cutting along
+ *   a cut graph leaves a disk, where every cycle is trivial, so every non-trivial cycle meets
+ *   it. Each search is stopped at radius U / 2, U the longest cycle of the best basis so far:
+ *   the greedy basis is bottleneck-optimal, so no optimal cycle is longer than U.
  * - Basis roots (BasisCycles, the default): a non-trivial class has odd intersection with
  *   some cycle of any basis, so every non-trivial cycle meets every basis, and the vertices
  *   of the best basis so far serve as roots. Finer, with the dual basis D_j of the basis
@@ -56,8 +56,11 @@ namespace curvaturecycles
 enum class ShortestBasisRoots
 {
   TreeCotreeCutGraph, ///< cut graph of the breadth-first tree-cotree (tree + leftovers, pruned)
-  LoopCutGraph,       ///< cut graph of the greedy loops of one shortest-path tree (shorter)
-  BasisCycles         ///< vertices of the best basis so far, radii from its dual basis
+  LoopCutGraph,       ///< cut graph of the greedy loops of one shortest-path tree
+  BasisCycles,        ///< vertices of the best basis so far, radii from its dual basis
+  /** LoopCutGraph with the tree rooted at a central vertex of each component (the middle of
+   * a double sweep's longest path), so the loops reach each handle from the middle. */
+  CentralLoopCutGraph
 };
 
 struct ShortestBasisOptions
@@ -148,6 +151,14 @@ struct ShortestBasisSeed
   HomologyAnnotation Annotation;
 };
 ShortestBasisSeed BuildShortestBasisSeed(const SurfaceMesh& mesh, const std::vector<double>& costs);
+
+/**
+ * Per component, a central vertex in the metric: the midpoint of the shortest path between
+ * the ends of a double sweep (a farthest from the tree's root, b farthest from a), the
+ * usual 2-approximation of the centre. NoId for components without a root in tree.
+ */
+std::vector<Id> CentralVertices(
+  const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<double>& costs);
 
 /** Vertices of the cut graph of (tree, leftovers) on component c, dangling branches pruned. */
 std::vector<Id> CutGraphVertices(

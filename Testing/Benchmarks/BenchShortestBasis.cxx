@@ -19,6 +19,8 @@
 //            --data DIR    bundled meshes (default: the source tree's Testing/Data)
 //            --tolerance EPS  certified runs (repeatable; default 0.01 0.02 0.05 0.1 0.2)
 //            --no-strategies  skip the cut-graph root strategies (slow on large meshes)
+//            --all-strategies the cut-graph strategies on genus100, genus1000 and meshes
+//                          over 600k faces too (minutes each)
 //            --no-weights  skip the weighted metric (min-curvature weights, as --weights min)
 //            --repeat N    best of N runs per timing (default 1)
 #include "BenchMeshes.h"
@@ -267,7 +269,7 @@ struct MeshReport
   double Paper[3] = { 0, 0, 0 };
   Run Exact[2];
   std::vector<std::pair<double, Run[2]>> Certified;
-  std::vector<Run> Strategies; ///< LoopCutGraph, TreeCotreeCutGraph (1 thread)
+  std::vector<Run> Strategies; ///< TreeCotree-, Loop-, CentralLoopCutGraph (1 thread)
   bool HasWeighted = false;
   WeightedReport Weighted;
   bool Deterministic = true;
@@ -276,7 +278,10 @@ struct MeshReport
 
 const char* StrategyName(int s)
 {
-  return s == 0 ? "tree-cotree cut graph" : s == 1 ? "loop cut graph" : "basis cycles (default)";
+  return s == 0 ? "tree-cotree cut graph"
+    : s == 1    ? "loop cut graph"
+    : s == 2    ? "basis cycles (default)"
+                : "central loop cut graph";
 }
 
 MeshReport Measure(const std::string& name, const PolygonSoup& soup,
@@ -322,10 +327,15 @@ MeshReport Measure(const std::string& name, const PolygonSoup& soup,
     r.HasWeighted = true;
     r.Weighted = MeasureWeighted(soup, mesh);
   }
-  for (int s = 0; strategies && s < 2; ++s)
+  for (ShortestBasisRoots s : { ShortestBasisRoots::TreeCotreeCutGraph,
+         ShortestBasisRoots::LoopCutGraph, ShortestBasisRoots::CentralLoopCutGraph })
   {
+    if (!strategies)
+    {
+      break;
+    }
     ShortestBasisOptions o = exactOptions;
-    o.Roots = static_cast<ShortestBasisRoots>(s);
+    o.Roots = s;
     r.Strategies.push_back(Solve(mesh, o, 1, repeat));
   }
   // Checks: proven optimal, all strategies agree, nothing beats it, certified within bound.
@@ -432,9 +442,9 @@ void PrintTables(const std::vector<MeshReport>& reports)
     {
       continue;
     }
-    const Run* runs[3] = { &r.Strategies[1], &r.Strategies[0], &r.Exact[0] };
-    const int ids[3] = { 0, 1, 2 };
-    for (int k = 0; k < 3; ++k)
+    const Run* runs[4] = { &r.Strategies[0], &r.Strategies[1], &r.Strategies[2], &r.Exact[0] };
+    const int ids[4] = { 0, 1, 3, 2 };
+    for (int k = 0; k < 4; ++k)
     {
       const Run& s = *runs[k];
       std::printf("| %s | %s | %d | %d | %d | %.2fM | %.0f (%.0f) |\n", r.Name.c_str(),
@@ -489,7 +499,7 @@ int main(int argc, char* argv[])
   std::vector<double> tolerances;
   std::string data = CURVATURECYCLES_DATA_DIR;
   int repeat = 1;
-  bool smoke = false, strategies = true, weighted = true;
+  bool smoke = false, strategies = true, weighted = true, allStrategies = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -525,6 +535,10 @@ int main(int argc, char* argv[])
     {
       strategies = false;
     }
+    else if (a == "--all-strategies")
+    {
+      allStrategies = true;
+    }
     else if (a == "--no-weights")
     {
       weighted = false;
@@ -537,7 +551,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: BenchShortestBasis [--smoke] [--mesh NAME]... [--set tuning|held-out] [--data DIR] "
-        "[--tolerance EPS]... [--no-strategies] [--no-weights] [--repeat N]\n");
+        "[--tolerance EPS]... [--no-strategies] [--all-strategies] [--no-weights] [--repeat N]\n");
       return 2;
     }
   }
@@ -581,8 +595,9 @@ int main(int argc, char* argv[])
       }
     }
     // The cut-graph strategies take minutes on the largest meshes: bundled and genus4 only.
-    const bool withStrategies =
-      strategies && soup.NumberOfFaces() <= 600000 && name != "genus100" && name != "genus1000";
+    const bool withStrategies = strategies &&
+      (allStrategies ||
+        (soup.NumberOfFaces() <= 600000 && name != "genus100" && name != "genus1000"));
     reports.push_back(Measure(
       name, soup, tolerances, withStrategies, weighted && soup.NumberOfFaces() <= 600000, repeat));
     std::fflush(stdout);

@@ -331,8 +331,9 @@ void CheckMesh(Checker& check, const std::string& meshName, const PolygonSoup& s
     const std::string name = meshName + " " + metric.Name;
     const Oracle oracle = BruteForce(m, metric.Costs);
     ShortestBasisResult reference;
-    for (ShortestBasisRoots roots : { ShortestBasisRoots::BasisCycles,
-           ShortestBasisRoots::LoopCutGraph, ShortestBasisRoots::TreeCotreeCutGraph })
+    for (ShortestBasisRoots roots :
+      { ShortestBasisRoots::BasisCycles, ShortestBasisRoots::LoopCutGraph,
+        ShortestBasisRoots::TreeCotreeCutGraph, ShortestBasisRoots::CentralLoopCutGraph })
     {
       const std::string tag = name + " roots " + std::to_string(static_cast<int>(roots));
       ShortestBasisOptions o;
@@ -383,8 +384,8 @@ void CheckMesh(Checker& check, const std::string& meshName, const PolygonSoup& s
     // Certified runs: exact <= total <= bound x exact, bound <= 1 + 2 eps.
     for (double tol : { 0.02, 0.25, 1.0 })
     {
-      for (ShortestBasisRoots roots :
-        { ShortestBasisRoots::BasisCycles, ShortestBasisRoots::LoopCutGraph })
+      for (ShortestBasisRoots roots : { ShortestBasisRoots::BasisCycles,
+             ShortestBasisRoots::LoopCutGraph, ShortestBasisRoots::CentralLoopCutGraph })
       {
         ShortestBasisOptions o;
         o.Tolerance = tol;
