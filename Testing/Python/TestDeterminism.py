@@ -3,13 +3,16 @@
 
 DESIGN.md: ties are broken by ids, never by pointer values, hash order or thread timing.
 Two checks, each on the genus-3 surface and the 3-component mesh:
- 1. the command line (curvature weights, pairing, merging) writes the same cycles.vtp,
+ 1. the command line (curvature weights, pairing, merging; and the exact shortest basis,
+    issue 11, whose searches run in parallel batches of roots) writes the same cycles.vtp,
     edges.vtp and JSON report, byte for byte, in two runs with VTK_SMP_MAX_THREADS=1 and
     two with 2 and 4 (more threads than cores changes the SMP partition);
  2. the whole filter pipeline from Python (vtkCurvatureFrame -> vtkCurvatureEdgeWeights
-    -> vtkFundamentalCycles (both ports) -> vtkCyclePairing, two sets merged) gives identical
-    points, cells and arrays (point, cell and field data, every output port) after
-    vtkSMPTools.Initialize(1), (2) and (4), and when repeated. Each thread count runs in a
+    -> vtkFundamentalCycles (both ports) -> vtkCyclePairing, two sets merged; and
+    vtkFundamentalCycles with BasisMethod Shortest, exact and certified, Euclidean and on
+    the min-curvature weights) gives identical points, cells and arrays (point, cell and
+    field data, every output port) after vtkSMPTools.Initialize(1), (2) and (4), and when
+    repeated. Each thread count runs in a
     child process of its own (this script with --pipeline): TBB keeps the first worker
     limit of a process, so re-initializing in one process would not change the threads.
 Run: PYTHONPATH=<build>/lib/python3/dist-packages CURVATURECYCLES_DATA=Testing/Data
@@ -38,6 +41,9 @@ TMP = os.path.join(os.environ["CURVATURECYCLES_TMP"], "determinism")
 os.makedirs(TMP, exist_ok=True)
 INPUTS = ("genus3.off", "multi.vtp")
 THREADS = (1, 1, 2, 2, 4)
+# Option sets of the command line: the paper's pipeline, and the exact shortest basis.
+CLI_OPTIONS = (("paper", ["--weights", "min", "--pair", "--merge"]),
+               ("shortest", ["--basis", "shortest", "--basis-tolerance", "0", "--pair"]))
 check = Checker("TestDeterminism")
 
 
@@ -46,18 +52,22 @@ def digest(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def cli_outputs(name, threads, run):
+def cli_outputs(name, threads, run, tag, options):
     """Runs the CLI; returns the digests of cycles.vtp, edges.vtp and stdout."""
-    base = os.path.join(TMP, "%s.t%d.r%d" % (name, threads, run))
+    base = os.path.join(TMP, "%s.%s.t%d.r%d" % (name, tag, threads, run))
     env = dict(os.environ, VTK_SMP_MAX_THREADS=str(threads))
     p = subprocess.run([CLI, os.path.join(DATA, name), "-o", base + ".cycles.vtp", "--edges",
-                        base + ".edges.vtp", "--weights", "min", "--pair", "--merge", "--json"],
+                        base + ".edges.vtp", "--json"] + options,
                        env=env, capture_output=True, timeout=600)
     check(p.returncode == 0, "%s: CLI exit 0 with %d threads (rc %d, %s)"
           % (name, threads, p.returncode, p.stderr.decode(errors="replace").strip()))
     # The report names the output files, which differ per run, and its timings and memory:
     # compare the rest.
     report = json.loads(p.stdout.decode().replace(base, "OUT"))
+    if tag == "shortest":
+        check(report.get("basis_optimal") is True,
+              "%s: --basis shortest --basis-tolerance 0 proven optimal with %d threads"
+              % (name, threads))
     report.pop("seconds", None)
     report.pop("performance", None)
     return (digest(base + ".cycles.vtp"), digest(base + ".edges.vtp"),
@@ -95,7 +105,7 @@ def pipeline(surface):
     """Fingerprints of every output of the Sec. 3-5 pipeline on one surface."""
     frame = vtkCurvatureFrame()
     frame.SetInputData(surface)
-    sets = []
+    sets, weight_ports = [], []
     for direction in ("Minimum", "Maximum"):
         weights = vtkCurvatureEdgeWeights()
         weights.SetInputConnection(frame.GetOutputPort())
@@ -103,6 +113,7 @@ def pipeline(surface):
         cycles = vtkFundamentalCycles()
         cycles.SetInputConnection(weights.GetOutputPort())
         sets.append(cycles)
+        weight_ports.append(weights.GetOutputPort())
     merge = vtkCyclePairing()
     merge.SetInputData(0, surface)
     merge.SetInputConnection(1, sets[0].GetOutputPort(0))
@@ -111,6 +122,23 @@ def pipeline(surface):
     outputs = [frame.GetOutput()] + [s.GetOutput(p) for s in sets for p in (0, 1)]
     outputs += [merge.GetOutput(p) for p in range(merge.GetNumberOfOutputPorts())]
     check(sets[0].GetOutput(0).GetNumberOfCells() > 0, "pipeline produced cycles")
+    # The shortest basis (issue 11): its searches run in parallel batches of roots.
+    for port, tolerance in ((None, 0.0), (None, 0.05), (weight_ports[0], 0.0)):
+        shortest = vtkFundamentalCycles()
+        if port is None:
+            shortest.SetInputData(surface)
+        else:
+            shortest.SetInputConnection(port)
+        shortest.SetBasisMethodToShortest()
+        shortest.SetShortestBasisTolerance(tolerance)
+        shortest.Update()
+        out = shortest.GetOutput(0)
+        optimal = out.GetFieldData().GetArray("BasisOptimal")
+        check(out.GetNumberOfCells() > 0 and optimal is not None,
+              "shortest basis (tolerance %g) produced cycles and BasisOptimal" % tolerance)
+        check(tolerance > 0 or (optimal is not None and optimal.GetTuple1(0) == 1),
+              "exact shortest basis proven optimal")
+        outputs += [shortest.GetOutput(p) for p in (0, 1)]
     return [fingerprint(o) for o in outputs]
 
 
@@ -129,14 +157,15 @@ if len(sys.argv) == 4 and sys.argv[1] == "--pipeline":
     pipeline_child(sys.argv[2], int(sys.argv[3]))
 
 for name in INPUTS:
-    results = {}
-    for run, threads in enumerate(THREADS):
-        results[(threads, run)] = cli_outputs(name, threads, run)
-    first = results[(THREADS[0], 0)]
-    for key, value in results.items():
-        for label, a, b in zip(("cycles.vtp", "edges.vtp", "report"), first, value):
-            check(a == b, "%s: CLI %s with %d threads (run %d) differs from 1 thread (run 0)"
-                  % (name, label, key[0], key[1]))
+    for tag, options in CLI_OPTIONS:
+        results = {}
+        for run, threads in enumerate(THREADS):
+            results[(threads, run)] = cli_outputs(name, threads, run, tag, options)
+        first = results[(THREADS[0], 0)]
+        for key, value in results.items():
+            for label, a, b in zip(("cycles.vtp", "edges.vtp", "report"), first, value):
+                check(a == b, "%s: CLI (%s) %s with %d threads (run %d) differs from 1 thread "
+                      "(run 0)" % (name, tag, label, key[0], key[1]))
 
     reference = None
     for run, threads in enumerate(THREADS):
@@ -146,8 +175,9 @@ for name in INPUTS:
               % (name, threads, p.returncode, p.stdout + p.stderr))
         prints = p.stdout.split()
         reference = reference or prints
-        # frame, 2 x (cycles, decomposition), and the merged set (vtkCyclePairing's ports)
-        check(len(prints) >= 6 and len(prints) == len(reference),
+        # frame, 2 x (cycles, decomposition), the merged set (vtkCyclePairing's ports) and
+        # 3 x the shortest basis (cycles, decomposition)
+        check(len(prints) >= 12 and len(prints) == len(reference),
               "%s: every pipeline output fingerprinted (%d)" % (name, len(prints)))
         for port, (a, b) in enumerate(zip(reference, prints)):
             check(a == b, "%s: pipeline output %d with %d threads (run %d) differs from run 0"
