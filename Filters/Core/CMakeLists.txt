@@ -42,6 +42,8 @@ set(curvaturecycles_core_sources
   ObjParsing.cxx
   OffParsing.cxx
   PlyParsing.cxx
+  # One greedy over the Euclidean and the curvature-aware candidates (issue 12)
+  CombinedBasis.cxx
   )
 
 # One library, CurvatureCycles::Core (target CurvatureCyclesCore), linked once by everything

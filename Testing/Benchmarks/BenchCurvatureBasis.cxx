@@ -23,6 +23,7 @@
  */
 #include "Alignment.h"
 #include "ArrayNames.h"
+#include "CombinedBasis.h"
 #include "CurvatureFrame.h"
 #include "CycleBasis.h"
 #include "GeneratedMeshes.h"
@@ -34,15 +35,19 @@
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -52,6 +57,16 @@ namespace
 {
 using Walks = std::vector<std::vector<Id>>;
 int Failures = 0;
+/** AngleWeight of each combined set measured (--combined W1,W2,..; default: the core's). */
+std::vector<double> CombinedWeights{ CombinedBasisOptions().AngleWeight };
+/** Per field and set: route angle / that of the Euclidean shortest basis, and length ratio. */
+struct Ratios
+{
+  std::vector<double> Route, Length;
+  int Mixed = 0, Merges = 0;
+};
+std::map<std::string, Ratios> Summary;
+double ShortestRoute = 0.0;
 
 /** The cycles of a chain output as walks of input point ids. */
 Walks WalksOf(vtkPolyData* cycles)
@@ -134,18 +149,74 @@ ChainResult RunSet(vtkPolyData* input, CurvatureFrameOptions::Smoothing field, c
   return RunChain(input, o, OptionNames::CommandLine());
 }
 
-void Row(const std::string& mesh, const char* field, const char* set, const std::vector<double>& x,
-  const CurvatureField& reference, const Walks& walks, double shortest, size_t expected)
+/** "mixed" / "fell back" for a merged set (its Merged field data), "" otherwise. */
+std::string MergeNote(vtkPolyData* result)
+{
+  vtkDataArray* merged = result->GetFieldData()->GetArray(ArrayNames::Merged);
+  if (merged == nullptr || merged->GetNumberOfTuples() == 0)
+  {
+    return "";
+  }
+  return merged->GetTuple1(0) != 0 ? "mixed" : "fell back";
+}
+
+void Row(const std::string& mesh, const char* field, const std::string& set,
+  const std::vector<double>& x, const CurvatureField& reference, const Walks& walks,
+  double shortest, size_t expected, const std::string& note = "")
 {
   const CycleAlignment a = MeasureAlignment(x, reference, walks);
   const double length = TotalLength(x, walks);
-  std::printf("| %s | %s | %s | %zu | %.1f | %.1f | %.3g | %.2f |\n", mesh.c_str(), field, set,
-    walks.size(), a.Route.Angle, a.Edge.Angle, length, length / shortest);
+  std::printf("| %s | %s | %s | %zu | %.1f | %.1f | %.3g | %.2f | %s |\n", mesh.c_str(), field,
+    set.c_str(), walks.size(), a.Route.Angle, a.Edge.Angle, length, length / shortest,
+    note.c_str());
+  if (set == "shortest")
+  {
+    ShortestRoute = a.Route.Angle;
+  }
+  Ratios& r = Summary[std::string(field) + " " + set];
+  r.Route.push_back(a.Route.Angle / ShortestRoute);
+  r.Length.push_back(length / shortest);
+  r.Merges += note == "mixed" || note == "fell back" ? 1 : 0;
+  r.Mixed += note == "mixed" ? 1 : 0;
   if (walks.size() != expected)
   {
-    std::printf(
-      "FAIL: %s %s %s: %zu cycles, not %zu\n", mesh.c_str(), field, set, walks.size(), expected);
+    std::printf("FAIL: %s %s %s: %zu cycles, not %zu\n", mesh.c_str(), field, set.c_str(),
+      walks.size(), expected);
     ++Failures;
+  }
+}
+
+/** The combined greedy (CombinedBasis.h) with each AngleWeight asked, exact bases. */
+void MeasureCombined(const std::string& name, const char* fieldName, const SurfaceMesh& mesh,
+  const CurvatureField& frame, const std::vector<double>& w, const std::vector<double>& x,
+  const CurvatureField& reference, double shortest, size_t generators)
+{
+  static const char* choices[] = { "greedy", "curvature", "euclidean" };
+  for (double weight : CombinedWeights)
+  {
+    CombinedBasisOptions co;
+    co.AngleWeight = weight;
+    co.Shortest.Tolerance = 0.0;
+    const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
+    Walks walks;
+    for (const Cycle& c : combined.Cycles)
+    {
+      walks.push_back(c.Vertices);
+    }
+    std::string note;
+    for (const CombinedBasisComponent& c : combined.Components)
+    {
+      note += std::string(note.empty() ? "" : ", ") + choices[static_cast<int>(c.Choice)] + " (" +
+        std::to_string(c.FromCurvature) + " curv., " + std::to_string(c.Candidates) + " cand.)";
+    }
+    char set[64];
+    std::snprintf(set, sizeof(set), "combined-%g", weight);
+    Row(name, fieldName, set, x, reference, walks, shortest, generators, note);
+    if (!combined.Error.empty())
+    {
+      std::printf("FAIL: %s %s %s: %s\n", name.c_str(), fieldName, set, combined.Error.c_str());
+      ++Failures;
+    }
   }
 }
 
@@ -180,10 +251,10 @@ void Measure(const std::string& name, vtkPolyData* input)
   exact.Tolerance = 0.0;
   const ShortestBasisResult euclid = ComputeShortestBasis(mesh, {}, exact);
   const double shortest = TotalLength(soup.Points, WalksOf(euclid));
+  Row(name, "-", "shortest", soup.Points, reference, WalksOf(euclid), shortest, generators);
   Row(name, "-", "default", soup.Points, reference,
     WalksOf(RunSet(input, CurvatureFrameOptions::Smoothing::Laplacian, "default").Result), shortest,
     generators);
-  Row(name, "-", "shortest", soup.Points, reference, WalksOf(euclid), shortest, generators);
   for (const auto field : { CurvatureFrameOptions::Smoothing::Laplacian,
          CurvatureFrameOptions::Smoothing::GloballyOptimal })
   {
@@ -191,8 +262,9 @@ void Measure(const std::string& name, vtkPolyData* input)
       field == CurvatureFrameOptions::Smoothing::Laplacian ? "laplacian" : "optimal";
     for (const char* set : { "min", "merge", "min-shortest", "merge-shortest" })
     {
-      Row(name, fieldName, set, soup.Points, reference, WalksOf(RunSet(input, field, set).Result),
-        shortest, generators);
+      const ChainResult run = RunSet(input, field, set);
+      Row(name, fieldName, set, soup.Points, reference, WalksOf(run.Result), shortest, generators,
+        MergeNote(run.Result));
     }
     CurvatureFrameOptions fo;
     fo.FieldSmoothing = field;
@@ -204,6 +276,7 @@ void Measure(const std::string& name, vtkPolyData* input)
     }
     const ShortestBasisResult nearer = ComputeShortestBasis(mesh, w, exact);
     Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer), shortest, generators);
+    MeasureCombined(name, fieldName, mesh, frame, w, soup.Points, reference, shortest, generators);
     // The same set as the command line makes it (--weights nearer --basis shortest): the
     // chain's weights are NearerSideWeights of its own frame, so the totals must agree.
     const Walks cli = WalksOf(RunSet(input, field, "nearer-cli").Result);
@@ -249,9 +322,26 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 
 int main(int argc, char* argv[])
 {
-  std::printf("| mesh | field | set | cycles | route angle | edge angle | length | x shortest |\n"
-              "|---|---|---|---:|---:|---:|---:|---:|\n");
-  if (argc < 2 || std::strcmp(argv[1], "--smoke") == 0)
+  int first = 1;
+  if (argc > 2 && std::strcmp(argv[1], "--combined") == 0)
+  {
+    CombinedWeights.clear();
+    for (const char* p = argv[2]; *p;)
+    {
+      char* end = nullptr;
+      CombinedWeights.push_back(std::strtod(p, &end));
+      p = *end == ',' ? end + 1 : end;
+      if (end == p && *p)
+      {
+        break;
+      }
+    }
+    first = 3;
+  }
+  std::printf(
+    "| mesh | field | set | cycles | route angle | edge angle | length | x shortest | note |\n"
+    "|---|---|---|---:|---:|---:|---:|---:|---|\n");
+  if (argc <= first || std::strcmp(argv[first], "--smoke") == 0)
   {
     const testing::MeshCase* animal = testing::FindMeshCase("animal");
     if (animal == nullptr)
@@ -261,7 +351,7 @@ int main(int argc, char* argv[])
     }
     Measure("animal", ToPolyData(testing::MakeGeneratedMesh(*animal).Soup));
   }
-  for (int i = 1; i < argc; ++i)
+  for (int i = first; i < argc; ++i)
   {
     if (std::strcmp(argv[i], "--smoke") == 0)
     {
@@ -273,6 +363,23 @@ int main(int argc, char* argv[])
     std::string name = argv[i];
     name = name.substr(name.find_last_of('/') + 1);
     Measure(name.substr(0, name.find_last_of('.')), reader->GetOutput());
+  }
+  std::printf("\n| field set | route / shortest mean | worst | meshes <= 1.05 | length mean | max "
+              "| mixed (merges) |\n|---|---:|---:|---:|---:|---:|---|\n");
+  for (const auto& [set, r] : Summary)
+  {
+    double mean = 0, worst = 0, length = 0, longest = 0;
+    int within = 0;
+    for (size_t k = 0; k < r.Route.size(); ++k)
+    {
+      mean += r.Route[k] / r.Route.size();
+      worst = std::max(worst, r.Route[k]);
+      within += r.Route[k] <= 1.05 ? 1 : 0;
+      length += r.Length[k] / r.Length.size();
+      longest = std::max(longest, r.Length[k]);
+    }
+    std::printf("| %s | %.2f | %.2f | %d/%zu | %.2f | %.2f | %d/%d |\n", set.c_str(), mean, worst,
+      within, r.Route.size(), length, longest, r.Mixed, r.Merges);
   }
   std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
   return Failures ? 1 : 0;

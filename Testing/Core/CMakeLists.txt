@@ -23,6 +23,7 @@ set(core_tests
   TestPieceMerging
   TestGhostRings
   TestStageTimes
+  TestCombinedBasis
   )
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

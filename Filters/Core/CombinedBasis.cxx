@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CombinedBasis.h"
+
+#include "Alignment.h"
+#include "CycleTightening.h"
+#include "HomologyAnnotation.h"
+#include "SigmaSearch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace curvaturecycles
+{
+namespace
+{
+
+/** Random directions' mean nearer angle: what a cycle that sees no anisotropy scores. */
+constexpr double RandomRouteAngle = 22.5;
+
+/** A candidate of the pool with what the score and the guard need. */
+struct PoolItem
+{
+  ScoredCandidate Key;
+  Id Component = NoId;
+  Cycle Walk;
+  double Route = 0.0; ///< degrees, NaN when the walk sees no anisotropy
+  double RouteWeight = 0.0;
+};
+
+/** Progress of one of the two shortest bases, as a share of the whole. */
+struct ProgressShare
+{
+  bool (*Progress)(void*, double);
+  void* Data;
+  double Begin, Span;
+  static bool Call(void* self, double t)
+  {
+    const ProgressShare* s = static_cast<const ProgressShare*>(self);
+    return s->Progress(s->Data, s->Begin + s->Span * t);
+  }
+};
+
+ShortestBasisResult BasisWithShare(const SurfaceMesh& mesh, const std::vector<double>& weights,
+  const ShortestBasisOptions& options, bool (*progress)(void*, double), void* data, double begin)
+{
+  if (progress == nullptr)
+  {
+    return ComputeShortestBasis(mesh, weights, options);
+  }
+  ProgressShare share{ progress, data, begin, 0.4 };
+  return ComputeShortestBasis(mesh, weights, options, &ProgressShare::Call, &share);
+}
+
+void Measure(const SurfaceMesh& mesh, const CurvatureField& frame, PoolItem& item)
+{
+  const CycleAlignment a = MeasureAlignment(mesh.Points, frame, { item.Walk.Vertices });
+  item.Route = a.Route.Weight > 0.0 ? a.Route.Angle : std::numeric_limits<double>::quiet_NaN();
+  item.RouteWeight = a.Route.Weight;
+}
+
+double ScoreOf(double length, double route, double angleWeight)
+{
+  const double angle = std::isfinite(route) ? route : RandomRouteAngle;
+  return length * (1.0 + angleWeight * angle / RandomRouteAngle);
+}
+
+/** Route angle (degrees, NaN when no weight) and Euclidean length of a set of walks. */
+void SetMeasures(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<const Cycle*>& set, double& route, double& length)
+{
+  std::vector<std::vector<Id>> walks;
+  length = 0.0;
+  for (const Cycle* c : set)
+  {
+    walks.push_back(c->Vertices);
+    length += WalkLength(mesh, *c);
+  }
+  const CycleAlignment a = MeasureAlignment(mesh.Points, frame, walks);
+  route = a.Route.Weight > 0.0 ? a.Route.Angle : std::numeric_limits<double>::quiet_NaN();
+}
+
+/** RootsPerCycle vertices of each cycle of `basis` in component c, evenly spaced. */
+void AddRoots(const ShortestBasisResult& basis, Id c, int perCycle, std::vector<Id>& roots)
+{
+  for (const Cycle& cy : basis.Cycles)
+  {
+    if (cy.Component != c || cy.Vertices.empty())
+    {
+      continue;
+    }
+    const size_t n = cy.Vertices.size();
+    const size_t k = std::min(n, static_cast<size_t>(std::max(1, perCycle)));
+    for (size_t i = 0; i < k; ++i)
+    {
+      roots.push_back(cy.Vertices[(i * n) / k]);
+    }
+  }
+}
+
+double LongestIn(const ShortestBasisResult& basis, Id c)
+{
+  double longest = 0.0;
+  for (size_t i = 0; i < basis.Cycles.size(); ++i)
+  {
+    if (basis.Cycles[i].Component == c)
+    {
+      longest = std::max(longest, basis.WeightedLength[i]);
+    }
+  }
+  return longest;
+}
+
+/** The pool of one search metric: the basis's own cycles and the roots' sigma(x, e). */
+void AddPool(const SurfaceMesh& mesh, const CurvatureField& frame, const HomologyAnnotation& ann,
+  const SigmaSearch& search, const ShortestBasisResult& basis, int source,
+  Id c, const std::vector<Id>& roots, const std::vector<double>& caps, const ParallelFor& pfor,
+  double angleWeight, std::vector<PoolItem>& pool, std::vector<std::vector<Word>>& classes)
+{
+  const size_t first = pool.size();
+  for (size_t i = 0; i < basis.Cycles.size(); ++i)
+  {
+    if (basis.Cycles[i].Component != c)
+    {
+      continue;
+    }
+    PoolItem item;
+    item.Walk = basis.Cycles[i];
+    item.Component = item.Walk.Component;
+    item.Key = { 0.0, source, basis.Roots[i], item.Walk.GeneratorEdge };
+    classes.push_back(WalkClass(mesh, ann, item.Walk));
+    pool.push_back(std::move(item));
+  }
+  std::vector<std::vector<SigmaFound>> found = search.FromRoots(roots, caps, true, true, pfor);
+  for (std::vector<SigmaFound>& perRoot : found)
+  {
+    for (SigmaFound& f : perRoot)
+    {
+      PoolItem item;
+      item.Walk = std::move(f.Walk);
+      item.Component = item.Walk.Component;
+      item.Key = { 0.0, source, f.Candidate.Root, f.Candidate.Edge };
+      classes.push_back(std::move(f.Class));
+      pool.push_back(std::move(item));
+    }
+  }
+  for (size_t i = first; i < pool.size(); ++i)
+  {
+    Measure(mesh, frame, pool[i]);
+    pool[i].Key.Score = ScoreOf(WalkLength(mesh, pool[i].Walk), pool[i].Route, angleWeight);
+  }
+}
+
+} // namespace
+
+std::vector<size_t> SelectIndependent(
+  const std::vector<ScoredCandidate>& items, const std::vector<Word>& classes, int bits)
+{
+  std::vector<size_t> order(items.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  auto less = [&](size_t x, size_t y)
+  {
+    const ScoredCandidate &a = items[x], &b = items[y];
+    if (a.Score != b.Score)
+    {
+      return a.Score < b.Score;
+    }
+    if (a.Source != b.Source)
+    {
+      return a.Source < b.Source;
+    }
+    if (a.Root != b.Root)
+    {
+      return a.Root < b.Root;
+    }
+    return a.Edge != b.Edge ? a.Edge < b.Edge : x < y;
+  };
+  std::sort(order.begin(), order.end(), less);
+  const size_t words = static_cast<size_t>(ClassWords(bits));
+  ClassElimination elimination(bits);
+  std::vector<size_t> kept;
+  for (size_t i : order)
+  {
+    if (elimination.Rank() >= bits)
+    {
+      break;
+    }
+    if (elimination.Insert(classes.data() + i * words))
+    {
+      kept.push_back(i);
+    }
+  }
+  return kept;
+}
+
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  bool (*progress)(void*, double), void* progressData)
+{
+  CombinedBasisResult out;
+  if (frame.MinDirection.size() != mesh.Points.size() ||
+    frame.MaxDirection.size() != mesh.Points.size() ||
+    frame.MinCurvature.size() != static_cast<size_t>(mesh.NumberOfPoints) ||
+    frame.MaxCurvature.size() != static_cast<size_t>(mesh.NumberOfPoints))
+  {
+    out.Error = "the curvature frame does not cover the mesh's points (" +
+      std::to_string(frame.MinCurvature.size()) + " of " + std::to_string(mesh.NumberOfPoints) +
+      ")";
+    return out;
+  }
+  const ShortestBasisResult euclid =
+    BasisWithShare(mesh, {}, options.Shortest, progress, progressData, 0.0);
+  if (!euclid.Error.empty() || euclid.Aborted)
+  {
+    out.Error = euclid.Error;
+    out.BadEdge = euclid.BadEdge;
+    out.Aborted = euclid.Aborted;
+    return out;
+  }
+  const ShortestBasisResult curved =
+    BasisWithShare(mesh, curvatureWeights, options.Shortest, progress, progressData, 0.4);
+  if (!curved.Error.empty() || curved.Aborted)
+  {
+    out.Error = curved.Error;
+    out.BadEdge = curved.BadEdge;
+    out.Aborted = curved.Aborted;
+    return out;
+  }
+  out.Messages = euclid.Messages;
+  const BasisMetric euclidCost = ComputeBasisMetric(mesh, {}, options.Shortest.WeightEpsilon);
+  const BasisMetric curvedCost =
+    ComputeBasisMetric(mesh, curvatureWeights, options.Shortest.WeightEpsilon);
+  const ShortestBasisSeed seed = BuildShortestBasisSeed(mesh, euclidCost.Cost);
+  if (!seed.Annotation.Error.empty())
+  {
+    out.Error = seed.Annotation.Error;
+    return out;
+  }
+  const SigmaSearch euclidSearch(mesh, euclidCost.Cost, seed.Annotation);
+  const SigmaSearch curvedSearch(mesh, curvedCost.Cost, seed.Annotation);
+
+  for (const ShortestBasisComponent& sc : euclid.Components)
+  {
+    const Id c = sc.Component;
+    const int bits = seed.Annotation.Generators[c];
+    if (bits == 0)
+    {
+      continue;
+    }
+    std::vector<Id> roots;
+    AddRoots(euclid, c, options.RootsPerCycle, roots);
+    AddRoots(curved, c, options.RootsPerCycle, roots);
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    const double ratio = std::max(1.0, options.MaxLengthRatio);
+    std::vector<PoolItem> pool;
+    std::vector<std::vector<Word>> classes;
+    AddPool(mesh, frame, seed.Annotation, euclidSearch, euclid, 0, c, roots,
+      std::vector<double>(roots.size(), ratio * LongestIn(euclid, c)), options.Shortest.For,
+      options.AngleWeight, pool, classes);
+    AddPool(mesh, frame, seed.Annotation, curvedSearch, curved, 1, c, roots,
+      std::vector<double>(roots.size(), ratio * LongestIn(curved, c)), options.Shortest.For,
+      options.AngleWeight, pool, classes);
+    std::vector<ScoredCandidate> keys;
+    std::vector<Word> packed;
+    std::vector<size_t> index;
+    for (size_t i = 0; i < pool.size(); ++i)
+    {
+      if (pool[i].Component == c)
+      {
+        keys.push_back(pool[i].Key);
+        packed.insert(packed.end(), classes[i].begin(), classes[i].end());
+        index.push_back(i);
+      }
+    }
+    const std::vector<size_t> kept = SelectIndependent(keys, packed, bits);
+
+    CombinedBasisComponent report;
+    report.Component = c;
+    report.Candidates = static_cast<Id>(keys.size());
+    std::vector<const Cycle*> sets[3];
+    for (size_t k : kept)
+    {
+      sets[0].push_back(&pool[index[k]].Walk);
+      report.FromCurvature += pool[index[k]].Key.Source == 1 ? 1 : 0;
+    }
+    for (const Cycle& cy : curved.Cycles)
+    {
+      if (cy.Component == c)
+      {
+        sets[1].push_back(&cy);
+      }
+    }
+    for (const Cycle& cy : euclid.Cycles)
+    {
+      if (cy.Component == c)
+      {
+        sets[2].push_back(&cy);
+      }
+    }
+    for (int s = 0; s < 3; ++s)
+    {
+      SetMeasures(mesh, frame, sets[s], report.Route[s], report.Length[s]);
+    }
+    // The guard: the least route angle among the sets within the length bound; the
+    // Euclidean basis always qualifies, ties go to it, then to the greedy's set.
+    int best = 2;
+    for (int s : { 0, 1 })
+    {
+      const bool complete = static_cast<int>(sets[s].size()) == bits;
+      const bool shortEnough = report.Length[s] <= ratio * report.Length[2];
+      const bool better = std::isfinite(report.Route[s]) &&
+        (!std::isfinite(report.Route[best]) || report.Route[s] < report.Route[best]);
+      if (complete && shortEnough && better)
+      {
+        best = s;
+      }
+    }
+    report.Choice = static_cast<CombinedChoice>(best);
+    if (best == 0)
+    {
+      for (size_t k : kept)
+      {
+        const PoolItem& item = pool[index[k]];
+        out.Cycles.push_back(item.Walk);
+        out.Source.push_back(item.Key.Source);
+        out.Score.push_back(item.Key.Score);
+        out.RouteAngle.push_back(item.Route);
+      }
+    }
+    else
+    {
+      const ShortestBasisResult& basis = best == 1 ? curved : euclid;
+      for (const Cycle& cy : basis.Cycles)
+      {
+        if (cy.Component != c)
+        {
+          continue;
+        }
+        PoolItem item;
+        item.Walk = cy;
+        Measure(mesh, frame, item);
+        out.Cycles.push_back(cy);
+        out.Source.push_back(best == 1 ? 1 : 0);
+        out.Score.push_back(ScoreOf(WalkLength(mesh, cy), item.Route, options.AngleWeight));
+        out.RouteAngle.push_back(item.Route);
+      }
+    }
+    out.Components.push_back(report);
+    if (progress != nullptr && !progress(progressData, 0.8 + 0.2 * (c + 1) / mesh.Components.size()))
+    {
+      out = CombinedBasisResult();
+      out.Aborted = true;
+      return out;
+    }
+  }
+  return out;
+}
+
+} // namespace curvaturecycles

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CombinedBasis.h
+ * @brief One greedy that sees both metrics: candidates of the Euclidean and of the
+ * curvature-aware shortest basis, ranked by length and route angle together (issue 12,
+ * item 3; beyond the paper, whose Sec. 4.2 merges two finished sets instead).
+ *
+ * The shortest basis in one metric (ShortestBasis.h) either ignores curvature (Euclidean)
+ * or trusts it wholly (the nearer metric of Alignment.h), and the second routes worse than
+ * the first on some meshes. Here the pool is the sigma(x, e) of both metrics (SigmaSearch.h,
+ * one annotation, so the classes are comparable), from roots spread over both shortest
+ * bases, plus the cycles of both bases themselves. Each candidate C is scored
+ *
+ *   score(C) = |C| x (1 + AngleWeight x route(C) / 22.5 degrees),
+ *
+ * |C| its Euclidean length and route(C) its route angle against the run's field, as
+ * Alignment.h measures it (22.5, the angle of random directions, when C sees no
+ * anisotropy). The matroid greedy (lowest score first, kept when its Z/2 class is
+ * independent of those kept) gives the basis of least total score among all bases of the
+ * pool; the Euclidean shortest basis is in the pool, so the result's total score never
+ * exceeds the Euclidean basis's.
+ *
+ * The guard: per component, the set returned is the one of least route angle (in the
+ * run's field, the whole set as Alignment.h measures it) among the greedy's, the
+ * curvature-metric basis and the Euclidean basis, considering only sets at most
+ * MaxLengthRatio x as long as the Euclidean basis. The Euclidean basis always qualifies, so
+ * by construction the set is never longer than MaxLengthRatio x, nor routed worse than the
+ * Euclidean shortest basis in the field it was given. Choice says which set won, so a
+ * fall-back to the Euclidean basis is visible.
+ */
+#ifndef curvaturecycles_CombinedBasis_h
+#define curvaturecycles_CombinedBasis_h
+
+#include "BitMatrix.h"
+#include "CurvatureFrame.h"
+#include "ShortestBasis.h"
+#include "SurfaceMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace curvaturecycles
+{
+
+struct CombinedBasisOptions
+{
+  /** Strength of the route angle in the score (0: the Euclidean shortest basis's order).
+   * Chosen on the tuning shapes (Testing/Benchmarks/README.md, issue 12). */
+  double AngleWeight = 1.0;
+  /** The guard's length bound, over the Euclidean shortest basis (issue 12's 1.25x). */
+  double MaxLengthRatio = 1.25;
+  /** Roots of the candidate searches: this many vertices of every cycle of both bases,
+   * evenly spaced along it. */
+  int RootsPerCycle = 8;
+  /** Both shortest bases (tolerance, epsilon of the weighted metric, threads). */
+  ShortestBasisOptions Shortest;
+};
+
+/** Which set the guard returned for a component. */
+enum class CombinedChoice
+{
+  Combined = 0,  ///< the greedy over both pools
+  Curvature = 1, ///< the shortest basis in the curvature-aware metric
+  Euclidean = 2  ///< the Euclidean shortest basis (the fall-back)
+};
+
+/** Per component: the three sets as the guard compared them (route angles in degrees, in
+ * the run's field; NaN when a set sees no anisotropy; Euclidean lengths). */
+struct CombinedBasisComponent
+{
+  Id Component = NoId;
+  CombinedChoice Choice = CombinedChoice::Euclidean;
+  double Route[3] = { 0.0, 0.0, 0.0 };  ///< by CombinedChoice
+  double Length[3] = { 0.0, 0.0, 0.0 }; ///< by CombinedChoice
+  Id Candidates = 0;                    ///< size of the pool
+  Id FromCurvature = 0;                 ///< cycles of the greedy's set from the curvature pool
+};
+
+struct CombinedBasisResult
+{
+  /** 2g closed walks per valid component, by component, then by score. */
+  std::vector<Cycle> Cycles;
+  std::vector<int> Source;         ///< per cycle: 0 Euclidean pool, 1 curvature pool
+  std::vector<double> Score;       ///< per cycle, its score
+  std::vector<double> RouteAngle;  ///< per cycle, degrees in the run's field (NaN: none)
+  std::vector<CombinedBasisComponent> Components; ///< valid components with genus > 0
+  /** Bad input that stopped the computation (weights, frame size); empty on success. */
+  std::string Error;
+  Id BadEdge = NoId;
+  std::vector<std::string> Messages; ///< components skipped (invalid), one line each
+  bool Aborted = false;
+};
+
+/**
+ * The combined basis of every valid component. frame: the run's field on mesh.Points;
+ * curvatureWeights: one weight per edge of the curvature-aware metric (length x
+ * (WeightEpsilon + weight), e.g. NearerEdgeWeight). progress as ComputeShortestBasis.
+ */
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  bool (*progress)(void*, double) = nullptr, void* progressData = nullptr);
+
+/** One candidate of the greedy, ordered by Score, then Source, Root, Edge (ties by ids). */
+struct ScoredCandidate
+{
+  double Score = 0.0;
+  int Source = 0;
+  Id Root = NoId;
+  Id Edge = NoId;
+};
+
+/**
+ * The matroid greedy: indices of `items`, lowest first in the order above, each kept when
+ * its class (classes: ClassWords(bits) words per item, in the order of items) is
+ * independent of those kept, until `bits` are kept or the items run out.
+ */
+std::vector<size_t> SelectIndependent(
+  const std::vector<ScoredCandidate>& items, const std::vector<Word>& classes, int bits);
+
+} // namespace curvaturecycles
+
+#endif
