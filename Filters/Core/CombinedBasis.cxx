@@ -114,8 +114,8 @@ double LongestIn(const ShortestBasisResult& basis, Id c)
 
 /** The pool of one search metric: the basis's own cycles and the roots' sigma(x, e). */
 void AddPool(const SurfaceMesh& mesh, const CurvatureField& frame, const HomologyAnnotation& ann,
-  const SigmaSearch& search, const ShortestBasisResult& basis, int source,
-  Id c, const std::vector<Id>& roots, const std::vector<double>& caps, const ParallelFor& pfor,
+  const SigmaSearch& search, const ShortestBasisResult& basis, int source, Id c,
+  const std::vector<Id>& roots, const std::vector<double>& caps, const ParallelFor& pfor,
   double angleWeight, std::vector<PoolItem>& pool, std::vector<std::vector<Word>>& classes)
 {
   const size_t first = pool.size();
@@ -283,7 +283,7 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
     for (size_t k : kept)
     {
       sets[0].push_back(&pool[index[k]].Walk);
-      report.FromCurvature += pool[index[k]].Key.Source == 1 ? 1 : 0;
+      report.FromCurvature += pool[index[k]].Key.Source != 0 ? 1 : 0;
     }
     for (const Cycle& cy : curved.Cycles)
     {
@@ -348,7 +348,8 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
       }
     }
     out.Components.push_back(report);
-    if (progress != nullptr && !progress(progressData, 0.8 + 0.2 * (c + 1) / mesh.Components.size()))
+    if (progress != nullptr &&
+      !progress(progressData, 0.8 + 0.2 * (c + 1) / mesh.Components.size()))
     {
       out = CombinedBasisResult();
       out.Aborted = true;

@@ -45,13 +45,15 @@ namespace curvaturecycles
 struct CombinedBasisOptions
 {
   /** Strength of the route angle in the score (0: the Euclidean shortest basis's order).
-   * Chosen on the tuning shapes (Testing/Benchmarks/README.md, issue 12). */
+   * Chosen on the tuning shapes (Testing/Benchmarks/README.md, issue 12): 0.5 to 8 and an
+   * angle squared or square-rooted all gave mean route ratios within 0.74-0.75. */
   double AngleWeight = 1.0;
   /** The guard's length bound, over the Euclidean shortest basis (issue 12's 1.25x). */
   double MaxLengthRatio = 1.25;
   /** Roots of the candidate searches: this many vertices of every cycle of both bases,
-   * evenly spaced along it. */
-  int RootsPerCycle = 8;
+   * evenly spaced along it (tuning shapes: 8 gave a mean route ratio of 0.81, 16 0.74,
+   * 32 0.73 for twice the searches). */
+  int RootsPerCycle = 16;
   /** Both shortest bases (tolerance, epsilon of the weighted metric, threads). */
   ShortestBasisOptions Shortest;
 };
@@ -80,9 +82,9 @@ struct CombinedBasisResult
 {
   /** 2g closed walks per valid component, by component, then by score. */
   std::vector<Cycle> Cycles;
-  std::vector<int> Source;         ///< per cycle: 0 Euclidean pool, 1 curvature pool
-  std::vector<double> Score;       ///< per cycle, its score
-  std::vector<double> RouteAngle;  ///< per cycle, degrees in the run's field (NaN: none)
+  std::vector<int> Source;        ///< per cycle: 0 Euclidean pool, 1 curvature pool
+  std::vector<double> Score;      ///< per cycle, its score
+  std::vector<double> RouteAngle; ///< per cycle, degrees in the run's field (NaN: none)
   std::vector<CombinedBasisComponent> Components; ///< valid components with genus > 0
   /** Bad input that stopped the computation (weights, frame size); empty on success. */
   std::string Error;

@@ -197,6 +197,10 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     CombinedBasisOptions co;
     co.AngleWeight = weight;
     co.Shortest.Tolerance = 0.0;
+    if (const char* roots = std::getenv("COMBINED_ROOTS"))
+    {
+      co.RootsPerCycle = std::atoi(roots);
+    }
     const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
     Walks walks;
     for (const Cycle& c : combined.Cycles)

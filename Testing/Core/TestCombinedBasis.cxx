@@ -39,8 +39,8 @@ int RankOf(std::vector<Word> rows)
   int rank = 0;
   for (int bit = 0; bit < 64; ++bit)
   {
-    auto pivot = std::find_if(rows.begin() + rank, rows.end(),
-      [bit](Word w) { return (w >> bit) & 1u; });
+    auto pivot =
+      std::find_if(rows.begin() + rank, rows.end(), [bit](Word w) { return (w >> bit) & 1u; });
     if (pivot == rows.end())
     {
       continue;
@@ -69,8 +69,8 @@ void CheckGreedyOracle(Checker& check)
     std::vector<Word> classes(n);
     for (int i = 0; i < n; ++i)
     {
-      items[i] = { static_cast<double>(rng() % 5), static_cast<int>(rng() % 2),
-        static_cast<Id>(i), static_cast<Id>(n - i) };
+      items[i] = { static_cast<double>(rng() % 5), static_cast<int>(rng() % 2), static_cast<Id>(i),
+        static_cast<Id>(n - i) };
       classes[i] = rng() % (Word(1) << bits); // zero classes too: never independent
     }
     const std::vector<size_t> kept = SelectIndependent(items, classes, bits);
@@ -179,8 +179,8 @@ void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
     withGenus += ci.Valid() && ci.Genus > 0 ? 1 : 0;
   }
   check(r.Components.size() == withGenus, name + ": one report per component with genus");
-  std::printf("%s: %zu components, %zu cycles, choices", name.c_str(), r.Components.size(),
-    r.Cycles.size());
+  std::printf(
+    "%s: %zu components, %zu cycles, choices", name.c_str(), r.Components.size(), r.Cycles.size());
   for (const CombinedBasisComponent& c : r.Components)
   {
     std::printf(" %d", static_cast<int>(c.Choice));
