@@ -7,7 +7,11 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 namespace curvaturecycles
 {
@@ -52,6 +56,13 @@ public:
     }
     clock.Lap(StageNames::Weights, this->Times);
     return std::move(sides.Weights);
+  }
+
+  /** The frame on the prepared soup's points (computed once). */
+  const CurvatureField& Field()
+  {
+    this->ComputeFrame();
+    return this->Frame;
   }
 
   /** The input with vtkCurvatureFrame's point data, as the weighted cycles carry it. */
@@ -288,6 +299,79 @@ CycleSet SecondSet(const PreparedInput& prepared, const ChainOptions& o,
   return second;
 }
 
+/**
+ * The first set as --curvature makes it (CombinedBasis.h): the nearer-metric shortest basis
+ * as ComputeCycleBasis gives it (its tree and roles for the decomposition, its report),
+ * with the cycles replaced by the combined selection's; `choices` gets the guard's choice
+ * per component, `sources` each cycle's pool.
+ */
+CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
+  const std::vector<double>& treeWeights, const std::vector<double>& metric,
+  const FundamentalCycleOptions& cycles, FieldWeights& fields, CycleBasisReport& report,
+  std::vector<int>& choices, std::vector<int>& sources)
+{
+  const SurfaceMesh& mesh = prepared.Surface.Mesh;
+  CycleSet set = ComputeCycleBasis(mesh, treeWeights, metric, cycles, o.Basis, report);
+  if (!report.Error.empty() || report.Aborted)
+  {
+    return set;
+  }
+  CombinedBasisOptions co = o.Combined;
+  co.Shortest = o.Basis.Shortest;
+  co.Shortest.WeightEpsilon = cycles.WeightEpsilon;
+  co.Shortest.Tighten = cycles.Tighten;
+  co.Shortest.WiderTightening = cycles.WiderTightening;
+  co.Shortest.For = cycles.For;
+  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co);
+  if (!combined.Error.empty() || combined.Aborted)
+  {
+    report.Error = combined.Error;
+    report.BadEdge = combined.BadEdge;
+    report.Aborted = combined.Aborted;
+    return CycleSet();
+  }
+  set.Cycles = std::move(combined.Cycles);
+  report.WeightedLength = std::move(combined.WeightedLength);
+  report.Optimal = combined.BasisOptimal;
+  report.Bound = combined.BasisBound;
+  for (const CombinedBasisComponent& c : combined.Components)
+  {
+    choices.push_back(static_cast<int>(c.Choice));
+  }
+  sources = std::move(combined.Source);
+  return set;
+}
+
+/** The combined selection's choices (field data) and pools (cell data) on its cycles. */
+void WriteCombinedArrays(
+  const std::vector<int>& choices, const std::vector<int>& sources, vtkPolyData* cycles)
+{
+  vtkNew<vtkIntArray> choice;
+  choice->SetName(ArrayNames::CurvatureSelection);
+  for (int c : choices)
+  {
+    choice->InsertNextValue(c);
+  }
+  cycles->GetFieldData()->AddArray(choice);
+  // Not one metric's shortest basis: no optimality or certified bound to claim.
+  vtkNew<vtkStringArray> method;
+  method->SetName(ArrayNames::BasisMethod);
+  method->InsertNextValue("Combined");
+  cycles->GetFieldData()->AddArray(method);
+  cycles->GetFieldData()->RemoveArray(ArrayNames::BasisOptimal);
+  cycles->GetFieldData()->RemoveArray(ArrayNames::BasisBound);
+  if (static_cast<vtkIdType>(sources.size()) == cycles->GetNumberOfCells())
+  {
+    vtkNew<vtkIntArray> source;
+    source->SetName(ArrayNames::CandidateMetric);
+    for (int s : sources)
+    {
+      source->InsertNextValue(s);
+    }
+    cycles->GetCellData()->AddArray(source);
+  }
+}
+
 } // namespace
 
 ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionNames& names)
@@ -344,8 +428,14 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
   }
   CycleBasisReport firstBasis;
   StageClock basisClock;
-  const CycleSet first = ComputeCycleBasis(mesh, firstWeights,
-    MetricWeights(prepared, o.Weighting, firstSides), cycles, o.Basis, firstBasis);
+  std::vector<int> choices, sources;
+  const bool combined = o.CombinedSelection && o.Weighting == ChainOptions::Field::Nearer &&
+    o.SecondSet == ChainOptions::Second::None;
+  const CycleSet first = combined
+    ? CombinedFirstSet(prepared, o, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
+        cycles, fields, firstBasis, choices, sources)
+    : ComputeCycleBasis(mesh, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
+        cycles, o.Basis, firstBasis);
   if (first.Times.empty())
   {
     // The shortest basis is one stage (the tree-cotree reports its own stages).
@@ -362,6 +452,10 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
   // The weighted cycles carry the frame's point data, as they do in the pipeline.
   WriteCycleOutputs(prepared, first, cycles, r.Cycles, r.Decomposition,
     o.Weighting == ChainOptions::Field::None ? nullptr : fields.Framed(), &firstBasis);
+  if (combined)
+  {
+    WriteCombinedArrays(choices, sources, r.Cycles);
+  }
   clock.Lap(StageNames::Output, r.Times);
   CycleSet second;
   if (o.SecondSet != ChainOptions::Second::None)

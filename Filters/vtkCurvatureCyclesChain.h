@@ -15,6 +15,7 @@
 #ifndef vtkCurvatureCyclesChain_h
 #define vtkCurvatureCyclesChain_h
 
+#include "CombinedBasis.h"                // for CombinedBasisOptions
 #include "CurvatureCyclesFiltersModule.h" // for export macro
 #include "PipelineOptions.h"
 #include "vtkCurvatureCyclesStages.h"
@@ -35,6 +36,11 @@ struct ChainOptions
   FundamentalCycleOptions Cycles;
   /** The basis method of every set (CycleBasis.h): the paper's or the shortest basis. */
   CycleBasisOptions Basis;
+  /** The first set by the greedy over the Euclidean and the nearer-metric candidates
+   * (CombinedBasis.h) instead of Basis' method: needs Weighting Nearer, no second set.
+   * --curvature runs it; its shortest bases take Basis.Shortest and the Cycles' epsilon. */
+  bool CombinedSelection = false;
+  CombinedBasisOptions Combined;
   CycleMergeOptions Merge;
   /** The line field that weights the edges (Sec. 5); None: the surface's own EdgeWeights
    * cell array if it has one, else Cycles.Weights, as vtkFundamentalCycles does. */

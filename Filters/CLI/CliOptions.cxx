@@ -357,10 +357,12 @@ const Flag Flags[] = {
     { return SetWord(Selections, v, o.Chain.Cycles.Selection); },
     [](const Options& o) { return NameOf(Selections, o.Chain.Cycles.Selection); } },
   { "--curvature", "",
-    "the recommended curvature-aware cycles: the shortest basis in\n"
-    "the nearer metric, as --weights nearer --basis shortest (the\n"
-    "README's measurements say when it pays; not with --merge,\n"
-    "--partners or other --weights / --basis)",
+    "the recommended curvature-aware cycles: one greedy over the\n"
+    "candidates of the Euclidean and the nearer-metric shortest\n"
+    "bases, ranked by length and route angle; never longer than\n"
+    "1.25x the Euclidean shortest basis nor routed worse in the\n"
+    "field (else that basis is returned, the report says so);\n"
+    "not with --merge, --partners or other --weights / --basis",
     [](Options& o, const char*, std::string&)
     {
       o.Curvature = true;
@@ -606,7 +608,8 @@ bool Finish(Options& o, std::string& error)
       o.Chain.Basis.Method != BasisMethod::TreeCotree)
     {
       return Refuse(error,
-        "--curvature is --weights nearer --basis shortest: it does not combine with --merge, "
+        "--curvature is the combined selection over the Euclidean and the nearer-metric "
+        "shortest bases: it does not combine with --merge, "
         "--partners, --basis or another --weights");
     }
     WeightsWord w{ o.Chain.Weighting, o.Chain.Cycles.Weights };
@@ -614,6 +617,7 @@ bool Finish(Options& o, std::string& error)
     o.Chain.Weighting = w.Field;
     o.Chain.Cycles.Weights = w.Mode;
     o.Chain.Basis.Method = BasisMethod::Shortest;
+    o.Chain.CombinedSelection = true;
   }
   // The decomposition is as big as the surface: made only when it is written.
   o.Chain.Decomposition = !o.Edges.empty();

@@ -2,6 +2,7 @@
 #include "CliReport.h"
 #include "Alignment.h"
 #include "ArrayNames.h"
+#include "CombinedBasis.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -92,6 +93,7 @@ struct BasisSummary
 {
   bool Known = false;    ///< the output names its method (BasisMethod)
   bool Shortest = false; ///< --basis shortest
+  bool Combined = false; ///< --curvature: the greedy over two metrics (CombinedBasis.h)
   bool Optimal = true;
   double Bound = 1.0;
 };
@@ -114,6 +116,7 @@ BasisSummary SummarizeBasis(const Report& r, vtkPolyData* cycles)
     }
     b.Known = true;
     b.Shortest = method->GetValue(0) == "Shortest";
+    b.Combined = method->GetValue(0) == "Combined";
     vtkDataArray* optimal = fd->GetArray(ArrayNames::BasisOptimal);
     vtkDataArray* bound = fd->GetArray(ArrayNames::BasisBound);
     b.Optimal = b.Optimal && optimal && optimal->GetNumberOfTuples() > 0 && optimal->GetTuple1(0);
@@ -221,6 +224,20 @@ void PrintCycle(std::ostream& os, const Tables& t, vtkIdType i, const Report& r)
     os << ", " << LoopTypeWord(Value(t.LoopType, i)) << " loop";
   }
   os << "\n";
+}
+
+/** --curvature's choice per component (CombinedBasis.h): empty when the run made none. */
+std::vector<std::string> CurvatureSelections(vtkPolyData* cycles)
+{
+  static const char* words[] = { "combined", "nearer", "euclidean" };
+  std::vector<std::string> out;
+  vtkDataArray* a = cycles->GetFieldData()->GetArray(ArrayNames::CurvatureSelection);
+  for (vtkIdType i = 0; a != nullptr && i < a->GetNumberOfTuples(); ++i)
+  {
+    const int v = static_cast<int>(a->GetTuple1(i));
+    out.push_back(v >= 0 && v <= 2 ? words[v] : "unknown");
+  }
+  return out;
 }
 
 StageTime Total(const StageTimes& stages)
@@ -362,13 +379,27 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
     }
     os << "\n";
   }
+  const std::vector<std::string> selections = CurvatureSelections(cycles);
+  if (!selections.empty())
+  {
+    // The guard of CombinedBasis.h: "euclidean" is the fall-back to the plain shortest basis.
+    os << "curvature selection per component:";
+    for (const std::string& w : selections)
+    {
+      os << " " << w;
+    }
+    os << " (combined: the greedy over both metrics; nearer: the nearer-metric shortest basis; "
+          "euclidean: the Euclidean shortest basis, nothing routed better within "
+       << CombinedBasisOptions().MaxLengthRatio << "x its length)\n";
+  }
   const BasisSummary basis = SummarizeBasis(r, cycles);
   if (basis.Known)
   {
     os << "basis: "
-       << (!basis.Shortest    ? "paper (the best cycles of one spanning tree, Sec. 3)"
-              : basis.Optimal ? "shortest (proven optimal)"
-                              : "shortest (certified: total at most ")
+       << (basis.Combined ? "combined (greedy over the Euclidean and nearer-metric candidates)"
+              : !basis.Shortest ? "paper (the best cycles of one spanning tree, Sec. 3)"
+              : basis.Optimal   ? "shortest (proven optimal)"
+                                : "shortest (certified: total at most ")
        << (basis.Shortest && !basis.Optimal ? std::to_string(basis.Bound) + " x the optimum)" : "")
        << "\n";
   }
@@ -451,6 +482,16 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
     os << "  \"merged_sets\": [" << JsonString(r.SetNames[0]) << ", " << JsonString(r.SetNames[1])
        << "],\n";
   }
+  const std::vector<std::string> selections = CurvatureSelections(cycles);
+  if (!selections.empty())
+  {
+    os << "  \"curvature_selection\": [";
+    for (size_t k = 0; k < selections.size(); ++k)
+    {
+      os << (k ? ", " : "") << JsonString(selections[k]);
+    }
+    os << "],\n";
+  }
   CycleAlignment angles;
   if (CycleAngles(cycles, angles))
   {
@@ -460,7 +501,10 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
   const BasisSummary basis = SummarizeBasis(r, cycles);
   if (basis.Known)
   {
-    os << "  \"basis\": " << (basis.Shortest ? "\"shortest\"" : "\"paper\"")
+    os << "  \"basis\": "
+       << (basis.Combined      ? "\"combined\""
+              : basis.Shortest ? "\"shortest\""
+                               : "\"paper\"")
        << ",\n  \"basis_optimal\": "
        << (basis.Shortest ? (basis.Optimal ? "true" : "false") : "null")
        << ",\n  \"basis_bound\": ";

@@ -94,6 +94,14 @@ constexpr const char* MinimumMatchingVerified = "MinimumMatchingVerified";
 constexpr const char* FallbackSet = "FallbackSet";
 constexpr const char* MergeReason = "MergeReason";
 
+// --curvature's selection over two metrics (CombinedBasis.h, issue 12).
+/** Field data of the cycles, one value per component with genus: the set returned, 0 the
+ * combined greedy's, 1 the nearer-metric shortest basis, 2 the Euclidean shortest basis
+ * (the fall-back: nothing curvature-aware routed better within the length bound). */
+constexpr const char* CurvatureSelection = "CurvatureSelection";
+/** Cell data: the pool a cycle came from, 0 the Euclidean candidates, 1 the nearer metric's. */
+constexpr const char* CandidateMetric = "CandidateMetric";
+
 // vtkHandleTunnelLoops, vtkRemoveSmallHandles, vtkCutToDisk (issue 13).
 /** Cell data of the loops: HandleTunnel.h's LoopType (0 handle, 1 tunnel, 2 mixed, 3 trivial,
  * -1 unclassified). */

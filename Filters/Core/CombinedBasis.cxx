@@ -228,6 +228,8 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
     return out;
   }
   out.Messages = euclid.Messages;
+  out.BasisOptimal = euclid.BasisOptimal && curved.BasisOptimal;
+  out.BasisBound = std::max(euclid.BasisBound, curved.BasisBound);
   const BasisMetric euclidCost = ComputeBasisMetric(mesh, {}, options.Shortest.WeightEpsilon);
   const BasisMetric curvedCost =
     ComputeBasisMetric(mesh, curvatureWeights, options.Shortest.WeightEpsilon);
@@ -355,6 +357,10 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
       out.Aborted = true;
       return out;
     }
+  }
+  for (const Cycle& cy : out.Cycles)
+  {
+    out.WeightedLength.push_back(curvedSearch.WalkCost(cy));
   }
   return out;
 }

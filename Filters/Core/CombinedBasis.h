@@ -85,6 +85,11 @@ struct CombinedBasisResult
   std::vector<int> Source;        ///< per cycle: 0 Euclidean pool, 1 curvature pool
   std::vector<double> Score;      ///< per cycle, its score
   std::vector<double> RouteAngle; ///< per cycle, degrees in the run's field (NaN: none)
+  /** Per cycle, its length in the curvature-aware metric (the run's basis metric). */
+  std::vector<double> WeightedLength;
+  /** Both shortest bases proven optimal, and the worse of their certified bounds. */
+  bool BasisOptimal = true;
+  double BasisBound = 1.0;
   std::vector<CombinedBasisComponent> Components; ///< valid components with genus > 0
   /** Bad input that stopped the computation (weights, frame size); empty on success. */
   std::string Error;

@@ -7,8 +7,9 @@ independent re-computation from the written cycles (chords 4 edges on against th
 the middle vertex, nearer angle in the tangent plane, weighted by length x anisotropy
 ||k2|-|k1||/(|k1|+|k2|)), lie in [0, 45], and are absent when the run computes no frame;
 --field optimal and --weights nearer (with and without --basis shortest) run and give their
-2g cycles; bad values of the new flags are refused with
-exit status 1.
+2g cycles; --curvature (the combined selection of CombinedBasis.h) gives 2g cycles within 1.25x
+the Euclidean shortest basis's length and reports its choice per component (JSON, text, field
+data); bad values of the new flags are refused with exit status 1.
 """
 import json
 import math
@@ -111,18 +112,53 @@ def main():
     for bad in (["--field", "smooth"], ["--field-alignment", "1.5"], ["--field-alignment", "x"]):
         code, _, stderr = run(os.path.join(DATA, "torus.off"), *bad)
         check(code == 1 and bad[0] in stderr, "%s refused (%s)" % (" ".join(bad), stderr.strip()))
-    # --curvature is --weights nearer --basis shortest (issue 12 item 4): the same cycles.
-    for mesh in ("torus.off", "genus3.off"):
-        runs = []
-        for sets in (["--curvature"], ["--weights", "nearer", "--basis", "shortest"]):
-            code, stdout, stderr = run(os.path.join(DATA, mesh), *sets, "-o",
-                                       os.path.join(TMP, "curvature-flag.vtp"), "--json")
-            check(code == 0, "%s %s: exit 0 (%s)" % (mesh, " ".join(sets), stderr.strip()))
-            runs.append(json.loads(stdout) if code == 0 else {})
-        same = [(c["length"], c["edges"]) for c in runs[0].get("cycles", [])] == \
-            [(c["length"], c["edges"]) for c in runs[1].get("cycles", [])]
-        check(same and runs[0].get("basis") == "shortest" and len(runs[0]["cycles"]) > 0,
-              "%s: --curvature gives the cycles of --weights nearer --basis shortest" % mesh)
+    # --curvature (issue 12 items 3, 4): the greedy over the Euclidean and the nearer-metric
+    # candidates (CombinedBasis.h). 2g cycles, its choice per component in the report and the
+    # file, never longer than 1.25x the Euclidean shortest basis (same tolerance), and that
+    # basis itself when the choice is "euclidean".
+    for mesh, genus in (("torus.off", 1), ("genus3.off", 3)):
+        out = os.path.join(TMP, "curvature-flag.vtp")
+        code, stdout, stderr = run(os.path.join(DATA, mesh), "--curvature", "-o", out, "--json",
+                                   "--force")
+        check(code == 0, "%s --curvature: exit 0 (%s)" % (mesh, stderr.strip()))
+        code2, stdout2, stderr2 = run(os.path.join(DATA, mesh), "--basis", "shortest", "--json")
+        check(code2 == 0, "%s --basis shortest: exit 0 (%s)" % (mesh, stderr2.strip()))
+        if code != 0 or code2 != 0:
+            continue
+        mine, euclid = json.loads(stdout), json.loads(stdout2)
+        check(len(mine["cycles"]) == 2 * genus, "%s --curvature: 2g cycles" % mesh)
+        check(mine.get("basis") == "combined" and mine.get("basis_bound") is None,
+              "%s --curvature: basis combined, no certified bound claimed" % mesh)
+        selection = mine.get("curvature_selection", [])
+        check(len(selection) == 1 and selection[0] in ("combined", "nearer", "euclidean"),
+              "%s --curvature: one selection per component (%s)" % (mesh, selection))
+        total = sum(c["length"] for c in mine["cycles"])
+        shortest = sum(c["length"] for c in euclid["cycles"])
+        check(total <= 1.25 * shortest * (1 + 1e-9),
+              "%s --curvature: length %.6f <= 1.25 x Euclidean shortest %.6f" % (mesh, total,
+                                                                                 shortest))
+        if selection == ["euclidean"]:
+            check(sorted(c["edges"] for c in mine["cycles"]) ==
+                  sorted(c["edges"] for c in euclid["cycles"]),
+                  "%s --curvature fell back: the Euclidean shortest basis" % mesh)
+        route, _ = angles_from_file(out)
+        check(abs(mine["route_angle"] - route) < 1e-6,
+              "%s --curvature: route angle = re-computed" % mesh)
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(out)
+        r.Update()
+        cycles = r.GetOutput()
+        sel = cycles.GetFieldData().GetArray("CurvatureSelection")
+        pools = cycles.GetCellData().GetArray("CandidateMetric")
+        check(sel is not None and sel.GetNumberOfTuples() == 1 and
+              ("combined", "nearer", "euclidean")[int(sel.GetTuple1(0))] == selection[0],
+              "%s: CurvatureSelection field data as reported" % mesh)
+        check(pools is not None and pools.GetNumberOfTuples() == 2 * genus and
+              all(pools.GetTuple1(i) in (0, 1) for i in range(2 * genus)),
+              "%s: CandidateMetric 0/1 per cycle" % mesh)
+        text_code, text, _ = run(os.path.join(DATA, mesh), "--curvature")
+        check(text_code == 0 and "curvature selection per component: " + selection[0] in text,
+              "%s --curvature: text report names the selection" % mesh)
     for bad in (["--curvature", "--merge"], ["--curvature", "--weights", "min"],
                 ["--curvature", "--weights", "min", "--partners", "shortest"]):
         code, _, stderr = run(os.path.join(DATA, "torus.off"), *bad)
@@ -130,7 +166,7 @@ def main():
               "%s refused (%s)" % (" ".join(bad), stderr.strip()))
     code, stdout, _ = run("--help")
     check("--field laplacian|optimal" in stdout and "--field-alignment" in stdout and
-          "min|max|nearer" in stdout,
+          "min|max|nearer" in stdout and "Euclidean and the nearer-metric" in stdout,
           "--help documents --field and --field-alignment")
     print("passed" if not FAILURES else "FAILED: %d failure(s)" % len(FAILURES))
     return 1 if FAILURES else 0
