@@ -4,6 +4,7 @@
 #include "ArrayNames.h"
 #include "Intersection.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
@@ -95,6 +96,23 @@ std::string SeamWarning(
 }
 
 } // namespace
+
+void ReportMessages(vtkAlgorithm* algorithm, const StageMessages& messages)
+{
+  for (const std::string& error : messages.Errors)
+  {
+    vtkErrorWithObjectMacro(algorithm, << error);
+  }
+  ReportWarnings(algorithm, messages);
+}
+
+void ReportWarnings(vtkAlgorithm* algorithm, const StageMessages& messages)
+{
+  for (const std::string& warning : messages.Warnings)
+  {
+    vtkWarningWithObjectMacro(algorithm, << warning);
+  }
+}
 
 StageMessages SurfaceMessages(const PreparedInput& prepared, const OptionNames& names)
 {
@@ -301,6 +319,14 @@ const char* TreeTypeName(TreeKind tree)
 const char* SelectionMethodName(SelectionMethod selection)
 {
   return selection == SelectionMethod::Matroid ? "Matroid" : "RepeatedBridges";
+}
+
+CycleBasisOptions BasisOptionsOf(int method, double shortestTolerance)
+{
+  CycleBasisOptions options;
+  options.Method = static_cast<BasisMethod>(method);
+  options.Shortest.Tolerance = shortestTolerance;
+  return options;
 }
 
 const char* BasisMethodName(BasisMethod method)

@@ -123,14 +123,6 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self)
   return options;
 }
 
-CycleBasisOptions BasisOptions(vtkFundamentalCycles* self)
-{
-  CycleBasisOptions options;
-  options.Method = static_cast<BasisMethod>(self->GetBasisMethod());
-  options.Shortest.Tolerance = self->GetShortestBasisTolerance();
-  return options;
-}
-
 } // namespace
 
 int vtkFundamentalCycles::RequestData(
@@ -177,15 +169,8 @@ int vtkFundamentalCycles::RequestData(
   const std::vector<double> weights =
     TreeWeightsOfArray(pm, this->GetInputArrayToProcess(0, input), options, messages);
   RootMessage(mesh, this->RootPointId, OptionNames(), messages);
-  for (const std::string& error : messages.Errors)
-  {
-    vtkErrorMacro(<< error);
-  }
-  for (const std::string& warning : messages.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
-  const CycleBasisOptions basis = BasisOptions(this);
+  ReportMessages(this, messages);
+  const CycleBasisOptions basis = BasisOptionsOf(this->BasisMethod, this->ShortestBasisTolerance);
   // The basis metric: the same array's weights (its per-edge averages), else WeightMode.
   vtkDataArray* array = this->GetInputArrayToProcess(0, input);
   const std::vector<double> metric = MetricWeightsOfArray(pm, array);
