@@ -28,6 +28,7 @@
 #include "GeneratedMeshes.h"
 #include "ShortestBasis.h"
 #include "SurfaceMesh.h"
+#include "TestChecker.h"
 #include "vtkCurvatureCyclesChain.h"
 #include "vtkCurvatureCyclesConversion.h"
 #include "vtkOFFReader.h"
@@ -51,7 +52,7 @@ using namespace curvaturecycles;
 namespace
 {
 using Walks = std::vector<std::vector<Id>>;
-int Failures = 0;
+testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
 /** The cycles of a chain output as walks of input point ids. */
 Walks WalksOf(vtkPolyData* cycles)
@@ -141,12 +142,9 @@ void Row(const std::string& mesh, const char* field, const char* set, const std:
   const double length = TotalLength(x, walks);
   std::printf("| %s | %s | %s | %zu | %.1f | %.1f | %.3g | %.2f |\n", mesh.c_str(), field, set,
     walks.size(), a.Route.Angle, a.Edge.Angle, length, length / shortest);
-  if (walks.size() != expected)
-  {
-    std::printf(
-      "FAIL: %s %s %s: %zu cycles, not %zu\n", mesh.c_str(), field, set, walks.size(), expected);
-    ++Failures;
-  }
+  Check(walks.size() == expected,
+    mesh + " " + field + " " + set + ": " + std::to_string(walks.size()) + " cycles, not " +
+      std::to_string(expected));
 }
 
 void Measure(const std::string& name, vtkPolyData* input)
@@ -170,7 +168,7 @@ void Measure(const std::string& name, vtkPolyData* input)
     const bool ok = frame.IndexSum + frame.BoundaryIndexSum == capped;
     std::printf("| %s | optimal | (genus 0: no cycles; index sum %lld, Poincare-Hopf %s) |||||\n",
       name.c_str(), frame.IndexSum + frame.BoundaryIndexSum, ok ? "exact" : "FAILED");
-    Failures += ok ? 0 : 1;
+    Check(ok, name + ": Poincare-Hopf of the optimal field");
     return;
   }
   CurvatureFrameOptions raw;
@@ -208,19 +206,14 @@ void Measure(const std::string& name, vtkPolyData* input)
     // chain's weights are NearerSideWeights of its own frame, so the totals must agree.
     const Walks cli = WalksOf(RunSet(input, field, "nearer-cli").Result);
     const double a = TotalLength(soup.Points, WalksOf(nearer)), b = TotalLength(soup.Points, cli);
-    if (!(std::abs(a - b) <= 1e-9 * a))
-    {
-      std::printf("FAIL: %s %s: --weights nearer --basis shortest length %.12g, core %.12g\n",
-        name.c_str(), fieldName, b, a);
-      ++Failures;
-    }
-    if (field == CurvatureFrameOptions::Smoothing::GloballyOptimal &&
-      frame.IndexSum + frame.BoundaryIndexSum != capped)
-    {
-      std::printf("FAIL: %s: Poincare-Hopf, indices sum to %lld, not %lld\n", name.c_str(),
-        frame.IndexSum + frame.BoundaryIndexSum, capped);
-      ++Failures;
-    }
+    Check(std::abs(a - b) <= 1e-9 * a,
+      name + " " + fieldName + ": --weights nearer --basis shortest length against the core's",
+      b - a);
+    Check(field != CurvatureFrameOptions::Smoothing::GloballyOptimal ||
+        frame.IndexSum + frame.BoundaryIndexSum == capped,
+      name + ": Poincare-Hopf, indices sum to " +
+        std::to_string(frame.IndexSum + frame.BoundaryIndexSum) + ", not " +
+        std::to_string(capped));
   }
 }
 
@@ -254,10 +247,10 @@ int main(int argc, char* argv[])
   if (argc < 2 || std::strcmp(argv[1], "--smoke") == 0)
   {
     const testing::MeshCase* animal = testing::FindMeshCase("animal");
+    Check(animal != nullptr, "a generated animal");
     if (animal == nullptr)
     {
-      std::printf("FAIL: no generated animal\n");
-      return 1;
+      return Check.Result("BenchCurvatureBasis");
     }
     Measure("animal", ToPolyData(testing::MakeGeneratedMesh(*animal).Soup));
   }
@@ -274,6 +267,5 @@ int main(int argc, char* argv[])
     name = name.substr(name.find_last_of('/') + 1);
     Measure(name.substr(0, name.find_last_of('.')), reader->GetOutput());
   }
-  std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
-  return Failures ? 1 : 0;
+  return Check.Result("BenchCurvatureBasis");
 }

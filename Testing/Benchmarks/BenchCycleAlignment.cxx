@@ -30,6 +30,7 @@
 #include "Cograph.h"
 #include "EdgeWeighting.h"
 #include "FundamentalCycles.h"
+#include "TestChecker.h"
 
 #include <vtkFieldData.h>
 #include <vtkOBJReader.h>
@@ -229,7 +230,7 @@ int main(int argc, char* argv[])
       surfaces.push_back({ file, ReadMeshFile(data + "/" + file), false });
     }
   }
-  int failures = 0;
+  curvaturecycles::testing::Checker check; // the tests' one checker (Testing/Core/TestChecker.h)
   std::printf("| mesh | faces | length measure | set | cycles | edges | length | guide angle | "
               "nearer angle | worst cycle | exact nearer | classes |\n");
   std::printf("|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
@@ -288,12 +289,9 @@ int main(int argc, char* argv[])
       {
         const SetStats s =
           MeasureAlignment(set.Cycles, frame->GetOutput(), set.How, surface.Analytic);
-        if (s.Cycles != expected || expected == 0)
-        {
-          std::fprintf(stderr, "%s %s: %d cycles, expected %d\n", surface.Name.c_str(), set.Name,
-            s.Cycles, expected);
-          ++failures;
-        }
+        check(s.Cycles == expected && expected != 0,
+          surface.Name + " " + set.Name + ": " + std::to_string(s.Cycles) + " cycles, expected " +
+            std::to_string(expected));
         char exact[32] = "";
         if (surface.Analytic)
         {
@@ -315,5 +313,5 @@ int main(int argc, char* argv[])
     ExplainCandidates(frame->GetOutput(), ArrayNames::MinCurvatureDirection, Epsilon);
     ExplainCandidates(frame->GetOutput(), ArrayNames::MaxCurvatureDirection, Epsilon);
   }
-  return failures == 0 ? 0 : 1;
+  return check.Result("BenchCycleAlignment");
 }

@@ -31,6 +31,7 @@
 #include "MeshFiles.h"
 #include "ShortestBasis.h"
 #include "Surgery.h"
+#include "TestChecker.h"
 #include "TestMeshes.h"
 #include "vtkCutToDisk.h"
 #include "vtkFundamentalCycles.h"
@@ -131,15 +132,7 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
   return pd;
 }
 
-int failures = 0;
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "FAILED: %s\n", what.c_str());
-    ++failures;
-  }
-}
+testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
 /** The cycle stage's input: min-curvature edge weights (Sec. 5 defaults). */
 std::vector<double> MinWeights(const PolygonSoup& soup, const SurfaceMesh& mesh)
@@ -536,6 +529,6 @@ int main(int argc, char* argv[])
   {
     BenchmarkCli(cli, mesh, dir);
   }
-  std::printf("\nchecks: %s\n", failures ? "FAILED" : "pass");
-  return failures ? 1 : 0;
+  std::printf("\n");
+  return Check.Result("BenchLoops checks");
 }

@@ -100,6 +100,7 @@ add_test(NAME Benchmark-MeshReadersSmoke
 # "Curvature-aware bases"). Run by hand on OFF files; the CTest run is the generated animal
 # (2g cycles in every set, Poincare-Hopf of the optimal field).
 add_executable(BenchCurvatureBasis BenchCurvatureBasis.cxx)
+target_include_directories(BenchCurvatureBasis PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Core")
 target_link_libraries(BenchCurvatureBasis PRIVATE CurvatureCycles::Filters CurvatureCycles::Core
   CurvatureCyclesTestMeshes VTK::CommonCore VTK::CommonDataModel)
 target_compile_options(BenchCurvatureBasis PRIVATE ${curvaturecycles_warning_flags})
