@@ -9,10 +9,16 @@ the bottom row, and multi.vtp its top, 51).
 """
 
 import colorsys
+import os
 import sys
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
+
+# The tests' one checker (Testing/Python/checker.py), also under pvpython.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Testing", "Python"))
+from checker import Checker  # noqa: E402
 
 BINS = 36  # hue histogram bins of 10 degrees
 MIN_PIXELS = 40  # a populated bin: a tube seen over a few pixels, not anti-aliasing noise
@@ -40,24 +46,25 @@ def border_pixels(rgb):
 
 
 def main(path, width, height, pairs):
+    check = Checker("CheckCyclesPicture.py")
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
     image = reader.GetOutput()
     dims = image.GetDimensions()
-    if (dims[0], dims[1]) != (width, height):
-        raise AssertionError("%s is %dx%d, expected %dx%d" % (path, dims[0], dims[1], width, height))
+    if not check((dims[0], dims[1]) == (width, height),
+                 "%s is %dx%d, expected %dx%d" % (path, dims[0], dims[1], width, height)):
+        return check.result()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
     cropped = border_pixels(pixels.reshape(height, width, 3))
-    if any(cropped.values()):
-        raise AssertionError("%s crops the model: pixels other than the background on its "
-                             "border %s" % (path, cropped))
+    check(not any(cropped.values()), "%s crops the model: pixels other than the background on "
+          "its border %s" % (path, cropped))
     clusters, counts = hue_clusters(pixels.tolist())
-    if clusters < pairs:
-        raise AssertionError("%s shows tubes in %d hues, expected one per pair (%d); hue "
-                             "histogram %s" % (path, clusters, pairs, counts))
-    print("ok %s: %dx%d, %d hue clusters for %d pairs" % (path, width, height, clusters, pairs))
+    check(clusters >= pairs, "%s shows tubes in %d hues, expected one per pair (%d); hue "
+          "histogram %s" % (path, clusters, pairs, counts))
+    print("%s: %dx%d, %d hue clusters for %d pairs" % (path, width, height, clusters, pairs))
+    return check.result()
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]))
+    sys.exit(main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])))

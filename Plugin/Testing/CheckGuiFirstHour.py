@@ -22,6 +22,11 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+# The tests' one checker (Testing/Python/checker.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Testing", "Python"))
+from checker import Checker  # noqa: E402
+
 ICON_PIXELS = 1500
 TOOLBAR_ROWS = (25, 140)  # below the menu bar, above the docks, at 1024x768
 
@@ -39,42 +44,37 @@ def toolbar_icon_pixels(path):
 
 
 def main(work, status):
-    failures = []
+    check = Checker("CheckGuiFirstHour.py")
     log = open(os.path.join(work, "paraview.log"), errors="replace").read()
-    if status != 0 or "Success =  true" not in log:
-        failures.append("paraview did not play GuiFirstHour.xml to its end (exit status %d; "
-                        "see the log above for the event that failed)" % status)
+    check(status == 0 and "Success =  true" in log,
+          "paraview did not play GuiFirstHour.xml to its end (exit status %d; see the log "
+          "above for the event that failed)" % status)
     pixmaps = [line for line in log.splitlines() if "Could not create pixmap" in line]
-    if pixmaps:
-        failures.append("%d 'Could not create pixmap' lines (install libqt5svg5: "
-                        "Plugin/setup-paraview.sh), first: %s" % (len(pixmaps), pixmaps[0]))
+    check(not pixmaps, "%d 'Could not create pixmap' lines (install libqt5svg5: "
+          "Plugin/setup-paraview.sh), first: %s" % (len(pixmaps), pixmaps[0] if pixmaps else ""))
 
     report_path = os.path.join(work, "gui-checks.json")
     report = json.load(open(report_path)) if os.path.exists(report_path) else {}
     for step in ("cycles", "pairs"):
-        if step not in report:
-            failures.append("GuiFirstHourCheck.py did not run (or failed) for step %s" % step)
+        if not check(step in report,
+                     "GuiFirstHourCheck.py did not run (or failed) for step %s" % step):
             continue
-        failures += ["%s: %s" % (step, f) for f in report[step]["failures"]]
+        for failure in report[step]["failures"]:
+            check(False, "%s: %s" % (step, failure))
         print("step %s: colour pixels per value %s" % (step, report[step]["colour_pixels"]))
 
     screen = os.path.join(work, "screen-pairs.png")
-    if not os.path.exists(screen):
-        failures.append("no picture of the screen (%s)" % screen)
-    else:
+    if check(os.path.exists(screen), "no picture of the screen (%s)" % screen):
         icons = toolbar_icon_pixels(screen)
         print("toolbar icon pixels in %s: %d (at least %d)" % (screen, icons, ICON_PIXELS))
-        if icons < ICON_PIXELS:
-            failures.append("the toolbars show %d icon pixels, expected at least %d: blank "
-                            "icons (Qt's SVG plugin, libqt5svg5, missing?)" % (icons, ICON_PIXELS))
+        check(icons >= ICON_PIXELS, "the toolbars show %d icon pixels, expected at least %d: "
+              "blank icons (Qt's SVG plugin, libqt5svg5, missing?)" % (icons, ICON_PIXELS))
 
-    for failure in failures:
-        print("FAIL " + failure)
-    if failures:
-        sys.exit(1)
-    print("ok: the GUI shows the surface, the cycles coloured by CycleId and the pairs by "
-          "PairId as tubes, no per-edge wireframe, and its icons")
+    if not check.failures:
+        print("the GUI shows the surface, the cycles coloured by CycleId and the pairs by "
+              "PairId as tubes, no per-edge wireframe, and its icons")
+    return check.result()
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], int(sys.argv[2]))
+    sys.exit(main(sys.argv[1], int(sys.argv[2])))

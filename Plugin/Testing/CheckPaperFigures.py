@@ -13,6 +13,11 @@ import numpy
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+# The tests' one checker (Testing/Python/checker.py), also under pvpython.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Testing", "Python"))
+from checker import Checker  # noqa: E402
+
 FIGURES = {"fig1_cycles.png": 1, "fig2_decomposition.png": 2, "fig6_merged.png": 3,
            "fig7_fields.png": 3}
 MIN_MODEL = 0.05  # fraction of a panel's pixels that differ from the white background
@@ -20,8 +25,6 @@ MIN_COLOURED = 300  # pixels of saturation above 0.4 (the surface and its shadin
 
 
 def read(path):
-    if not os.path.isfile(path):
-        raise AssertionError("%s was not written" % path)
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
@@ -32,12 +35,15 @@ def read(path):
 
 
 def main(folder, width, height):
+    check = Checker("CheckPaperFigures.py")
     for name, panels in FIGURES.items():
         path = os.path.join(folder, name)
+        if not check(os.path.isfile(path), "%s was not written" % path):
+            continue
         w, h, rgb = read(path)
-        if (w, h) != (panels * width, height):
-            raise AssertionError("%s is %dx%d, expected %d panels of %dx%d" % (path, w, h, panels,
-                                                                                width, height))
+        if not check((w, h) == (panels * width, height), "%s is %dx%d, expected %d panels of "
+                     "%dx%d" % (path, w, h, panels, width, height)):
+            continue
         for k in range(panels):
             panel = rgb[:, k * width:(k + 1) * width]
             model = numpy.mean(numpy.any(panel < 0.97, axis=2))
@@ -45,15 +51,14 @@ def main(folder, width, height):
             saturation = numpy.where(high > 0, (high - low) / numpy.maximum(high, 1e-9), 0)
             coloured = int(numpy.sum((saturation > 0.4) & (high > 0.25)))
             colours = len(numpy.unique(panel.reshape(-1, 3), axis=0))
-            if model < MIN_MODEL or colours < 2:
-                raise AssertionError("%s panel %d is blank: model on %.1f%% of it, %d colours"
-                                     % (path, k + 1, 100 * model, colours))
-            if coloured < MIN_COLOURED:
-                raise AssertionError("%s panel %d shows no coloured marks (%d pixels)"
-                                     % (path, k + 1, coloured))
-            print("ok %s panel %d: model %.0f%%, %d coloured pixels, %d colours"
+            check(model >= MIN_MODEL and colours >= 2, "%s panel %d is blank: model on %.1f%% of "
+                  "it, %d colours" % (path, k + 1, 100 * model, colours))
+            check(coloured >= MIN_COLOURED, "%s panel %d shows no coloured marks (%d pixels)"
+                  % (path, k + 1, coloured))
+            print("%s panel %d: model %.0f%%, %d coloured pixels, %d colours"
                   % (name, k + 1, 100 * model, coloured, colours))
+    return check.result()
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]))
+    sys.exit(main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3])))

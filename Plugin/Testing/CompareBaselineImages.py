@@ -28,10 +28,13 @@ import sys
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
+# The tests' one checker (Testing/Python/checker.py), also under pvpython.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Testing", "Python"))
+from checker import Checker  # noqa: E402
+
 
 def read(path):
-    if not os.path.isfile(path):
-        raise AssertionError("%s is missing" % path)
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
@@ -39,15 +42,18 @@ def read(path):
 
 
 def compare(test_path, baseline_path, threshold):
-    """The thresholded error of test_path against baseline_path; writes the difference image
-    and returns None when the error exceeds the threshold or the sizes differ."""
+    """What is wrong with test_path against baseline_path ("" when its thresholded error is
+    within the threshold): a missing file, another size, or the error, with the difference
+    image written."""
+    for path in (test_path, baseline_path):
+        if not os.path.isfile(path):
+            return "%s is missing" % path
     test, baseline = read(test_path), read(baseline_path)
     test_size = test.GetOutput().GetDimensions()[:2]
     baseline_size = baseline.GetOutput().GetDimensions()[:2]
     if test_size != baseline_size:
-        print("FAIL %s is %dx%d, its baseline %s is %dx%d"
-              % (test_path, test_size[0], test_size[1], baseline_path, *baseline_size))
-        return None
+        return "%s is %dx%d, its baseline %s is %dx%d" % (test_path, test_size[0], test_size[1],
+                                                           baseline_path, *baseline_size)
     difference = vtkImageDifference()
     difference.SetInputConnection(test.GetOutputPort())
     difference.SetImageConnection(baseline.GetOutputPort())
@@ -55,9 +61,9 @@ def compare(test_path, baseline_path, threshold):
     error = difference.GetThresholdedError()
     print('<DartMeasurement name="ImageError" type="numeric/double">%f</DartMeasurement>' % error)
     if error <= threshold:
-        print("ok %s: image error %.3f (threshold %g)" % (os.path.basename(test_path), error,
-                                                         threshold))
-        return error
+        print("%s: image error %.3f (threshold %g)" % (os.path.basename(test_path), error,
+                                                      threshold))
+        return ""
     diff_path = os.path.splitext(test_path)[0] + ".diff.png"
     writer = vtkPNGWriter()
     writer.SetInputConnection(difference.GetOutputPort())
@@ -67,9 +73,8 @@ def compare(test_path, baseline_path, threshold):
                        ("DifferenceImage", diff_path)):
         print('<DartMeasurementFile name="%s" type="image/png">%s</DartMeasurementFile>'
               % (name, path))
-    print("FAIL %s differs from %s: image error %.3f > threshold %g (difference image %s)"
-          % (test_path, baseline_path, error, threshold, diff_path))
-    return None
+    return "%s differs from %s: image error %.3f > threshold %g (difference image %s)" % (
+        test_path, baseline_path, error, threshold, diff_path)
 
 
 def main():
@@ -80,14 +85,13 @@ def main():
     parser.add_argument("names", nargs="+", help="file names present in both folders")
     parser.add_argument("--threshold", type=float, default=10.0)
     args = parser.parse_args()
-    failed = [name for name in args.names
-              if compare(os.path.join(args.folder, name), os.path.join(args.baselines, name),
-                         args.threshold) is None]
-    if failed:
-        print("%d of %d figures differ from their baselines: %s"
-              % (len(failed), len(args.names), ", ".join(failed)))
-        sys.exit(1)
+    check = Checker("CompareBaselineImages.py")
+    for name in args.names:
+        failure = compare(os.path.join(args.folder, name), os.path.join(args.baselines, name),
+                          args.threshold)
+        check(not failure, failure)
+    return check.result()
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -24,6 +24,7 @@ ring fewer than vtkCurvatureFrame::GetRequiredGhostLevels()). CTest fails the ru
 
 import argparse
 import json
+import os
 import sys
 import time
 
@@ -31,6 +32,11 @@ import paraview.simple
 from paraview import servermanager as sm
 from paraview.simple import LoadPlugin, OpenDataFile
 from vtkmodules.vtkCommonCore import vtkIdList
+
+# The tests' one checker (Testing/Python/checker.py), also under pvbatch.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "Testing", "Python"))
+from checker import Checker  # noqa: E402
 
 MESHES = {"genus3.off": 6, "multi.vtp": 6}  # mesh -> number of cycles (2g)
 FRAME_ARRAYS = ("Normals", "MinCurvatureDirection", "MaxCurvatureDirection", "MinCurvature",
@@ -162,61 +168,53 @@ def compare_values(what, got, serial):
                    % (what, bad, TOLERANCE, worst, first) if bad else None)
 
 
-def compare_cycles(layout, got, serial, failures):
+def compare_cycles(layout, got, serial, check):
     for key in ("cycles", "genus", "paired", "perfect_matching"):
-        if got[key] != serial[key]:
-            failures.append("%s: %s is %s, serially %s" % (layout, key, got[key], serial[key]))
-    if len(got["lengths"]) != len(serial["lengths"]) or any(
-            abs(a - b) > TOLERANCE for a, b in zip(got["lengths"], serial["lengths"])):
-        failures.append("%s: lengths %s, serially %s" % (layout, got["lengths"], serial["lengths"]))
+        check(got[key] == serial[key], "%s: %s is %s, serially %s" % (layout, key, got[key],
+                                                                     serial[key]))
+    check(len(got["lengths"]) == len(serial["lengths"]) and all(
+        abs(a - b) <= TOLERANCE for a, b in zip(got["lengths"], serial["lengths"])),
+        "%s: lengths %s, serially %s" % (layout, got["lengths"], serial["lengths"]))
     for c, (a, b) in enumerate(zip(got["sequences"], serial["sequences"])):
-        if a != b:
-            failures.append("%s: cycle %d has other vertices (%d vs %d serially)"
-                            % (layout, c, len(a), len(b)))
+        check(a == b, "%s: cycle %d has other vertices (%d vs %d serially)"
+              % (layout, c, len(a), len(b)))
 
 
-def check_serial(results):
-    failures = []
+def check_serial(results, check):
     for mesh, count in MESHES.items():
         for layout in ("rank0", "distributed"):
             r = results["%s %s" % (mesh, layout)]
-            if r["cycles"] != count:
-                failures.append("serial %s %s: %d cycles, expected %d"
-                                % (mesh, layout, r["cycles"], count))
+            check(r["cycles"] == count, "serial %s %s: %d cycles, expected %d"
+                  % (mesh, layout, r["cycles"], count))
         # The global ids follow the reader's numbering, so both layouts agree serially.
         compare_cycles("serial %s distributed vs rank0" % mesh, results["%s distributed" % mesh],
-                       results["%s rank0" % mesh], failures)
-    return failures
+                       results["%s rank0" % mesh], check)
 
 
-def check_parallel(results, reference, ranks):
-    failures = []
+def check_parallel(results, reference, ranks, check):
     measured = {}
     for layout, got in results.items():
         serial = reference[layout]
-        compare_cycles("%d ranks, %s" % (ranks, layout), got, serial, failures)
+        compare_cycles("%d ranks, %s" % (ranks, layout), got, serial, check)
         if "frame" not in got:
             continue
         counts = got["frame_points_per_rank"]
         measured[layout] = {"frame points per rank": counts,
                             "surface points": got["surface_unique_points"]}
-        if sorted(counts) != [str(r) for r in range(ranks)]:
-            failures.append("%s: frame output on ranks %s, expected every one of %d"
-                            % (layout, sorted(counts), ranks))
+        check(sorted(counts) == [str(r) for r in range(ranks)],
+              "%s: frame output on ranks %s, expected every one of %d"
+              % (layout, sorted(counts), ranks))
         for r, n in counts.items():
-            if n >= got["surface_unique_points"]:
-                failures.append("%s: rank %s holds %d frame points, the whole surface has %d: "
-                                "not a piece" % (layout, r, n, got["surface_unique_points"]))
+            check(n < got["surface_unique_points"], "%s: rank %s holds %d frame points, the "
+                  "whole surface has %d: not a piece" % (layout, r, n,
+                                                         got["surface_unique_points"]))
         for what in ("frame", "weights"):
-            if len(got[what]) != len(serial[what]):
-                failures.append("%s: %s on %d ids, serially %d"
-                                % (layout, what, len(got[what]), len(serial[what])))
+            check(len(got[what]) == len(serial[what]), "%s: %s on %d ids, serially %d"
+                  % (layout, what, len(got[what]), len(serial[what])))
             worst, failure = compare_values("%s %s" % (layout, what), got[what], serial[what])
             measured[layout]["max |%s - serial|" % what] = worst
-            if failure:
-                failures.append(failure)
+            check(not failure, failure)
     print(json.dumps(measured, sort_keys=True))
-    return failures
 
 
 def main():
@@ -228,9 +226,10 @@ def main():
     parser.add_argument("--ranks", type=int, default=1, help="ranks the run must have")
     args = parser.parse_args()
 
+    check = Checker("TestPluginMPI.py")
     ranks = sm.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    if ranks != args.ranks:
-        raise AssertionError("running on %d ranks, expected %d" % (ranks, args.ranks))
+    if not check(ranks == args.ranks, "running on %d ranks, expected %d" % (ranks, args.ranks)):
+        return check.result()
     LoadPlugin(args.plugin, remote=False)
     results = run(args.data)
     print(json.dumps({k: {n: v for n, v in r.items()
@@ -240,14 +239,12 @@ def main():
     if args.write:
         with open(args.write, "w") as f:
             json.dump(results, f)
-        failures = check_serial(results)
+        check_serial(results, check)
     else:
         with open(args.compare) as f:
             reference = json.load(f)
-        failures = check_parallel(results, reference, ranks)
-    for failure in failures:
-        print("FAIL " + failure)
-    return 1 if failures else 0
+        check_parallel(results, reference, ranks, check)
+    return check.result()
 
 
 if __name__ == "__main__":

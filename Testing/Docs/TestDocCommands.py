@@ -51,6 +51,10 @@ import time
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+# The tests' one checker (Testing/Python/checker.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from checker import Checker  # noqa: E402
+
 DOCUMENTS = ["README.md", "Plugin/README.md"]
 SKIP = re.compile(r"<!--\s*doc-test:\s*skip:\s*(.*?)\s*-->")
 FENCE = re.compile(r"^```\s*([\w+-]*)\s*$")
@@ -336,6 +340,7 @@ def main():
     pictures = make_scratch(source, build, scratch)
     env = environment(scratch, build)
 
+    check = Checker("TestDocCommands.py")
     ran, skipped, failed = 0, [], []
     for document in [args.only] if args.only else DOCUMENTS:
         with open(os.path.join(source, document)) as f:
@@ -349,9 +354,9 @@ def main():
                 skipped.append((block, "--no-plugin"))
                 print("SKIP %s: needs the ParaView plugin (--no-plugin)" % block.where())
                 continue
-            if block.needs_plugin() and not os.path.exists(os.path.join(build, PLUGIN)):
-                print("FAIL %s: needs the ParaView plugin, which is not built (%s): run "
-                      "ctest -R ParaViewPlugin, or pass --no-plugin" % (block.where(), PLUGIN))
+            if not check(not block.needs_plugin() or os.path.exists(os.path.join(build, PLUGIN)),
+                         "%s: needs the ParaView plugin, which is not built (%s): run ctest -R "
+                         "ParaViewPlugin, or pass --no-plugin" % (block.where(), PLUGIN)):
                 failed.append(block)
                 continue
             first = block.text.strip().splitlines()[0] if block.text.strip() else ""
@@ -362,11 +367,12 @@ def main():
             ran += 1
             print("     %.1f s" % (time.time() - began))
             for failure in failures:
-                print("FAIL %s: %s" % (block.where(), failure))
+                check(False, "%s: %s" % (block.where(), failure))
             if failures:
                 failed.append(block)
     print("%d blocks run, %d skipped, %d failed" % (ran, len(skipped), len(failed)))
-    return 1 if failed or ran == 0 else 0
+    check(ran > 0, "no block ran")
+    return check.result()
 
 
 if __name__ == "__main__":

@@ -20,7 +20,8 @@ class Checker:
         """Keeps `what` as a failure when `ok` is false; returns `ok`."""
         if not ok:
             self.failures.append(what)
-            print("FAILED:", what, file=sys.stderr)
+            sys.stdout.flush()  # so that the line stays after what was printed before it
+            print("FAILED:", what, file=sys.stderr, flush=True)
         return bool(ok)
 
     def result(self):
