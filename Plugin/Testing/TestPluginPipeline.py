@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from checker import Checker  # noqa: E402
 
 # Mesh, genus of each component (sorted), whether it has boundary loops; see
-# Testing/Data/make_test_meshes.py for how each was made.
+# Testing/Meshes/make_test_meshes.py for how each was made.
 MESHES = [
     ("torus.off", [1], False),
     ("genus3.off", [3], False),

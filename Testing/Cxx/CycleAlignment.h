@@ -244,7 +244,7 @@ inline vtkSmartPointer<vtkPolyData> AnalyticTorus(int nu = 150, int nv = 50)
 }
 
 /** The same torus as an isosurface of its distance function (flying edges on a grid of
- * `spacing`, as Testing/Data/make_test_meshes.py makes torus.off), points then projected
+ * `spacing`, as Testing/Meshes/make_test_meshes.py makes torus.off), points then projected
  * exactly onto the torus: an irregular triangulation with no edge direction favoured, and
  * exact principal directions (parallels and meridians). */
 inline vtkSmartPointer<vtkPolyData> AnalyticIsoTorus(double spacing = 0.08)

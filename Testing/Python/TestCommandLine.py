@@ -54,11 +54,14 @@ check(sum(c["length"] for c in json.loads(stdout)["cycles"]) <= raw + 1e-9, "tig
 bad_off = os.path.join(TMP, "truncated.off")
 with open(bad_off, "w") as f:
     f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+unknown = os.path.join(TMP, "points.xyz")
+with open(unknown, "w") as f:
+    f.write("0 0 0\n")
 for args, reason in (((os.path.join(TMP, "missing.off"),), "cannot open"),
                      ((bad_off,), "file ends after 2 of 3 vertices"),
                      ((os.path.join(DATA, "torus.off"), "--bogus"), "unknown option"),
                      ((os.path.join(DATA, "torus.off"), "--tree", "dfs"), "bad value"),
-                     ((os.path.join(DATA, "make_test_meshes.py"),), "unknown file type")):
+                     ((unknown,), "unknown file type")):
     rc, stdout, stderr = run(*args)
     check(rc == 1 and len(stderr.strip().splitlines()) == 1 and reason in stderr,
           "%s: exit 1 with one line naming '%s' (rc %d, %r)" % (args, reason, rc, stderr))

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerates the bundled test meshes in this folder (run with Debian's /usr/bin/python3).
+"""Regenerates the bundled test meshes of Testing/Data (run with Debian's /usr/bin/python3).
 
 Each mesh is an isosurface of a smooth implicit function (so its topology is known), made
 with VTK's flying edges, and written in one of the formats the command line reads:
@@ -12,7 +12,7 @@ with VTK's flying edges, and written in one of the formats the command line read
   quads.vtp    a quad-mesh torus (genus 1)
   multi.vtp    torus, sphere and genus-2 surface side by side (3 components: 1, 0, 2)
 
-    /usr/bin/python3 Testing/Data/make_test_meshes.py Testing/Data
+    /usr/bin/python3 Testing/Meshes/make_test_meshes.py Testing/Data
 """
 import math
 import os
@@ -153,4 +153,5 @@ def main(folder):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__)))
+    main(sys.argv[1] if len(sys.argv) > 1
+         else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data"))
