@@ -29,6 +29,7 @@
 #include "GeneratedMeshes.h"
 #include "ShortestBasis.h"
 #include "SurfaceMesh.h"
+#include "TestChecker.h"
 #include "vtkCurvatureCyclesChain.h"
 #include "vtkCurvatureCyclesConversion.h"
 #include "vtkOFFReader.h"
@@ -56,7 +57,6 @@ using namespace curvaturecycles;
 namespace
 {
 using Walks = std::vector<std::vector<Id>>;
-int Failures = 0;
 /** AngleWeight of each combined set measured (--combined W1,W2,..; default: the core's). */
 std::vector<double> CombinedWeights{ CombinedBasisOptions().AngleWeight };
 /** Per field and set: route angle / that of the Euclidean shortest basis, and length ratio. */
@@ -67,6 +67,7 @@ struct Ratios
 };
 std::map<std::string, Ratios> Summary;
 double ShortestRoute = 0.0;
+testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
 /** The cycles of a chain output as walks of input point ids. */
 Walks WalksOf(vtkPolyData* cycles)
@@ -178,12 +179,9 @@ void Row(const std::string& mesh, const char* field, const std::string& set,
   r.Length.push_back(length / shortest);
   r.Merges += note == "mixed" || note == "fell back" ? 1 : 0;
   r.Mixed += note == "mixed" ? 1 : 0;
-  if (walks.size() != expected)
-  {
-    std::printf("FAIL: %s %s %s: %zu cycles, not %zu\n", mesh.c_str(), field, set.c_str(),
-      walks.size(), expected);
-    ++Failures;
-  }
+  Check(walks.size() == expected,
+    mesh + " " + field + " " + set + ": " + std::to_string(walks.size()) + " cycles, not " +
+      std::to_string(expected));
 }
 
 /** The combined greedy (CombinedBasis.h) with each AngleWeight asked, exact bases. */
@@ -216,11 +214,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     char set[64];
     std::snprintf(set, sizeof(set), "combined-%g", weight);
     Row(name, fieldName, set, x, reference, walks, shortest, generators, note);
-    if (!combined.Error.empty())
-    {
-      std::printf("FAIL: %s %s %s: %s\n", name.c_str(), fieldName, set, combined.Error.c_str());
-      ++Failures;
-    }
+    Check(combined.Error.empty(), name + " " + fieldName + " " + set + ": " + combined.Error);
   }
 }
 
@@ -245,7 +239,7 @@ void Measure(const std::string& name, vtkPolyData* input)
     const bool ok = frame.IndexSum + frame.BoundaryIndexSum == capped;
     std::printf("| %s | optimal | (genus 0: no cycles; index sum %lld, Poincare-Hopf %s) |||||\n",
       name.c_str(), frame.IndexSum + frame.BoundaryIndexSum, ok ? "exact" : "FAILED");
-    Failures += ok ? 0 : 1;
+    Check(ok, name + ": Poincare-Hopf of the optimal field");
     return;
   }
   CurvatureFrameOptions raw;
@@ -285,19 +279,14 @@ void Measure(const std::string& name, vtkPolyData* input)
     // chain's weights are NearerSideWeights of its own frame, so the totals must agree.
     const Walks cli = WalksOf(RunSet(input, field, "nearer-cli").Result);
     const double a = TotalLength(soup.Points, WalksOf(nearer)), b = TotalLength(soup.Points, cli);
-    if (!(std::abs(a - b) <= 1e-9 * a))
-    {
-      std::printf("FAIL: %s %s: --weights nearer --basis shortest length %.12g, core %.12g\n",
-        name.c_str(), fieldName, b, a);
-      ++Failures;
-    }
-    if (field == CurvatureFrameOptions::Smoothing::GloballyOptimal &&
-      frame.IndexSum + frame.BoundaryIndexSum != capped)
-    {
-      std::printf("FAIL: %s: Poincare-Hopf, indices sum to %lld, not %lld\n", name.c_str(),
-        frame.IndexSum + frame.BoundaryIndexSum, capped);
-      ++Failures;
-    }
+    Check(std::abs(a - b) <= 1e-9 * a,
+      name + " " + fieldName + ": --weights nearer --basis shortest length against the core's",
+      b - a);
+    Check(field != CurvatureFrameOptions::Smoothing::GloballyOptimal ||
+        frame.IndexSum + frame.BoundaryIndexSum == capped,
+      name + ": Poincare-Hopf, indices sum to " +
+        std::to_string(frame.IndexSum + frame.BoundaryIndexSum) + ", not " +
+        std::to_string(capped));
   }
 }
 
@@ -348,10 +337,10 @@ int main(int argc, char* argv[])
   if (argc <= first || std::strcmp(argv[first], "--smoke") == 0)
   {
     const testing::MeshCase* animal = testing::FindMeshCase("animal");
+    Check(animal != nullptr, "a generated animal");
     if (animal == nullptr)
     {
-      std::printf("FAIL: no generated animal\n");
-      return 1;
+      return Check.Result("BenchCurvatureBasis");
     }
     Measure("animal", ToPolyData(testing::MakeGeneratedMesh(*animal).Soup));
   }
@@ -385,6 +374,5 @@ int main(int argc, char* argv[])
     std::printf("| %s | %.2f | %.2f | %d/%zu | %.2f | %.2f | %d/%d |\n", set.c_str(), mean, worst,
       within, r.Route.size(), length, longest, r.Mixed, r.Merges);
   }
-  std::printf("%s: %d failure(s)\n", Failures ? "FAILED" : "passed", Failures);
-  return Failures ? 1 : 0;
+  return Check.Result("BenchCurvatureBasis");
 }
