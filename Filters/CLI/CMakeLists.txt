@@ -4,7 +4,9 @@ add_executable(curvature-cycles
   CliOptions.cxx
   CliReport.cxx
   InputChecks.cxx
-  CliRender.cxx)
+  CliRender.cxx
+  # Large arrays on transparent huge pages (issue 16): the executable's operator new.
+  ${CMAKE_SOURCE_DIR}/Filters/Core/HugePageNew.cxx)
 # RenderingFreeType: the view names on the panels of --png pictures (CliRender.cxx).
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingFreeType)
 target_link_libraries(curvature-cycles PRIVATE

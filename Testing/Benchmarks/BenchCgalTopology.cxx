@@ -11,12 +11,16 @@
 // This project: BuildSurfaceMesh (connectivity, timed apart) and ComputeFundamentalCycles
 // with edge-length weights (the 2g cycles, the command line's defaults).
 //
-// Usage: BenchCgalTopology [--mesh NAME]... [--off FILE]... [--cgal-only]
+// Usage: BenchCgalTopology [--mesh NAME]... [--off FILE]... [--cgal-only | --ours-only]
 //   (default: genus4 genus100 genus1000). --off reads an OFF file (e.g. make-test-mesh
 //   bracket-486k), so that the whole process can be timed against curvature-cycles on the
 //   same file (issue 11); --cgal-only skips this project's side (its columns print 0);
 //   --global queries CGAL's global shortest non-contractible cycle instead of the one
-//   through a base point.
+//   through a base point; --ours-only skips CGAL's side (for profiling ours). After the
+//   table, the stages of our cycle stage (tree, cograph, lengths, selection, extraction)
+//   as the core times them. The program is linked with Filters/Core/HugePageNew.cxx, as
+//   curvature-cycles is, so both sides run on the same allocator (huge pages for large
+//   blocks); CURVATURECYCLES_HUGE_PAGES=0 turns that off for both.
 // Single-threaded on both sides. Prints a Markdown table: wall ms (CPU ms).
 //
 //        BenchCgalTopology --process FILE
@@ -163,6 +167,7 @@ int main(int argc, char* argv[])
 {
   std::vector<std::string> names;
   bool cgalOnly = false;
+  bool oursOnly = false;
   bool global = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -172,6 +177,7 @@ int main(int argc, char* argv[])
       names.push_back((arg == "--off" ? "off:" : "") + std::string(argv[++i]));
     }
     cgalOnly = cgalOnly || arg == "--cgal-only";
+    oursOnly = oursOnly || arg == "--ours-only";
     global = global || arg == "--global";
     if (arg == "--process" && i + 1 < argc)
     {
@@ -187,31 +193,37 @@ int main(int argc, char* argv[])
               "cycle stage (2g cycles) | reduced map / cycle stage | reduced map / (connectivity "
               "+ cycle stage) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   int status = 0;
+  std::string stages;
   for (const std::string& name : names)
   {
     const BenchMesh bm =
       name.rfind("off:", 0) == 0 ? ReadOffMesh(name.substr(4)) : MakeBenchMesh(name);
-    Mesh cgal;
-    const double build = Ms([&] { cgal = ToCgal(bm.Soup); });
-    const double cBuild = LastCpu;
-    Topology topology(cgal);
-    const double reduced = Ms([&] { topology.compute_minimal_quadrangulation(false); });
-    const double cReduced = LastCpu;
-    const double representation =
-      Ms([&] { topology.compute_shortest_non_contractible_cycle_representation(false); });
-    const double cRepr = LastCpu;
+    double build = 0, cBuild = 0, reduced = 0, cReduced = 0, representation = 0, cRepr = 0,
+           query = 0, cQuery = 0;
     std::size_t cycleEdges = 0;
-    const CGAL::Surface_mesh_topology::Euclidean_length_weight_functor<Mesh> length(cgal);
-    const double query = Ms(
-      [&]
-      {
-        const auto cycle = global
-          ? topology.compute_shortest_non_contractible_cycle(length)
-          : topology.compute_shortest_non_contractible_cycle_with_base_point(
-              *cgal.halfedges().begin(), length);
-        cycleEdges = cycle.length();
-      });
-    const double cQuery = LastCpu;
+    if (!oursOnly)
+    {
+      Mesh cgal;
+      build = Ms([&] { cgal = ToCgal(bm.Soup); });
+      cBuild = LastCpu;
+      Topology topology(cgal);
+      reduced = Ms([&] { topology.compute_minimal_quadrangulation(false); });
+      cReduced = LastCpu;
+      representation =
+        Ms([&] { topology.compute_shortest_non_contractible_cycle_representation(false); });
+      cRepr = LastCpu;
+      const CGAL::Surface_mesh_topology::Euclidean_length_weight_functor<Mesh> length(cgal);
+      query = Ms(
+        [&]
+        {
+          const auto cycle = global
+            ? topology.compute_shortest_non_contractible_cycle(length)
+            : topology.compute_shortest_non_contractible_cycle_with_base_point(
+                *cgal.halfedges().begin(), length);
+          cycleEdges = cycle.length();
+        });
+      cQuery = LastCpu;
+    }
 
     if (cgalOnly)
     {
@@ -235,10 +247,19 @@ int main(int argc, char* argv[])
     CycleSet set;
     const double cycles = Ms([&] { set = ComputeFundamentalCycles(mesh, weights, options); });
     const double cCycles = LastCpu;
-    if (static_cast<int>(set.Cycles.size()) != 2 * bm.Genus || cycleEdges == 0)
+    if (static_cast<int>(set.Cycles.size()) != 2 * bm.Genus || (cycleEdges == 0 && !oursOnly))
     {
       status = 1;
     }
+    stages += "- " + bm.Name + ", our cycle stage, wall ms (CPU ms):";
+    for (const StageTime& t : set.Times)
+    {
+      char cell[96];
+      std::snprintf(
+        cell, sizeof cell, " %s %.0f (%.0f)", t.Name.c_str(), 1e3 * t.Seconds, 1e3 * t.CpuSeconds);
+      stages += cell;
+    }
+    stages += "\n";
     std::printf("| %s | %d | %.0f (%.0f) | %.0f (%.0f) | %.0f (%.0f) | %.1f (%.1f), %zu edges | "
                 "%.0f (%.0f) | %.0f (%.0f) | %.1fx (%.1fx) | %.1fx (%.1fx) |\n",
       bm.Name.c_str(), bm.Soup.NumberOfFaces(), build, cBuild, reduced, cReduced, representation,
@@ -246,5 +267,6 @@ int main(int argc, char* argv[])
       cReduced / cCycles, reduced / (connectivity + cycles), cReduced / (cConn + cCycles));
     std::fflush(stdout);
   }
+  std::printf("\n%s", stages.c_str());
   return status;
 }

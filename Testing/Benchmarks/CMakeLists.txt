@@ -45,7 +45,9 @@ add_test(NAME Benchmark-PipelineSmoke COMMAND BenchPipeline --smoke)
 # Debian's libcgal-dev is installed. Run by hand; no CTest entry (it only prints timings).
 find_package(CGAL QUIET)
 if (CGAL_FOUND)
-  add_executable(BenchCgalTopology BenchCgalTopology.cxx)
+  # HugePageNew.cxx: the allocator of curvature-cycles, for both sides (see the program).
+  add_executable(BenchCgalTopology BenchCgalTopology.cxx
+    "${CMAKE_SOURCE_DIR}/Filters/Core/HugePageNew.cxx")
   target_link_libraries(BenchCgalTopology PRIVATE CurvatureCycles::Core CurvatureCyclesTestMeshes CGAL::CGAL)
 endif ()
 

@@ -44,3 +44,10 @@ foreach (test IN ITEMS TestHandleTunnel TestSurgery)
   target_compile_options(${test} PRIVATE ${curvaturecycles_warning_flags})
   add_test(NAME Core-${test} COMMAND ${test})
 endforeach ()
+
+# The executable's operator new of Filters/Core/HugePageNew.cxx (issue 16), linked into
+# this test as it is into curvature-cycles.
+add_executable(TestHugePageNew TestHugePageNew.cxx "${CMAKE_SOURCE_DIR}/Filters/Core/HugePageNew.cxx")
+target_link_libraries(TestHugePageNew PRIVATE CurvatureCycles::Core)
+target_compile_options(TestHugePageNew PRIVATE ${curvaturecycles_warning_flags})
+add_test(NAME Core-TestHugePageNew COMMAND TestHugePageNew)
