@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="CurvatureCycles" class="vtkCurvatureCycles" label="Curvature Cycles (all steps)">
+    <SourceProxy name="CurvatureCycles" class="vtkPVCurvatureCycles" label="Curvature Cycles (all steps)">
       <Documentation
         long_help="The whole pipeline of Curvature Aware Fundamental Cycles in one filter: curvature frame, edge weights, fundamental cycles and the min + max merge (Sec. 3-5), on a surface prepared once."
         short_help="Curvature-aligned fundamental cycles, frame to merged basis, in one filter.">
@@ -285,6 +285,10 @@
       <Hints>
         <!-- The cycles are lines on the surface: keep the surface visible. -->
         <Visibility replace_input="0"/>
+        <!-- The cycles as thick tubes (CurvatureCyclesRepresentation.xml), coloured by PairId,
+             or CycleId for a single unpaired set (the active scalars that vtkPVCurvatureCycles
+             sets), as Cycle Pairing's and Fundamental Cycles'. -->
+        <Representation view="RenderView" type="CurvatureCyclesRepresentation" port="0"/>
         <!-- One line per mesh edge would bury the cycles: shown on demand only (eye icon). -->
         <View type="None" port="1"/>
       </Hints>

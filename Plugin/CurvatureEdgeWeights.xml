@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="CurvatureEdgeWeights" class="vtkCurvatureEdgeWeights"
+    <SourceProxy name="CurvatureEdgeWeights" class="vtkPVCurvatureEdgeWeights"
                  label="Curvature Edge Weights">
       <Documentation
         long_help="Weight every polygon side by its angle to a curvature line field (Sec. 5 of Curvature Aware Fundamental Cycles)."
@@ -31,9 +31,28 @@
         </Documentation>
       </InputProperty>
 
-      <!-- The direction is chosen as an array, not with vtkCurvatureEdgeWeights::SetDirection:
-           SetDirection only selects input array 0, and two properties writing the same
-           selection would depend on the order ParaView pushes them. -->
+      <!-- Direction and Direction Field both select input array 0 of vtkCurvatureEdgeWeights
+           (SetDirection re-selects it): the proxy's class, vtkPVCurvatureEdgeWeights
+           (Display/), resolves the field when it runs, so the order in which ParaView pushes
+           the two does not matter. Maximum is not offered: Direction Field names the array
+           (MaxCurvatureDirection or any other). -->
+      <IntVectorProperty name="Direction"
+                         label="Weights"
+                         command="SetDirection"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Angle To Direction Field"/>
+          <Entry value="2" text="Nearer"/>
+        </EnumerationDomain>
+        <Documentation
+          long_help="Angle To Direction Field (default, the paper's Sec. 5): each side's angle to the line field of Direction Field, with hubs and the length term. Nearer (issue 12): per end a x (angle to the nearer of the two principal directions) + (1 - a) x pi/8, a the anisotropy | |k2| - |k1| | / (|k1| + |k2|), from the four arrays of Curvature Frame; no hubs, no length term. With Fundamental Cycles' Basis Method Shortest: the curvature-aware shortest basis (curvature-cycles --curvature).">
+          Angle To Direction Field (default, Sec. 5) or Nearer: the angle to the nearer
+          principal direction, weighted by anisotropy (with Basis Method Shortest: the
+          curvature-aware cycles).
+        </Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="DirectionArray"
                             label="Direction Field"
                             command="SetInputArrayToProcess"
@@ -41,6 +60,10 @@
                             element_types="0 0 0 0 2"
                             default_values_delimiter=";"
                             default_values="0;0;0;0;MinCurvatureDirection">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Direction" value="0"/>
+        </Hints>
         <ArrayListDomain name="array_list"
                          attribute_type="Vectors"
                          input_domain_name="input_vectors">

@@ -18,5 +18,7 @@ if (CURVATURECYCLES_TEST_PARAVIEW_PLUGIN)
     # It builds with two jobs of its own; running it beside other tests oversubscribes.
     RUN_SERIAL TRUE
     LABELS "paraview;plugin"
-    ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CTEST=${CMAKE_CTEST_COMMAND}")
+    # The command line of this build: the plugin's GuiRecipe test compares the GUI's
+    # curvature-aware cycles with its --curvature output.
+    ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CTEST=${CMAKE_CTEST_COMMAND};CURVATURECYCLES_CLI=$<TARGET_FILE:curvature-cycles>")
 endif ()

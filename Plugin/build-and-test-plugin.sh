@@ -17,6 +17,10 @@
 #   CI=true                 warnings in the project's own files become errors
 #   CURVATURECYCLES_TEST_MPI  ON (default) or OFF: run the 2-rank pvbatch test (passed to the
 #                           configure each time, so a cache from before it was on follows too)
+#   CURVATURECYCLES_CLI     the curvature-cycles program of a system-VTK build (the CTest test
+#                           CurvatureCycles.ParaViewPlugin sets it): the GUI recipe test
+#                           compares the GUI's cycles with its --curvature output; without it
+#                           that test is registered disabled
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -48,6 +52,7 @@ step "configure ${build_dir} against ${paraview_dir}"
   -DCURVATURECYCLES_PARAVIEW_PLUGIN=ON \
   -DCURVATURECYCLES_WARNINGS_AS_ERRORS="${werror}" \
   -DCURVATURECYCLES_TEST_MPI="${CURVATURECYCLES_TEST_MPI:-ON}" \
+  -DCURVATURECYCLES_CLI="${CURVATURECYCLES_CLI:-}" \
   -DParaView_DIR="${paraview_dir}" \
   -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DBUILD_TESTING=ON

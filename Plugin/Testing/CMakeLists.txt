@@ -55,6 +55,31 @@ if (CURVATURECYCLES_XVFB_RUN)
     ENVIRONMENT "CURVATURECYCLES_PARAVIEW_PREFIX=${curvaturecycles_paraview_prefix}"
     TIMEOUT 300
     LABELS "paraview;gui")
+  # The curvature-aware recipe of Plugin/README.md in the GUI (issue 12, item 4):
+  # GuiRecipe.xml played by paraview (Open genus3.off, Curvature Cycles (all steps) with
+  # Weighting Nearer Angle, Second Set None, Basis Method Shortest, Apply), GuiRecipeCheck.py
+  # in its Python shell (the cycles as 4-pixel tubes coloured by PairId, the surface kept, the
+  # decomposition hidden, pair colours on screen), the cycles against those of the command
+  # line's `--curvature --json` on the same mesh (count, total length to 1e-9 relative, each
+  # cycle's length and edge count), and the view against Testing/Data/Baseline/gui-recipe.png.
+  # The command line is a program of the system-VTK build: CURVATURECYCLES_CLI names it
+  # (CurvatureCycles.ParaViewPlugin passes its own); without it the test is disabled.
+  set(CURVATURECYCLES_CLI "" CACHE FILEPATH
+    "curvature-cycles of a system-VTK build, for CurvatureCycles.Plugin.GuiRecipe")
+  add_test(NAME CurvatureCycles.Plugin.GuiRecipe
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestGuiRecipe.sh" "${CURVATURECYCLES_CLI}"
+      "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}"
+      "${PROJECT_SOURCE_DIR}/Testing/Data" "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+      "${CMAKE_CURRENT_BINARY_DIR}/GuiRecipe")
+  set_tests_properties(CurvatureCycles.Plugin.GuiRecipe PROPERTIES
+    ENVIRONMENT "CURVATURECYCLES_PARAVIEW_PREFIX=${curvaturecycles_paraview_prefix}"
+    TIMEOUT 300
+    LABELS "paraview;gui")
+  if (NOT CURVATURECYCLES_CLI)
+    message(STATUS "CURVATURECYCLES_CLI is not set: CurvatureCycles.Plugin.GuiRecipe is "
+      "registered disabled (it compares the GUI with the command line of a system-VTK build)")
+    set_tests_properties(CurvatureCycles.Plugin.GuiRecipe PROPERTIES DISABLED TRUE)
+  endif ()
   # Examples/ParaView/paper_figures.py: the paper's figure types (Fig. 1, 2/4, 6, 7) as PNGs
   # with 400x300 panels (the README's), each checked to exist, have its size and not be blank
   # (TestPaperFigures.sh).

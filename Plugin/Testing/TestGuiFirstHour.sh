@@ -17,7 +17,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 rm -rf "${work}"
 mkdir -p "${work}"
 chmod 700 "${work}" # XDG_RUNTIME_DIR must be private, or Qt warns
-cp "${here}/GuiFirstHourCheck.py" "${here}/GuiWaitForGrab.py" "${here}/GrabScreen.py" "${work}/"
+cp "${here}/GuiChecks.py" "${here}/GuiFirstHourCheck.py" "${here}/GuiWaitForGrab.py" "${here}/GrabScreen.py" "${work}/"
 
 status=0
 PV_PLUGIN_PATH="${plugins}" CURVATURECYCLES_GUI_WORK="${work}" XDG_RUNTIME_DIR="${work}" \

@@ -178,7 +178,9 @@ def test_defaults():
 
 def create(name, **inputs):
     """A plugin filter, created the way the GUI does it: its inputs are up to date, so the
-    array-selection domains see the arrays and pick their XML defaults."""
+    array-selection domains see the arrays and pick their XML defaults. `name` is the one
+    paraview.simple makes of the label ("Curvature Cycles (all steps)":
+    CurvatureCyclesallsteps)."""
     for proxy in inputs.values():
         proxy.UpdatePipeline()
     return getattr(paraview.simple, name)(**inputs)
@@ -249,6 +251,95 @@ def flag(output, name, index=0):
     array = output.GetFieldData().GetArray(name)
     check(array is not None, "no field data %s" % name)
     return array.GetTuple1(index) != 0  # char arrays: GetValue would give a character
+
+
+def cell_values(output, name):
+    array = output.GetCellData().GetArray(name)
+    return values(array) if array is not None else None
+
+
+def test_curvature_aware(data):
+    """Curvature Edge Weights' Weights Nearer (issue 12) through the proxies: the same weights
+    whichever of Weights and Direction Field changed last (vtkPVCurvatureEdgeWeights resolves
+    the field when it runs); back to Angle To Direction Field, the array chosen; Fundamental
+    Cycles' shortest basis on them gives the cycles of Curvature Cycles (all steps) with
+    Weighting Nearer Angle, Second Set None, Basis Method Shortest. Then what Show() makes of
+    the all-in-one filter's outputs (the representation hints): the cycles as the plugin's
+    CurvatureCyclesRepresentation, coloured by PairId (paired) or CycleId (one unpaired set),
+    4-pixel tubes (the GUI test GuiRecipe checks what Apply shows and hides)."""
+    reader = OpenDataFile(os.path.join(data, "genus3.off"))
+    frame = create("CurvatureFrame", Input=reader)
+    check(frame.GetProperty("Estimator") is not None, "Curvature Frame has no Estimator")
+    nearer = create("CurvatureEdgeWeights", Input=frame)
+    check(nearer.Weights == "Angle To Direction Field" and
+          nearer.GetProperty("Weights").Available == ["Angle To Direction Field", "Nearer"],
+          "Curvature Edge Weights: Weights %r, entries %s"
+          % (nearer.Weights, nearer.GetProperty("Weights").Available))
+    nearer.Weights = "Nearer"
+    nearer.UpdatePipeline()
+    reference = cell_values(sm.Fetch(nearer, idx=0), "EdgeWeights")
+    check(reference is not None and max(max(t) for t in reference) <= 0.7853981633974483 + 1e-12,
+          "Weights Nearer: EdgeWeights in [0, pi/4]")
+    # Both changed before one update, in either order: the same Nearer weights.
+    for first, second in (("Weights", "DirectionField"), ("DirectionField", "Weights")):
+        other = create("CurvatureEdgeWeights", Input=frame)
+        assignments = {"Weights": "Nearer",
+                       "DirectionField": ["POINTS", "MaxCurvatureDirection"]}
+        setattr(other, first, assignments[first])
+        setattr(other, second, assignments[second])
+        other.UpdatePipeline()
+        check(cell_values(sm.Fetch(other, idx=0), "EdgeWeights") == reference,
+              "Weights Nearer with Direction Field MaxCurvatureDirection (%s set first): "
+              "not the Nearer weights" % first)
+        # Back to the angle to the chosen field: the MaxCurvatureDirection weights.
+        other.Weights = "Angle To Direction Field"
+        other.UpdatePipeline()
+        along_max = create("CurvatureEdgeWeights", Input=frame)
+        along_max.DirectionField = ["POINTS", "MaxCurvatureDirection"]
+        along_max.UpdatePipeline()
+        check(cell_values(sm.Fetch(other, idx=0), "EdgeWeights") ==
+              cell_values(sm.Fetch(along_max, idx=0), "EdgeWeights"),
+              "Weights back to Angle To Direction Field (%s set first): not the weights along "
+              "the chosen MaxCurvatureDirection" % first)
+        Delete(along_max)
+        Delete(other)
+
+    shortest = create("FundamentalCycles", Input=nearer)
+    shortest.BasisMethod = "Shortest"
+    shortest.UpdatePipeline()
+    allsteps = create("CurvatureCyclesallsteps", Input=reader)
+    allsteps.Weighting = "Nearer Angle"
+    allsteps.SecondSet = "None"
+    allsteps.BasisMethod = "Shortest"
+    allsteps.Pair = 0
+    allsteps.UpdatePipeline()
+    separate, together = sm.Fetch(shortest, idx=0), sm.Fetch(allsteps, idx=0)
+    check(separate.GetNumberOfCells() == 6 and
+          cell_values(separate, "Length") == cell_values(together, "Length"),
+          "Curvature Cycles (all steps) Nearer Angle + Shortest: lengths %s, the separate "
+          "filters' %s" % (cell_values(together, "Length"), cell_values(separate, "Length")))
+
+    view = paraview.simple.CreateRenderView()
+    shown = []
+    for pair, array in ((0, "CycleId"), (1, "PairId")):
+        cycles = create("CurvatureCyclesallsteps", Input=reader)
+        cycles.Weighting = "Nearer Angle"
+        cycles.SecondSet = "None"
+        cycles.BasisMethod = "Shortest"
+        cycles.Pair = pair
+        cycles.UpdatePipeline()
+        rep = paraview.simple.Show(cycles, view)
+        check(rep.SMProxy.GetXMLName() == "CurvatureCyclesRepresentation" and
+              list(rep.ColorArrayName) == ["CELLS", array] and rep.LineWidth == 4.0 and
+              rep.RenderLinesAsTubes == 1,
+              "Curvature Cycles (all steps), Pair %d: shown as %s, coloured by %s, %g pixels, "
+              "tubes %d; expected CurvatureCyclesRepresentation, CELLS %s, 4, 1"
+              % (pair, rep.SMProxy.GetXMLName(), list(rep.ColorArrayName), rep.LineWidth,
+                 rep.RenderLinesAsTubes, array))
+        shown.append(cycles)
+    for proxy in shown + [allsteps, shortest, nearer, frame, reader]:
+        Delete(proxy)
+    Delete(view)
 
 
 def test_pipeline(data, name, genera, bounded):
@@ -333,6 +424,9 @@ def main():
 
     test_reader_registration(args.data)
     test_defaults()
+    test_curvature_aware(args.data)
+    print("%s curvature-aware: Weights Nearer, the all-in-one filter, its display"
+          % ("FAILED" if check.failures else "ok"))
     for name, genera, bounded in MESHES:
         test_pipeline(args.data, name, genera, bounded)
         print("%s %s: %d cycles, paired" % ("FAILED" if check.failures else "ok", name,

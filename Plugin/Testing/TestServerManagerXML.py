@@ -49,9 +49,6 @@ WITHOUT_PROXY = {
 }
 
 NOT_PROPERTIES = {
-    # Selects input array 0; the proxy exposes that array selection itself (DirectionField),
-    # and two properties writing one selection would depend on the order they are pushed.
-    ("vtkCurvatureEdgeWeights", "SetDirection"),
     # Convenience spellings of SetInputConnection(port, ...), which the input properties use.
     ("vtkCyclePairing", "SetSurfaceConnection"),
     ("vtkCyclePairing", "SetCyclesConnection"),
