@@ -90,8 +90,7 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Prepare.MergeTolerance = self->GetMergeTolerance();
   o.Prepare.SplitNonManifold = self->GetSplitNonManifold();
   o.Merge.SearchVerifiedChoice = self->GetSearchVerifiedChoice();
-  o.Basis.Method = static_cast<BasisMethod>(self->GetBasisMethod());
-  o.Basis.Shortest.Tolerance = self->GetShortestBasisTolerance();
+  o.Basis = BasisOptionsOf(self->GetBasisMethod(), self->GetShortestBasisTolerance());
   return o;
 }
 
@@ -132,14 +131,7 @@ int vtkCurvatureCycles::RequestData(
     : this->Weighting == MAXIMUM_CURVATURE              ? "min"
                                                         : "max";
   const ChainResult run = RunChain(input, OptionsOf(this), names);
-  for (const std::string& error : run.Messages.Errors)
-  {
-    vtkErrorMacro(<< error);
-  }
-  for (const std::string& warning : run.Messages.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
+  ReportMessages(this, run.Messages);
   if (!run.Computed)
   {
     return 0;
