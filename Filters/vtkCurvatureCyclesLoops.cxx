@@ -57,10 +57,7 @@ bool LoopFilterInputs(vtkAlgorithm* self, vtkInformationVector** inputVector, bo
     status = 0;
     return false;
   }
-  for (const std::string& w : SurfaceMessages(inputs.Prepared, OptionNames()).Warnings)
-  {
-    vtkWarningWithObjectMacro(self, << w);
-  }
+  ReportWarnings(self, SurfaceMessages(inputs.Prepared, OptionNames()));
   return true;
 }
 

@@ -45,7 +45,9 @@ add_test(NAME Benchmark-PipelineSmoke COMMAND BenchPipeline --smoke)
 # Debian's libcgal-dev is installed. Run by hand; no CTest entry (it only prints timings).
 find_package(CGAL QUIET)
 if (CGAL_FOUND)
-  add_executable(BenchCgalTopology BenchCgalTopology.cxx)
+  # HugePageNew.cxx: the allocator of curvature-cycles, for both sides (see the program).
+  add_executable(BenchCgalTopology BenchCgalTopology.cxx
+    "${CMAKE_SOURCE_DIR}/Filters/Core/HugePageNew.cxx")
   target_link_libraries(BenchCgalTopology PRIVATE CurvatureCycles::Core CurvatureCyclesTestMeshes CGAL::CGAL)
 endif ()
 
@@ -100,6 +102,7 @@ add_test(NAME Benchmark-MeshReadersSmoke
 # "Curvature-aware bases"). Run by hand on OFF files; the CTest run is the generated animal
 # (2g cycles in every set, Poincare-Hopf of the optimal field).
 add_executable(BenchCurvatureBasis BenchCurvatureBasis.cxx)
+target_include_directories(BenchCurvatureBasis PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Core")
 target_link_libraries(BenchCurvatureBasis PRIVATE CurvatureCycles::Filters CurvatureCycles::Core
   CurvatureCyclesTestMeshes VTK::CommonCore VTK::CommonDataModel)
 target_compile_options(BenchCurvatureBasis PRIVATE ${curvaturecycles_warning_flags})
