@@ -266,6 +266,61 @@ void TestEmbeddingChecks(Checker& check)
   }
 }
 
+/**
+ * ComponentVolumes sums fixed blocks of faces: the same numbers whatever order a parallel
+ * loop runs the blocks in, and the values of a plain sum over the faces (volume by the
+ * divergence theorem from the origin, area, box, longest edge) written here.
+ */
+void TestVolumeBlocks(Checker& check)
+{
+  const SpaceSurface s = TrefoilWithCurves(1200, 16, 0.35); // 38,400 faces: three blocks
+  const SurfaceMesh m = BuildSurfaceMesh(s.Soup);
+  check(m.NumberOfRealFaces > 2 * 16384, "the volume test mesh spans more than two blocks");
+  MeshExtent serialExtent, blockExtent;
+  const std::vector<ComponentVolume> serial = ComponentVolumes(m, &serialExtent);
+  const auto backwards = [](Id n, const std::function<void(Id, Id)>& body)
+  {
+    for (Id k = n - 1; k >= 0; --k)
+    {
+      body(k, k + 1);
+    }
+  };
+  const std::vector<ComponentVolume> blocks = ComponentVolumes(m, &blockExtent, backwards);
+  check(serial.size() == 1 && blocks.size() == 1 &&
+      serial[0].SignedVolume == blocks[0].SignedVolume && serial[0].Area == blocks[0].Area &&
+      serialExtent.Lo == blockExtent.Lo && serialExtent.Hi == blockExtent.Hi &&
+      serialExtent.LongestEdge == blockExtent.LongestEdge,
+    "ComponentVolumes: the same sums for blocks run in any order");
+  double volume = 0.0, area = 0.0, longest = 0.0;
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (Id f = 0; f < s.Soup.NumberOfFaces(); ++f)
+  {
+    std::vector<Vec3> p;
+    for (Id k = s.Soup.Offsets[f]; k < s.Soup.Offsets[f + 1]; ++k)
+    {
+      const double* x = &s.Soup.Points[3 * static_cast<size_t>(s.Soup.Connectivity[k])];
+      p.emplace_back(x[0], x[1], x[2]);
+      lo = lo.cwiseMin(p.back());
+      hi = hi.cwiseMax(p.back());
+    }
+    for (size_t k = 0; k < p.size(); ++k)
+    {
+      longest = std::max(longest, (p[(k + 1) % p.size()] - p[k]).norm());
+    }
+    for (size_t k = 1; k + 1 < p.size(); ++k)
+    {
+      volume += p[0].dot(p[k].cross(p[k + 1])) / 6.0;
+      area += 0.5 * (p[k] - p[0]).cross(p[k + 1] - p[0]).norm();
+    }
+  }
+  // The mesh may orient the faces against the input: compare the magnitude.
+  check(std::abs(std::abs(blocks[0].SignedVolume) - std::abs(volume)) <= 1e-9 * std::abs(volume) &&
+      std::abs(blocks[0].Area - area) <= 1e-9 * area && (blockExtent.Lo - lo).norm() == 0.0 &&
+      (blockExtent.Hi - hi).norm() == 0.0 &&
+      std::abs(blockExtent.LongestEdge - longest) <= 1e-12 * longest,
+    "ComponentVolumes: volume, area, box and longest edge as a plain sum over the faces gives");
+}
+
 /** Push-offs lie off the surface on the right side: inner points inside (ray parity). */
 void TestPushOffSides(Checker& check)
 {
@@ -314,6 +369,7 @@ int main()
   TestRoundingRefusal(check);
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
+  TestVolumeBlocks(check);
   TestPushOffSides(check);
   return check.Result("TestLinking");
 }
