@@ -371,7 +371,11 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
     os << "merge: "
        << (Value(t.Merged, 0) != 0
               ? r.SetNames[0] + " and " + r.SetNames[1] + " sets merged into one basis"
-              : std::string("not merged"));
+              : std::string("not merged, the output is the ") +
+                r.SetNames[Value(cycles->GetFieldData()->GetArray(ArrayNames::FallbackSet), 0) == 1
+                    ? 1
+                    : 0] +
+                " set unchanged");
     if (t.MergeReason && t.MergeReason->GetNumberOfValues() > 0 &&
       !t.MergeReason->GetValue(0).empty())
     {
@@ -479,6 +483,13 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
   if (t.Merged)
   {
     os << "  \"merged\": " << (Value(t.Merged, 0) != 0 ? "true" : "false") << ",\n";
+    vtkDataArray* fallback = cycles->GetFieldData()->GetArray(ArrayNames::FallbackSet);
+    if (Value(t.Merged, 0) == 0 && fallback != nullptr && fallback->GetNumberOfTuples() > 0)
+    {
+      // Which input set came out unchanged (Sec. 4.2 found no mixed basis).
+      os << "  \"merge_fallback_set\": " << JsonString(r.SetNames[Value(fallback, 0) == 1 ? 1 : 0])
+         << ",\n";
+    }
     os << "  \"merged_sets\": [" << JsonString(r.SetNames[0]) << ", " << JsonString(r.SetNames[1])
        << "],\n";
   }

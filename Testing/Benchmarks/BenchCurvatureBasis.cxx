@@ -9,6 +9,7 @@
  * - shortest: the exact Euclidean shortest basis (ShortestBasis.h, Erickson-Whittlesey);
  * - min-shortest, merge-shortest: --weights min / --merge with --basis shortest
  *   --basis-tolerance 0 (the exact shortest bases in the min / max angle metrics, merged);
+ * - combined-W: CombinedBasis.h (what --curvature runs) with AngleWeight W, exact bases;
  * - nearer: the exact shortest basis in the metric length x (0.1 + w), w = NearerEdgeWeight
  *   (Alignment.h) of the run's field: a x nearer angle + (1 - a) x pi / 8; checked equal in
  *   length to curvature-cycles --weights nearer --basis shortest --basis-tolerance 0.
@@ -18,8 +19,13 @@
  * its ratio to the exact Euclidean shortest basis. Poincare-Hopf of the optimal field is
  * checked on every mesh (exit 1 when it fails or a set lacks its 2g cycles).
  *
- *   BenchCurvatureBasis [--smoke] [FILE.off ...]
- * --smoke: the generated "animal" only (the CTest run).
+ *   BenchCurvatureBasis [--combined W1,W2,..] [--roots N] [--tolerance T] [--smoke] [FILE.off ...]
+ * --smoke: the generated "animal" only (the CTest run). --combined: the AngleWeights of the
+ * combined sets (CombinedBasis.h; default the core's); --roots: their RootsPerCycle; --tolerance:
+ * the trees' weight tolerance of the tree-cotree sets (default FundamentalCycleOptions'). The note
+ * column says whether a merge found a mixed basis and which set the combined guard returned; the
+ * summary gives per set the route ratio to the Euclidean shortest basis (mean, worst, meshes within
+ * 1.05x), the length ratio and the merges' mixed-basis rate.
  */
 #include "Alignment.h"
 #include "ArrayNames.h"
@@ -66,6 +72,10 @@ struct Ratios
   int Mixed = 0, Merges = 0;
 };
 std::map<std::string, Ratios> Summary;
+/** Roots per cycle of the combined sets (--roots N; default: CombinedBasisOptions'). */
+int RootsPerCycle = CombinedBasisOptions().RootsPerCycle;
+/** The trees' weight tolerance (--tolerance T; default: FundamentalCycleOptions'). */
+double TreeTolerance = FundamentalCycleOptions().WeightTolerance;
 double ShortestRoute = 0.0;
 
 /** The cycles of a chain output as walks of input point ids. */
@@ -123,6 +133,7 @@ ChainResult RunSet(vtkPolyData* input, CurvatureFrameOptions::Smoothing field, c
 {
   ChainOptions o;
   o.Frame.FieldSmoothing = field;
+  o.Cycles.WeightTolerance = TreeTolerance;
   if (std::strcmp(set, "min") == 0)
   {
     o.Weighting = ChainOptions::Field::Minimum;
@@ -197,10 +208,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     CombinedBasisOptions co;
     co.AngleWeight = weight;
     co.Shortest.Tolerance = 0.0;
-    if (const char* roots = std::getenv("COMBINED_ROOTS"))
-    {
-      co.RootsPerCycle = std::atoi(roots);
-    }
+    co.RootsPerCycle = RootsPerCycle;
     const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
     Walks walks;
     for (const Cycle& c : combined.Cycles)
@@ -327,20 +335,34 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 int main(int argc, char* argv[])
 {
   int first = 1;
-  if (argc > 2 && std::strcmp(argv[1], "--combined") == 0)
+  while (argc > first + 1 &&
+    (std::strcmp(argv[first], "--combined") == 0 || std::strcmp(argv[first], "--tolerance") == 0 ||
+      std::strcmp(argv[first], "--roots") == 0))
   {
+    if (std::strcmp(argv[first], "--roots") == 0)
+    {
+      RootsPerCycle = std::atoi(argv[first + 1]);
+      first += 2;
+      continue;
+    }
+    if (std::strcmp(argv[first], "--tolerance") == 0)
+    {
+      TreeTolerance = std::atof(argv[first + 1]);
+      first += 2;
+      continue;
+    }
     CombinedWeights.clear();
-    for (const char* p = argv[2]; *p;)
+    for (const char* p = argv[first + 1]; *p;)
     {
       char* end = nullptr;
       CombinedWeights.push_back(std::strtod(p, &end));
-      p = *end == ',' ? end + 1 : end;
-      if (end == p && *p)
+      if (end == p)
       {
         break;
       }
+      p = *end == ',' ? end + 1 : end;
     }
-    first = 3;
+    first += 2;
   }
   std::printf(
     "| mesh | field | set | cycles | route angle | edge angle | length | x shortest | note |\n"

@@ -320,6 +320,15 @@ check(rc == 0 and "--merge found no mixed basis of the min and max cycle sets ("
       "complementary partner" in stderr and not report["merged"] and len(report["cycles"]) == 3 and
       len({c["source_set"] for c in report["cycles"]}) == 1,
       "--merge without a mixed basis: the reason on stderr, exit 0, one set (rc %d, %r)" % (rc, stderr))
+# ... and which set came out (issue 12): JSON merge_fallback_set, the text's merge line.
+source = {c["source_set"] for c in report["cycles"]}
+check(report.get("merge_fallback_set") == ["min", "max"][source.pop()],
+      "--merge fallback names its set in the JSON (%r)" % report.get("merge_fallback_set"))
+rc, stdout, _ = run(os.path.join(DATA, "bounded.ply"), "-o", os.path.join(TMP, "m.vtp"), "--force",
+                    "--merge", "--boundary-generators")
+check(rc == 0 and ("merge: not merged, the output is the min set unchanged" in stdout or
+                  "merge: not merged, the output is the max set unchanged" in stdout),
+      "--merge fallback names its set in the text report")
 
 # Every stage reported (issue 16): --json lists them in the order they ran, the second set's
 # with its suffix, the loop stages after the chain; the stages add up to their total, which
