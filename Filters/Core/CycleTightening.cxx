@@ -45,20 +45,23 @@ struct Walk
 };
 
 /**
- * The star of v, gathered by one walk around its rotation: the ring of neighbours in ccw
- * order, and for each ring[i] the third vertex of the face of the half-edge v -> ring[i]
- * when that face is a real triangle (NoId otherwise). Both local moves read it, so each
- * popped walk vertex costs one rotation instead of three.
+ * The star of v: the ring of neighbours in ccw order, and for each ring[i] the third vertex
+ * of the face of the half-edge v -> ring[i] when that face is a real triangle (NoId
+ * otherwise). Both local moves read it, so each popped walk vertex costs one rotation
+ * (Gather) or one read of the precomputed VertexStars (View) instead of three rotations.
  */
 struct Star
 {
-  std::vector<Id> Ring, Third;
+  std::vector<Id> OwnRing, OwnThird;
+  const Id* Ring = nullptr;
+  const Id* Third = nullptr;
+  Id Size = 0;
   bool AllTriangles = true; ///< every face at v is a real triangle: the star is a disk
 
   void Gather(const SurfaceMesh& m, Id v)
   {
-    this->Ring.clear();
-    this->Third.clear();
+    this->OwnRing.clear();
+    this->OwnThird.clear();
     this->AllTriangles = true;
     const Id h0 = m.VertexHalfEdge[v];
     Id h = h0;
@@ -67,17 +70,41 @@ struct Star
       const Id f = m.HalfEdgeFace[h];
       const bool triangle = !m.IsVirtualFace(f) && m.FaceOffsets[f + 1] - m.FaceOffsets[f] == 3;
       this->AllTriangles = this->AllTriangles && triangle;
-      this->Ring.push_back(m.Target(h));
-      this->Third.push_back(triangle ? m.Target(m.Next(h)) : NoId);
+      this->OwnRing.push_back(m.Target(h));
+      this->OwnThird.push_back(triangle ? m.Target(m.Next(h)) : NoId);
       h = m.RotateCcw(h);
     } while (h != h0);
+    this->Ring = this->OwnRing.data();
+    this->Third = this->OwnThird.data();
+    this->Size = static_cast<Id>(this->OwnRing.size());
+  }
+
+  void View(const VertexStars& stars, Id v)
+  {
+    const Id b = stars.Start[v];
+    this->Ring = stars.Ring.data() + b;
+    this->Third = stars.Third.data() + b;
+    this->Size = stars.Start[v + 1] - b;
+    this->AllTriangles = stars.AllTriangles[v] != 0;
+  }
+
+  void Load(const SurfaceMesh& m, const VertexStars* stars, Id v)
+  {
+    if (stars)
+    {
+      this->View(*stars, v);
+    }
+    else
+    {
+      this->Gather(m, v);
+    }
   }
 
   /** The paper's rule: u, v, w span a real triangle (the edges u-v and v-w are two of its
    * sides), so the walk u-v-w may go u-w. */
   bool Shortcut(Id u, Id w) const
   {
-    for (size_t i = 0; i < this->Ring.size(); ++i)
+    for (Id i = 0; i < this->Size; ++i)
     {
       if ((this->Ring[i] == u && this->Third[i] == w) ||
         (this->Ring[i] == w && this->Third[i] == u))
@@ -103,8 +130,8 @@ bool ShorterRingArc(const SurfaceMesh& m, Id t, Id u, Id v, Id w, Id s, const St
   {
     return false;
   }
-  const std::vector<Id>& ring = star.Ring;
-  const Id n = static_cast<Id>(ring.size());
+  const Id* ring = star.Ring;
+  const Id n = star.Size;
   Id iu = NoId, iw = NoId;
   for (Id i = 0; i < n; ++i)
   {
@@ -252,8 +279,26 @@ double WalkLength(const SurfaceMesh& mesh, const Cycle& cycle)
 namespace
 {
 
+/** FindEdge, read from the stars when there are some (the same first match). */
+Id EdgeBetween(const SurfaceMesh& m, const VertexStars* stars, Id a, Id b)
+{
+  if (!stars)
+  {
+    return FindEdge(m, a, b);
+  }
+  for (Id i = stars->Start[a]; i < stars->Start[a + 1]; ++i)
+  {
+    if (stars->Ring[i] == b)
+    {
+      return stars->Edge[i];
+    }
+  }
+  return NoId;
+}
+
 /** The walk's live vertices from the first, with their edges, as a cycle like `like`. */
-Cycle CycleOfWalk(const SurfaceMesh& m, const Walk& walk, const Cycle& like)
+Cycle CycleOfWalk(
+  const SurfaceMesh& m, const VertexStars* stars, const Walk& walk, const Cycle& like)
 {
   Id start = 0;
   while (!walk.Alive[start])
@@ -267,7 +312,7 @@ Cycle CycleOfWalk(const SurfaceMesh& m, const Walk& walk, const Cycle& like)
   do
   {
     out.Vertices.push_back(walk.Vertex[x]);
-    out.Edges.push_back(FindEdge(m, walk.Vertex[x], walk.Vertex[walk.Next[x]]));
+    out.Edges.push_back(EdgeBetween(m, stars, walk.Vertex[x], walk.Vertex[walk.Next[x]]));
     x = walk.Next[x];
   } while (x != start);
   out.Length = WalkLength(m, out);
@@ -276,7 +321,69 @@ Cycle CycleOfWalk(const SurfaceMesh& m, const Walk& walk, const Cycle& like)
 
 } // namespace
 
-Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
+VertexStars BuildVertexStars(const SurfaceMesh& m,
+  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& parallelFor)
+{
+  VertexStars stars;
+  const Id np = m.NumberOfPoints;
+  auto valid = [&](Id v)
+  {
+    const Id c = m.VertexComponent[v];
+    return c != NoId && m.VertexHalfEdge[v] != NoId && m.Components[c].Valid();
+  };
+  // Ring sizes are the vertex degrees: one streaming pass over the half-edges.
+  stars.Start.assign(static_cast<size_t>(np) + 1, 0);
+  for (Id h = 0; h < m.NumberOfHalfEdges(); ++h)
+  {
+    ++stars.Start[m.Origin(h) + 1];
+  }
+  for (Id v = 0; v < np; ++v)
+  {
+    stars.Start[v + 1] = stars.Start[v] + (valid(v) ? stars.Start[v + 1] : 0);
+  }
+  const size_t slots = static_cast<size_t>(stars.Start[np]);
+  stars.Ring.resize(slots);
+  stars.Third.resize(slots);
+  stars.Edge.resize(slots);
+  stars.AllTriangles.assign(np, 0);
+  auto fill = [&](Id begin, Id end)
+  {
+    for (Id v = begin; v < end; ++v)
+    {
+      if (stars.Start[v] == stars.Start[v + 1])
+      {
+        continue;
+      }
+      bool all = true;
+      Id i = stars.Start[v];
+      const Id h0 = m.VertexHalfEdge[v];
+      Id h = h0;
+      do
+      {
+        const Id f = m.HalfEdgeFace[h];
+        const bool triangle = !m.IsVirtualFace(f) && m.FaceOffsets[f + 1] - m.FaceOffsets[f] == 3;
+        all = all && triangle;
+        stars.Ring[i] = m.Target(h);
+        stars.Third[i] = triangle ? m.Target(m.Next(h)) : NoId;
+        stars.Edge[i] = m.HalfEdgeEdge[h];
+        ++i;
+        h = m.RotateCcw(h);
+      } while (h != h0 && i < stars.Start[v + 1]);
+      stars.AllTriangles[v] = all ? 1 : 0;
+    }
+  };
+  if (parallelFor)
+  {
+    parallelFor(np, fill);
+  }
+  else
+  {
+    fill(0, np);
+  }
+  return stars;
+}
+
+Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch, const VertexStars* stars)
 {
   const Id n = static_cast<Id>(cycle.Vertices.size());
   if (n < 3)
@@ -310,7 +417,7 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
       ++moves;
       continue;
     }
-    star.Gather(m, v);
+    star.Load(m, stars, v);
     if (star.Shortcut(u, w))
     {
       ShortcutTriangle(walk, x, work);
@@ -328,7 +435,7 @@ Id TightenCycle(const SurfaceMesh& m, Cycle& cycle, bool widerSearch)
   {
     return 0; // only a contractible walk collapses; keep the input unchanged
   }
-  cycle = CycleOfWalk(m, walk, cycle);
+  cycle = CycleOfWalk(m, stars, walk, cycle);
   return moves;
 }
 

@@ -16,14 +16,39 @@
 #include "FundamentalCycles.h"
 #include "SurfaceMesh.h"
 
+#include <functional>
+#include <vector>
+
 namespace curvaturecycles
 {
 
 /** Euclidean length of a walk. */
 double WalkLength(const SurfaceMesh& mesh, const Cycle& cycle);
 
-/** Tightens in place; returns the number of local moves applied. */
-Id TightenCycle(const SurfaceMesh& mesh, Cycle& cycle, bool widerSearch);
+/**
+ * The star of every vertex of the valid components, as TightenCycle reads it: the ring of
+ * neighbours in ccw order from VertexHalfEdge[v], per neighbour the edge to it and the third
+ * vertex of the real triangle of v -> neighbour (NoId if that face is not one). Reading a
+ * star here is one contiguous read instead of a rotation, a chain of dependent reads over
+ * the half-edge arrays: worth building once when the walks to tighten are long against the
+ * mesh (the 2000 cycles of a genus-1000 plate visit 1.5M vertices of 528k). Results are the
+ * same with and without it.
+ */
+struct VertexStars
+{
+  std::vector<Id> Start; ///< vertex v's slots: Start[v] .. Start[v+1]-1 (none: not valid)
+  std::vector<Id> Ring, Third, Edge;
+  std::vector<unsigned char> AllTriangles; ///< every face at v is a real triangle
+};
+
+/** The stars of the mesh; `parallelFor` (optional) partitions the vertices. */
+VertexStars BuildVertexStars(const SurfaceMesh& mesh,
+  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& parallelFor = nullptr);
+
+/** Tightens in place; returns the number of local moves applied. `stars`, if given, must be
+ * BuildVertexStars(mesh). */
+Id TightenCycle(
+  const SurfaceMesh& mesh, Cycle& cycle, bool widerSearch, const VertexStars* stars = nullptr);
 
 /** Edge joining a and b, found through the rotation at a (NoId if none). */
 Id FindEdge(const SurfaceMesh& mesh, Id a, Id b);

@@ -233,10 +233,25 @@ std::vector<Id> OrderGenerators(
   return generators;
 }
 
+/** Runs body over [0, n) through options.For, or serially. */
+void ForAll(const FundamentalCycleOptions& options, Id n, const std::function<void(Id, Id)>& body)
+{
+  if (options.For)
+  {
+    options.For(n, body);
+  }
+  else
+  {
+    body(0, n);
+  }
+}
+
 /**
- * Extraction and tightening, cycle by cycle (independent: read-only mesh and tree), in
- * blocks so that progress and abort are reported from this thread between them. False
- * when aborted.
+ * Extraction, then tightening, cycle by cycle (independent: read-only mesh and tree), the
+ * tightening in blocks so that progress and abort are reported from this thread between
+ * them. When the raw walks together visit more vertices than a quarter of the mesh has, the stars
+ * are read from a table built once (VertexStars: at genus 1000, 2000 walks of 745 vertices
+ * on average), else each walk rotates around its own vertices. False when aborted.
  */
 template<typename Report>
 bool ExtractCycles(
@@ -246,30 +261,37 @@ bool ExtractCycles(
   const std::vector<Id>& order = result.Generators;
   result.Cycles.resize(order.size());
   const Id count = static_cast<Id>(order.size());
+  ForAll(options, count,
+    [&](Id begin, Id end)
+    {
+      for (Id i = begin; i < end; ++i)
+      {
+        result.Cycles[i] = ExtractTreeCycle(mesh, result.Tree, lca, order[i]);
+      }
+    });
+  if (!options.Tighten)
+  {
+    return true;
+  }
+  size_t walked = 0;
+  for (const Cycle& c : result.Cycles)
+  {
+    walked += c.Vertices.size();
+  }
+  const bool table = walked > static_cast<size_t>(mesh.NumberOfPoints) / 4;
+  const VertexStars stars = table ? BuildVertexStars(mesh, options.For) : VertexStars();
   const Id block = options.For ? 256 : 16;
   for (Id first = 0; first < count; first += block)
   {
     const Id last = std::min(count, first + block);
-    auto body = [&](Id begin, Id end)
-    {
-      for (Id i = first + begin; i < first + end; ++i)
+    ForAll(options, last - first,
+      [&](Id begin, Id end)
       {
-        Cycle c = ExtractTreeCycle(mesh, result.Tree, lca, order[i]);
-        if (options.Tighten)
+        for (Id i = first + begin; i < first + end; ++i)
         {
-          TightenCycle(mesh, c, options.WiderTightening);
+          TightenCycle(mesh, result.Cycles[i], options.WiderTightening, table ? &stars : nullptr);
         }
-        result.Cycles[i] = std::move(c);
-      }
-    };
-    if (options.For)
-    {
-      options.For(last - first, body);
-    }
-    else
-    {
-      body(0, last - first);
-    }
+      });
     if (last < count && !report(0.7 + 0.3 * static_cast<double>(last) / count))
     {
       return false;

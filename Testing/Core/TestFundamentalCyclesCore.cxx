@@ -124,6 +124,38 @@ void CheckTighteningHairpin(Checker& check)
       " edges; triangle shortcuts alone: " + std::to_string(narrow.Edges.size()) + ")");
 }
 
+/**
+ * The precomputed stars (VertexStars, used by ComputeFundamentalCycles when the walks are
+ * long) give the very same tightening as rotating around each vertex: same moves, walks,
+ * edges and lengths, bit for bit, with and without the wider search, on the breadth-first
+ * cycles (long, zig-zagging walks) and the default ones of every test mesh.
+ */
+void CheckStarsAgree(Checker& check, const TestMesh& t)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
+  const VertexStars stars = BuildVertexStars(m);
+  check(stars.Start.size() == static_cast<size_t>(m.NumberOfPoints) + 1,
+    t.Name + ": one star per point");
+  for (TreeKind tree : { TreeKind::BreadthFirst, TreeKind::MinimumSpanning })
+  {
+    FundamentalCycleOptions o;
+    o.Tree = tree;
+    o.Tighten = false;
+    for (const Cycle& c : ComputeFundamentalCycles(m, {}, o).Cycles)
+    {
+      for (bool wider : { false, true })
+      {
+        Cycle a = c, b = c;
+        const Id ma = TightenCycle(m, a, wider);
+        const Id mb = TightenCycle(m, b, wider, &stars);
+        check(ma == mb && a.Vertices == b.Vertices && a.Edges == b.Edges && a.Length == b.Length,
+          t.Name + ": tightening with the star table equals the rotations (tree " +
+            std::to_string(static_cast<int>(tree)) + (wider ? ", wider)" : ")"));
+      }
+    }
+  }
+}
+
 /** A genus-120 plate (a 12 x 10 grid of holes): 240 cycles forming a basis. */
 void CheckHighGenus(Checker& check)
 {
@@ -179,6 +211,7 @@ int main()
   for (const TestMesh& t : ValidTestMeshes())
   {
     CheckAllOptions(check, t);
+    CheckStarsAgree(check, t);
   }
   CheckTighteningShortens(check);
   CheckTighteningHairpin(check);
