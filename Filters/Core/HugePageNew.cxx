@@ -9,14 +9,16 @@
  * with free(). From the first block of 1 MiB on, glibc's heap is advised with
  * madvise(MADV_HUGEPAGE) as it grows (the effect of glibc's glibc.malloc.hugetlb=1 tunable
  * for the main arena, without an environment variable), blocks under 32 MiB always come
- * from that heap, and blocks of 32 MiB and more are mapped 2 MiB-aligned and advised. Why: the
- * core's arrays (half-edges, edges, frame, trees) are fresh memory at each stage, and on Linux with
- * transparent huge pages in "madvise" mode (Debian's default) each first-touched 4 KiB page is one
- * page fault, several microseconds in a VM; one huge-page fault maps 512 of them. Measured in
- * Testing/Benchmarks/README.md ("The command line as users run it", page faults). The addresses
- * change, never the contents: results are bit-identical. Disabled by CURVATURECYCLES_HUGE_PAGES=0
- * in the environment (for comparisons); plain malloc where MADV_HUGEPAGE or glibc is missing;
- * absent under AddressSanitizer.
+ * from that heap, and blocks of 32 MiB and more are mapped 2 MiB-aligned and advised.
+ *
+ * Why: the core's arrays (half-edges, edges, frame, trees) are fresh memory at each stage,
+ * and on Linux with transparent huge pages in "madvise" mode (Debian's default) each
+ * first-touched 4 KiB page is one page fault, several microseconds in a VM; one huge-page
+ * fault maps 512 of them. Measured in Testing/Benchmarks/README.md ("Page faults, huge
+ * pages, threads and genus 1000"). The addresses change, never the contents: results are
+ * bit-identical. Disabled by CURVATURECYCLES_HUGE_PAGES=0 in the environment (for
+ * comparisons); plain malloc where MADV_HUGEPAGE or glibc is missing; absent under
+ * AddressSanitizer.
  */
 #if defined(__SANITIZE_ADDRESS__)
 #define CURVATURECYCLES_ASAN 1
