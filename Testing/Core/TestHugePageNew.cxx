@@ -40,6 +40,7 @@ void Check(bool ok, const std::string& what)
   }
 }
 
+#if !defined(CURVATURECYCLES_ASAN)
 int handlerCalls = 0;
 
 void CountingHandler()
@@ -54,6 +55,7 @@ std::size_t Impossible()
   volatile std::size_t n = std::numeric_limits<std::size_t>::max() / 4;
   return n;
 }
+#endif
 
 } // namespace
 
@@ -106,7 +108,9 @@ int main()
   std::printf("growing a vector to 48 MB: %lld minor page faults (%s)\n", faults,
     enabled ? "huge pages advised" : "CURVATURECYCLES_HUGE_PAGES=0");
 
-  // Failure: the handler runs, then std::bad_alloc; nothrow gives nullptr.
+#if !defined(CURVATURECYCLES_ASAN)
+  // Failure: the handler runs, then std::bad_alloc; nothrow gives nullptr. (AddressSanitizer's
+  // own operator new reports an impossible size as an error instead, by default.)
   bool threw = false;
   std::set_new_handler(CountingHandler);
   try
@@ -132,6 +136,7 @@ int main()
     threw = true;
   }
   Check(threw, "operator new throws std::bad_alloc");
+#endif
 
   if (failures == 0)
   {
