@@ -15,6 +15,7 @@ set(curvaturecycles_core_sources
   # Curvature frame and edge weights (paper Sec. 5)
   CurvatureFrame.cxx
   CrossField.cxx
+  ConnectionMultigrid.cxx
   EdgeWeighting.cxx
   # Route and edge angle of cycles against the frame (issue 12)
   Alignment.cxx

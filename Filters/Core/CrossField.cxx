@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CrossField.h"
 
+#include "ConnectionMultigrid.h"
+
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -9,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -493,158 +496,19 @@ Eigen::SparseMatrix<Value, Eigen::ColMajor, int> AssembleFieldMatrix(const Surfa
   return a;
 }
 
-/** Rows per block of the solver's reductions: fixed, so that sums are added in the same
- * order whatever the thread partition (determinism across thread counts). */
-constexpr Id SolverBlock = 2048;
-
-/** Re(conj(a) b). */
-double RealDot(const Complex& a, const Complex& b)
+/** The matrix by rows for ConnectionMultigrid.h: a Hermitian matrix's row i is its column
+ * i conjugated. */
+HermitianRows ToRows(const FloatMatrix& a)
 {
-  return a.real() * b.real() + a.imag() * b.imag();
-}
-
-/** Runs block(first, last, partial) over the fixed blocks of [0, n) in parallel and returns
- * the partial sums added in block order. */
-template<typename Body>
-double BlockSum(Id n, const ParallelFor& parallel, std::vector<double>& partial, const Body& body)
-{
-  const Id blocks = (n + SolverBlock - 1) / SolverBlock;
-  partial.assign(blocks, 0.0);
-  parallel(blocks,
-    [&](Id b0, Id b1)
-    {
-      for (Id b = b0; b < b1; ++b)
-      {
-        partial[b] = body(b * SolverBlock, std::min(n, (b + 1) * SolverBlock));
-      }
-    });
-  double sum = 0.0;
-  for (double x : partial)
+  HermitianRows rows;
+  rows.Offsets.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
+  rows.Columns.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+  rows.Values.resize(a.nonZeros());
+  for (Eigen::Index k = 0; k < a.nonZeros(); ++k)
   {
-    sum += x;
+    rows.Values[k] = std::conj(a.valuePtr()[k]);
   }
-  return sum;
-}
-
-/**
- * Conjugate gradient with the Jacobi preconditioner on a Hermitian matrix stored by
- * columns (row i is column i conjugated, so y_i = sum_k conj(a_ki) x_k is a row product:
- * rows are independent and the loop partitions; sums add fixed blocks in order). Relative
- * residual |r| / |b| <= tol, started at x. Returns the iterations used.
- */
-int SolveConjugateGradient(const FloatMatrix& a, const ComplexVector& b, ComplexVector& x,
-  double tol, int maxIterations, const ParallelFor& parallel)
-{
-  const Id n = static_cast<Id>(b.size());
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const FloatComplex* values = a.valuePtr();
-  std::vector<double> invDiag(n, 1.0), partial;
-  std::vector<Complex> r(n), p(n), q(n);
-  parallel(n,
-    [&](Id first, Id last)
-    {
-      for (Id i = first; i < last; ++i)
-      {
-        for (int k = outer[i]; k < outer[i + 1]; ++k)
-        {
-          const double d = std::real(values[k]);
-          invDiag[i] = inner[k] == i && d > 0 ? 1.0 / d : invDiag[i];
-        }
-      }
-    });
-  // q = A v on rows [first, last), returning sum_i Re(conj(v_i) q_i).
-  auto multiply = [&](const auto& v, Id first, Id last)
-  {
-    double dot = 0.0;
-    for (Id i = first; i < last; ++i)
-    {
-      Complex sum(0.0, 0.0);
-      for (int k = outer[i]; k < outer[i + 1]; ++k)
-      {
-        sum += Complex(values[k].real(), -values[k].imag()) * v[inner[k]];
-      }
-      q[i] = sum;
-      dot += RealDot(v[i], sum);
-    }
-    return dot;
-  };
-  BlockSum(n, parallel, partial, [&](Id f, Id l) { return multiply(x, f, l); });
-  double bb = 0.0;
-  double rz = BlockSum(n, parallel, partial,
-    [&](Id f, Id l)
-    {
-      double s = 0.0;
-      for (Id i = f; i < l; ++i)
-      {
-        r[i] = b[i] - q[i];
-        p[i] = invDiag[i] * r[i];
-        s += invDiag[i] * std::norm(r[i]);
-      }
-      return s;
-    });
-  bb = BlockSum(n, parallel, partial,
-    [&](Id f, Id l)
-    {
-      double s = 0.0;
-      for (Id i = f; i < l; ++i)
-      {
-        s += std::norm(b[i]);
-      }
-      return s;
-    });
-  if (!(bb > 0))
-  {
-    x.setZero();
-    return 0;
-  }
-  for (int it = 0; it < maxIterations; ++it)
-  {
-    const double pq = BlockSum(n, parallel, partial, [&](Id f, Id l) { return multiply(p, f, l); });
-    if (!(pq > 0))
-    {
-      return it;
-    }
-    const double alpha = rz / pq;
-    double rr = 0.0;
-    const double rzNew = BlockSum(n, parallel, partial,
-      [&](Id f, Id l)
-      {
-        double s = 0.0;
-        for (Id i = f; i < l; ++i)
-        {
-          x[i] += alpha * p[i];
-          r[i] -= alpha * q[i];
-          s += invDiag[i] * std::norm(r[i]);
-        }
-        return s;
-      });
-    rr = BlockSum(n, parallel, partial,
-      [&](Id f, Id l)
-      {
-        double s = 0.0;
-        for (Id i = f; i < l; ++i)
-        {
-          s += std::norm(r[i]);
-        }
-        return s;
-      });
-    if (rr <= tol * tol * bb)
-    {
-      return it + 1;
-    }
-    const double beta = rzNew / rz;
-    rz = rzNew;
-    parallel(n,
-      [&](Id f, Id l)
-      {
-        for (Id i = f; i < l; ++i)
-        {
-          p[i] = invDiag[i] * r[i] + beta * p[i];
-        }
-      });
-  }
-  return maxIterations;
+  return rows;
 }
 
 /** Mean lumped mass of each component's usable points. */
@@ -737,14 +601,26 @@ void SolveAligned(Work& w, const Group& g, CrossFieldDiagnostics& diagnostics)
     guess[j] = w.Align.Target[v];
   }
   ComplexVector u;
-  if (w.Options.Solver == CrossFieldOptions::SolverType::ConjugateGradient)
+  if (w.Options.Solver != CrossFieldOptions::SolverType::Cholesky)
   {
-    u = guess;
-    const int limit = std::max<Id>(1000, n);
-    diagnostics.SolverIterations = SolveConjugateGradient(
-      AssembleFieldMatrix<FloatComplex>(w.Mesh, w.Ring, w.Edges, g, shift, false, w.For), rhs, u,
-      w.Options.SolverTolerance, limit, w.For);
-    diagnostics.SolverConverged = diagnostics.SolverIterations < limit;
+    const HermitianRows a =
+      ToRows(AssembleFieldMatrix<FloatComplex>(w.Mesh, w.Ring, w.Edges, g, shift, false, w.For));
+    std::unique_ptr<ConnectionMultigrid> multigrid;
+    if (w.Options.Solver == CrossFieldOptions::SolverType::Multigrid)
+    {
+      MultigridOptions mo;
+      mo.For = w.For;
+      multigrid = std::make_unique<ConnectionMultigrid>(a, mo);
+      diagnostics.SolverLevels = multigrid->NumberOfLevels();
+    }
+    std::vector<Complex> x(guess.data(), guess.data() + n), b(rhs.data(), rhs.data() + n);
+    const int limit = static_cast<int>(std::max<Id>(1000, n));
+    const KrylovReport report =
+      SolveHermitianCG(a, multigrid.get(), b, x, w.Options.SolverTolerance, limit, w.For);
+    diagnostics.SolverIterations = report.Iterations;
+    diagnostics.SolverResidual = report.RelativeResidual;
+    diagnostics.SolverConverged = report.Converged;
+    u = Eigen::Map<const ComplexVector>(x.data(), n);
   }
   else
   {
@@ -805,10 +681,9 @@ std::vector<double> ComponentChange(const Work& w, const Group& g, const Complex
 }
 
 /** Per component: the Rayleigh quotient x^H A x / x^H M x of the unshifted energy. */
-void SetEigenvalues(const Work& w, const Group& g, const SparseMatrix& a, double eps,
+void SetEigenvalues(const Work& w, const Group& g, const ComplexVector& ax, double eps,
   const ComplexVector& x, std::vector<CrossFieldComponent>& comps)
 {
-  const ComplexVector ax = a * x;
   std::vector<double> norm2;
   std::vector<Complex> inner;
   ComponentSums(w, g, x, x, norm2, inner);
@@ -864,7 +739,8 @@ void NormalisePerComponent(
 
 /** Records the iteration on the components still iterating; true while any is. */
 bool UpdateConvergence(const Work& w, const std::vector<double>& change, int iteration,
-  std::vector<std::uint8_t>& active, std::vector<CrossFieldComponent>& comps)
+  std::vector<std::uint8_t>& active, std::vector<CrossFieldComponent>& comps,
+  const std::vector<double>& energyDrop = std::vector<double>())
 {
   bool any = false;
   for (size_t c = 0; c < comps.size(); ++c)
@@ -874,7 +750,8 @@ bool UpdateConvergence(const Work& w, const std::vector<double>& change, int ite
     if (active[c] && smooth)
     {
       comps[c].PowerIterations = iteration + 1;
-      comps[c].Converged = change[c] < w.Options.PowerTolerance;
+      comps[c].Converged = change[c] < w.Options.PowerTolerance ||
+        (c < energyDrop.size() && energyDrop[c] < w.Options.EnergyTolerance);
       active[c] = comps[c].Converged ? 0 : 1;
       any = any || active[c];
     }
@@ -882,9 +759,130 @@ bool UpdateConvergence(const Work& w, const std::vector<double>& change, int ite
   return any;
 }
 
-/** Inverse power iteration with one factor (Knoppel Sec. 5): x <- (A + eps M)^-1 M x,
- * normalised per component, until every component moved by less than PowerTolerance. */
-void SolveSmoothest(Work& w, const Group& g, std::vector<CrossFieldComponent>& comps)
+/** Inverse power iteration with one factor (Knoppel Sec. 5): x <- (A + eps M)^-1 M x. */
+void InverseIterationCholesky(Work& w, const Group& g, const std::vector<double>& mass,
+  const std::vector<double>& shift, double eps, ComplexVector& x,
+  std::vector<CrossFieldComponent>& comps)
+{
+  const Id n = static_cast<Id>(g.Points.size());
+  const SparseMatrix a =
+    AssembleFieldMatrix<Complex>(w.Mesh, w.Ring, w.Edges, g, shift, true, w.For);
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt(a);
+  std::vector<std::uint8_t> active(w.Mesh.Components.size(), 1);
+  std::vector<double> norm2;
+  std::vector<Complex> inner;
+  bool iterating = ldlt.info() == Eigen::Success;
+  for (int it = 0; iterating && it < std::max(1, w.Options.MaxPowerIterations); ++it)
+  {
+    ComplexVector y = ldlt.solve(ComplexVector(
+      x.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(mass.data(), n).cast<Complex>())));
+    NormalisePerComponent(w, g, y, x);
+    ComponentSums(w, g, y, x, norm2, inner);
+    iterating = UpdateConvergence(w, ComponentChange(w, g, y, x, inner), it, active, comps);
+    x.swap(y);
+  }
+  SetEigenvalues(w, g, ComplexVector(a * x), eps, x, comps);
+}
+
+/** Per component of the group: the Rayleigh quotient x^H A x / x^H M x (A shifted). */
+std::vector<double> RayleighQuotients(
+  const Work& w, const Group& g, const ComplexVector& x, const ComplexVector& ax)
+{
+  std::vector<double> energy(w.Mesh.Components.size(), 0.0), norm2;
+  std::vector<Complex> inner;
+  ComponentSums(w, g, x, x, norm2, inner);
+  for (size_t j = 0; j < g.Points.size(); ++j)
+  {
+    energy[w.Mesh.VertexComponent[g.Points[j]]] += std::real(std::conj(x[j]) * ax[j]);
+  }
+  for (size_t c = 0; c < energy.size(); ++c)
+  {
+    energy[c] = norm2[c] > 0 && energy[c] > 0 ? energy[c] / norm2[c] : 0.0;
+  }
+  return energy;
+}
+
+/**
+ * The same inverse power iteration with each solve a multigrid conjugate gradient started at
+ * x / lambda (lambda the component's Rayleigh quotient): the exact next iterate when x is an
+ * eigenvector, so the solves get cheaper as the iteration converges. The solves reach
+ * PowerTolerance / 10 in relative residual, below the change the iteration stops at.
+ */
+constexpr int CoarseIterations = 200;
+constexpr double InnerReduction = 0.01;
+
+void InverseIterationMultigrid(Work& w, const Group& g, const std::vector<double>& mass,
+  const std::vector<double>& shift, double eps, ComplexVector& x,
+  std::vector<CrossFieldComponent>& comps, CrossFieldDiagnostics& diagnostics)
+{
+  const Id n = static_cast<Id>(g.Points.size());
+  const HermitianRows a =
+    ToRows(AssembleFieldMatrix<FloatComplex>(w.Mesh, w.Ring, w.Edges, g, shift, false, w.For));
+  MultigridOptions mo;
+  mo.For = w.For;
+  const ConnectionMultigrid multigrid(a, mo);
+  diagnostics.SolverLevels = std::max(diagnostics.SolverLevels, multigrid.NumberOfLevels());
+  std::vector<std::uint8_t> active(w.Mesh.Components.size(), 1);
+  std::vector<double> norm2;
+  std::vector<Complex> inner;
+  std::vector<Complex> xs(x.data(), x.data() + n), ys(n), b(n), ax(n);
+  std::vector<int> label(n);
+  for (Id j = 0; j < n; ++j)
+  {
+    label[j] = static_cast<int>(w.Mesh.VertexComponent[g.Points[j]]);
+  }
+  multigrid.CoarseEigenvector(mass, label, CoarseIterations, xs);
+  x = Eigen::Map<const ComplexVector>(xs.data(), n);
+  NormalisePerComponent(w, g, x, Eigen::Map<const ComplexVector>(xs.data(), n));
+  std::copy(x.data(), x.data() + n, xs.begin());
+  const int limit = static_cast<int>(std::max<Id>(1000, n));
+  MultiplyHermitian(a, xs.data(), ax.data(), w.For);
+  std::vector<double> lambda =
+    RayleighQuotients(w, g, x, Eigen::Map<const ComplexVector>(ax.data(), n));
+  bool iterating = true;
+  for (int it = 0; iterating && it < std::max(1, w.Options.MaxPowerIterations); ++it)
+  {
+    double bb = 0.0, rr = 0.0; // |b|^2 and the start's |b - A y|^2 (A y = A x / lambda)
+    for (Id j = 0; j < n; ++j)
+    {
+      const double l = lambda[w.Mesh.VertexComponent[g.Points[j]]];
+      b[j] = mass[j] * xs[j];
+      ys[j] = l > 0 ? xs[j] / l : xs[j];
+      bb += std::norm(b[j]);
+      rr += std::norm(b[j] - (l > 0 ? ax[j] / l : ax[j]));
+    }
+    // Inexact inverse iteration: each solve cuts its start's residual by InnerReduction.
+    const double start = bb > 0 ? std::sqrt(rr / bb) : 0.0;
+    const double tol = std::max(w.Options.SolverTolerance, InnerReduction * start);
+    const KrylovReport r = SolveHermitianCG(a, &multigrid, b, ys, tol, limit, w.For);
+    diagnostics.SolverIterations += r.Iterations;
+    diagnostics.SolverResidual = std::max(diagnostics.SolverResidual, r.RelativeResidual);
+    ComplexVector y = Eigen::Map<const ComplexVector>(ys.data(), n);
+    NormalisePerComponent(w, g, y, x);
+    std::copy(y.data(), y.data() + n, ys.begin());
+    MultiplyHermitian(a, ys.data(), ax.data(), w.For);
+    const std::vector<double> next =
+      RayleighQuotients(w, g, y, Eigen::Map<const ComplexVector>(ax.data(), n));
+    std::vector<double> drop(next.size(), 0.0);
+    for (size_t c = 0; c < next.size(); ++c)
+    {
+      drop[c] = next[c] > 0 ? (lambda[c] - next[c]) / next[c] : 0.0;
+    }
+    ComponentSums(w, g, y, x, norm2, inner);
+    iterating = UpdateConvergence(w, ComponentChange(w, g, y, x, inner), it, active, comps, drop);
+    lambda = next;
+    x.swap(y);
+    std::copy(x.data(), x.data() + n, xs.begin());
+  }
+  MultiplyHermitian(a, xs.data(), ax.data(), w.For);
+  SetEigenvalues(w, g, Eigen::Map<const ComplexVector>(ax.data(), n), eps, x, comps);
+}
+
+/** The smoothest field of each component of the group (Knoppel Sec. 5): the smallest
+ * eigenvector of A x = lambda M x by inverse power iteration, normalised per component,
+ * until every component moved by less than PowerTolerance; then turned to the tensor. */
+void SolveSmoothest(Work& w, const Group& g, std::vector<CrossFieldComponent>& comps,
+  CrossFieldDiagnostics& diagnostics)
 {
   const Id n = static_cast<Id>(g.Points.size());
   if (n == 0)
@@ -900,24 +898,15 @@ void SolveSmoothest(Work& w, const Group& g, std::vector<CrossFieldComponent>& c
     shift[j] = eps * mass[j];
     x[j] = StartValue(g.Points[j]);
   }
-  const SparseMatrix a =
-    AssembleFieldMatrix<Complex>(w.Mesh, w.Ring, w.Edges, g, shift, true, w.For);
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt(a);
   NormalisePerComponent(w, g, x, x);
-  std::vector<std::uint8_t> active(w.Mesh.Components.size(), 1);
-  std::vector<double> norm2;
-  std::vector<Complex> inner;
-  bool iterating = ldlt.info() == Eigen::Success;
-  for (int it = 0; iterating && it < std::max(1, w.Options.MaxPowerIterations); ++it)
+  if (w.Options.Solver == CrossFieldOptions::SolverType::Cholesky)
   {
-    ComplexVector y = ldlt.solve(ComplexVector(
-      x.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(mass.data(), n).cast<Complex>())));
-    NormalisePerComponent(w, g, y, x);
-    ComponentSums(w, g, y, x, norm2, inner);
-    iterating = UpdateConvergence(w, ComponentChange(w, g, y, x, inner), it, active, comps);
-    x.swap(y);
+    InverseIterationCholesky(w, g, mass, shift, eps, x, comps);
   }
-  SetEigenvalues(w, g, a, eps, x, comps);
+  else
+  {
+    InverseIterationMultigrid(w, g, mass, shift, eps, x, comps, diagnostics);
+  }
   TurnToTensor(w, g, x);
 }
 
@@ -1431,7 +1420,7 @@ CrossField ComputeCrossField(
       : 0;
   }
   SolveAligned(w, MakeGroup(mesh, aligned), out.Diagnostics);
-  SolveSmoothest(w, MakeGroup(mesh, smooth), out.Components);
+  SolveSmoothest(w, MakeGroup(mesh, smooth), out.Components, out.Diagnostics);
   w.Psi.assign(mesh.NumberOfPoints, 0.0);
   w.For(mesh.NumberOfPoints,
     [&](Id begin, Id end)

@@ -24,13 +24,15 @@
  *   mu(a) sum_v m_v alpha_v |u_v - q_v|^2, where q_v is the curvature tensor's 4-direction
  *   (the minimum direction to the 4th power), m_v the lumped vertex area and alpha_v the
  *   anisotropy | |k2| - |k1| | / (|k1| + |k2|) above IsotropyTolerance (0 on flat points).
- *   One sparse Hermitian solve for all aligned components: a Jacobi-preconditioned
- *   conjugate gradient on the ParallelFor (rows and fixed blocks of the sums partitioned:
- *   the same result on any thread count), or a Cholesky factor. At a = 1 the field is the
+ *   One sparse Hermitian solve for all aligned components: a conjugate gradient
+ *   preconditioned by the aggregation multigrid of ConnectionMultigrid.h (default), or by
+ *   the diagonal, on the ParallelFor (rows and fixed blocks of the sums partitioned: the
+ *   same result on any thread count), or a Cholesky factor. At a = 1 the field is the
  *   tensor's own direction wherever alpha > 0. With a = 0, or on a component without
  *   anisotropy anywhere (a sphere, a plane), the field is the smoothest one: the smallest
- *   eigenvector of the connection Laplacian (inverse power iteration on one Cholesky
- *   factor), its free global rotation turned to the tensor where there is any.
+ *   eigenvector of the connection Laplacian by inverse power iteration, each step one
+ *   multigrid solve started from the coarsest level's eigenvector (or one Cholesky factor),
+ *   its free global rotation turned to the tensor where there is any.
  * - Indices: per edge the integer jump k = round((psi_j - psi_i - 4 rho_ij) / 2 pi) of the
  *   field's 4-angle psi against the transport, per face
  *   I_f = sum_{h in f} k_h + 4 (C_f - deg_f + 1) in quarter turns, where C_f counts the
@@ -118,10 +120,13 @@ struct CrossFieldDiagnostics
   DiagnosticCount SkippedComponents;     ///< invalid components: the tensor's frame, no index
   DiagnosticCount FoldedPoints;          ///< ring folds over in the tangent plane (bad normal)
   DiagnosticCount UnconvergedComponents; ///< power iteration stopped at MaxPowerIterations
-  /** Conjugate gradient iterations of the aligned solve (0 with the Cholesky solver), and
-   * whether it reached SolverTolerance. */
+  /** Conjugate gradient iterations of the aligned solve (0 with the Cholesky solver), its
+   * final relative residual |b - A u| / |b|, whether it reached SolverTolerance, and the
+   * multigrid levels of its preconditioner (0: Jacobi or Cholesky). */
   int SolverIterations = 0;
+  double SolverResidual = 0.0;
   bool SolverConverged = true;
+  int SolverLevels = 0;
   /** Set when the input cannot be used at all (tensor arrays of the wrong size). */
   std::string Problem;
   /** One line per item above that occurred, for warnings. */

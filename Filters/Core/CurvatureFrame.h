@@ -86,17 +86,24 @@ struct CrossFieldOptions
    * factor (inverse power iteration needs one). */
   enum class SolverType
   {
-    Cholesky,         ///< Eigen SimplicialLDLT, AMD ordering
-    ConjugateGradient ///< Jacobi-preconditioned CG (deterministic, parallel), started at q
+    Cholesky,          ///< Eigen SimplicialLDLT, AMD ordering
+    ConjugateGradient, ///< Jacobi-preconditioned CG (deterministic, parallel), started at q
+    Multigrid          ///< CG preconditioned by ConnectionMultigrid.h's V-cycle, started at q
   };
-  SolverType Solver = SolverType::ConjugateGradient;
+  SolverType Solver = SolverType::Multigrid;
   /** Conjugate gradient: relative residual to reach. 1e-5 moved directions by at most 0.04
    * degrees (99% by < 0.0006) from the exact solve on the 500k-face bench mesh. */
   double SolverTolerance = 1e-5;
   /** Smoothest field: at most this many inverse power iterations ... */
   int MaxPowerIterations = 100;
-  /** ... stopping when the field changes by less than this (M-norm, unit field). */
+  /** ... stopping when the field changes by less than this (M-norm, unit field) ... */
   double PowerTolerance = 1e-8;
+  /** ... or (multigrid solver) when an iteration lowers the energy (the Rayleigh quotient)
+   * by less than this fraction. Where the smallest eigenvalues cluster (surfaces of higher
+   * genus, near-symmetric shapes) the eigenvector converges slowly and means little: every
+   * field of the cluster is about as smooth. 1e-3 stopped the 500k-face genus-4 bench mesh
+   * after a few iterations from the coarsest level's eigenvector. */
+  double EnergyTolerance = 1e-3;
   /** Partition of the per-vertex and per-edge loops; SerialFor when empty. */
   ParallelFor For;
 };

@@ -10,8 +10,11 @@
 //   BenchCrossField --meshes [SET]  the generated shapes of Testing/Meshes (SET: tuning, the
 //                                   default, or held-out), clean and with 10% normal noise,
 //                                   against the exact directions of their implicit surfaces
-//   BenchCrossField --timing [MESH] the timing only (MESH of BenchMeshes.h, default genus4)
+//   BenchCrossField --timing [MESH] the timing only: MESH is a mesh of BenchMeshes.h (default
+//                                   genus4), a Testing/Meshes case (bracket-486k, or
+//                                   CASE:FACES such as pretzel3-50k:500000) or a FILE.off
 //   BenchCrossField --cholesky      the timing also with the direct solver (slow)
+//   BenchCrossField --jacobi        the timing also with the Jacobi-preconditioned CG
 //   BenchCrossField --alignment A   the timing at FieldAlignment A (0: the smoothest field,
 //                                   one Cholesky factor and inverse power iteration)
 //   BenchCrossField --smoke         CTest: a tiny mesh, Poincare-Hopf and identical results
@@ -21,6 +24,7 @@
 #include "CrossField.h"
 #include "CurvatureTestMeshes.h"
 #include "GeneratedMeshes.h"
+#include "MeshFileParsing.h"
 #include "ShapeLibrary.h" // the implicit functions behind the catalog (exact frames)
 
 #include <vtkSMPTools.h>
@@ -30,6 +34,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -346,9 +352,54 @@ void TimeField(const SurfaceMesh& mesh, const CurvatureField& tensor, const Cros
   }
 }
 
-void TimingTable(const std::string& name, bool cholesky, double alignment)
+/** The timing mesh: a FILE.off, a Testing/Meshes case (CASE or CASE:FACES, e.g.
+ * bracket-486k, pretzel3-50k:500000) or a mesh of BenchMeshes.h (genus4, the default). */
+bench::BenchMesh TimingMesh(const std::string& name)
 {
-  const bench::BenchMesh b = bench::MakeBenchMesh(name);
+  bench::BenchMesh b;
+  b.Name = name;
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".off") == 0)
+  {
+    std::ifstream in(name, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ParseError error;
+    if (!in || !ParseOff(text, b.Soup, error))
+    {
+      std::fprintf(stderr, "BenchCrossField: cannot read %s\n", name.c_str());
+      std::exit(1);
+    }
+    b.Genus = -1; // not known: the table prints the mesh's own
+    return b;
+  }
+  const size_t colon = name.find(':');
+  if (const MeshCase* c = FindMeshCase(name.substr(0, colon)))
+  {
+    MeshRequest request;
+    request.Faces = colon == std::string::npos ? 0 : std::atol(name.c_str() + colon + 1);
+    GeneratedMesh g = MakeGeneratedMesh(*c, request);
+    b.Soup = std::move(g.Soup);
+    b.Genus = g.Genus.empty() ? -1 : g.Genus[0];
+    return b;
+  }
+  return bench::MakeBenchMesh(name);
+}
+
+std::string SolverName(CrossFieldOptions::SolverType s)
+{
+  switch (s)
+  {
+    case CrossFieldOptions::SolverType::Cholesky:
+      return "Cholesky";
+    case CrossFieldOptions::SolverType::ConjugateGradient:
+      return "Jacobi CG";
+    default:
+      return "multigrid CG";
+  }
+}
+
+void TimingTable(const std::string& name, bool cholesky, double alignment, bool jacobi)
+{
+  const bench::BenchMesh b = TimingMesh(name);
   const SurfaceMesh mesh = BuildSurfaceMesh(b.Soup);
   CurvatureFrameOptions raw;
   raw.SmoothingIterations = 0;
@@ -359,9 +410,11 @@ void TimingTable(const std::string& name, bool cholesky, double alignment)
               "| solver | threads | first wall ms | first CPU ms | best wall ms | best CPU ms | "
               "iterations | singular |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
     name.c_str(), b.Soup.NumberOfFaces(), b.Soup.NumberOfPoints(), b.Genus, alignment);
-  std::vector<CrossFieldOptions::SolverType> solvers = {
-    CrossFieldOptions::SolverType::ConjugateGradient
-  };
+  std::vector<CrossFieldOptions::SolverType> solvers = { CrossFieldOptions::SolverType::Multigrid };
+  if (jacobi)
+  {
+    solvers.push_back(CrossFieldOptions::SolverType::ConjugateGradient);
+  }
   if (cholesky)
   {
     solvers.push_back(CrossFieldOptions::SolverType::Cholesky);
@@ -379,9 +432,9 @@ void TimingTable(const std::string& name, bool cholesky, double alignment)
       Timing cold, best;
       const bool slow = solver != solvers[0] || !(alignment > 0);
       TimeField(mesh, tensor, o, slow ? 1 : 3, x, cold, best);
-      std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %d | %d |\n",
-        solver == CrossFieldOptions::SolverType::Cholesky ? "Cholesky" : "conjugate gradient",
-        threads, cold.Wall, cold.Cpu, best.Wall, best.Cpu, x.Diagnostics.SolverIterations,
+      std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %d | %d |\n", SolverName(solver).c_str(),
+        threads, cold.Wall, cold.Cpu, best.Wall, best.Cpu,
+        alignment > 0 ? x.Diagnostics.SolverIterations : x.Components[0].PowerIterations,
         x.Components[0].SingularFaces);
     }
   }
@@ -413,7 +466,7 @@ int Smoke()
 
 int main(int argc, char* argv[])
 {
-  bool accuracy = true, timing = true, cholesky = false;
+  bool accuracy = true, timing = true, cholesky = false, jacobi = false;
   std::string mesh = "genus4";
   int shapes = -1; // -1: none, else the MeshSet
   double alignment = CrossFieldOptions().FieldAlignment;
@@ -447,6 +500,10 @@ int main(int argc, char* argv[])
     {
       cholesky = true;
     }
+    else if (!std::strcmp(argv[i], "--jacobi"))
+    {
+      jacobi = true;
+    }
   }
   if (accuracy)
   {
@@ -454,7 +511,7 @@ int main(int argc, char* argv[])
   }
   if (timing)
   {
-    TimingTable(mesh, cholesky, alignment);
+    TimingTable(mesh, cholesky, alignment, jacobi);
   }
   if (shapes >= 0)
   {

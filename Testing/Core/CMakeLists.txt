@@ -13,6 +13,7 @@ set(core_tests
   TestCyclePairing
   TestCurvatureFrame
   TestCrossField
+  TestConnectionMultigrid
   TestAlignment
   TestEdgeWeighting
   TestRandomSurfaces
@@ -33,6 +34,7 @@ endforeach ()
 # TestCrossField runs the field on std::threads to check determinism across thread counts.
 find_package(Threads REQUIRED)
 target_link_libraries(TestCrossField PRIVATE Threads::Threads)
+target_link_libraries(TestConnectionMultigrid PRIVATE Threads::Threads)
 # TestShortestBasis: std::threads for the For hook.
 target_link_libraries(TestShortestBasis PRIVATE Threads::Threads)
 

@@ -129,7 +129,7 @@ std::vector<CrossFieldOptions> OptionGrid()
   std::vector<CrossFieldOptions> grid;
   for (double a : { 0.0, 0.05, 0.3, 0.9, 1.0 })
   {
-    for (Solver s : { Solver::Cholesky, Solver::ConjugateGradient })
+    for (Solver s : { Solver::Cholesky, Solver::ConjugateGradient, Solver::Multigrid })
     {
       CrossFieldOptions o;
       o.FieldAlignment = a;
@@ -678,19 +678,23 @@ void TestDeterminismAndSolvers(Checker& check)
   for (const AnalyticSurface& s : { MakeTorus(2.0, 0.7, 85, 30, 0.3, true),
          MakeIcoEllipsoid(2.0, 1.4, 1.0, 3), Noisy(MakeIcoEllipsoid(2.0, 1.4, 1.0, 4), 0.1) })
   {
-    CrossFieldOptions cg, ldlt;
-    cg.Solver = Solver::ConjugateGradient;
-    ldlt.Solver = Solver::Cholesky;
-    const Run a = Compute(s.Soup, cg), b = Compute(s.Soup, ldlt);
-    double worst = 0.0;
-    for (Id p = 0; p < a.Mesh.NumberOfPoints; ++p)
+    for (Solver iterative : { Solver::ConjugateGradient, Solver::Multigrid })
     {
-      worst =
-        std::max(worst, LineAngle(&a.Field.MinDirection[3 * p], &b.Field.MinDirection[3 * p]));
+      CrossFieldOptions cg, ldlt;
+      cg.Solver = iterative;
+      ldlt.Solver = Solver::Cholesky;
+      const Run a = Compute(s.Soup, cg), b = Compute(s.Soup, ldlt);
+      double worst = 0.0;
+      for (Id p = 0; p < a.Mesh.NumberOfPoints; ++p)
+      {
+        worst =
+          std::max(worst, LineAngle(&a.Field.MinDirection[3 * p], &b.Field.MinDirection[3 * p]));
+      }
+      check(a.Field.FaceIndex == b.Field.FaceIndex && worst * Deg < 0.01,
+        std::string(iterative == Solver::Multigrid ? "multigrid" : "Jacobi") +
+          " conjugate gradient and Cholesky agree (indices, directions within 0.01 deg) on " +
+          std::to_string(a.Mesh.NumberOfRealFaces) + " faces");
     }
-    check(a.Field.FaceIndex == b.Field.FaceIndex && worst * Deg < 0.01,
-      "conjugate gradient and Cholesky agree (indices, directions within 0.01 deg) on " +
-        std::to_string(a.Mesh.NumberOfRealFaces) + " faces");
   }
 }
 
