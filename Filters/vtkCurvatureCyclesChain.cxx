@@ -24,11 +24,12 @@ class FieldWeights
 {
 public:
   FieldWeights(const PreparedInput& prepared, const ChainOptions& options, StageMessages& messages,
-    StageTimes& times)
+    StageTimes& times, CrossFieldSummary& summary)
     : Prepared(prepared)
     , Options(options)
     , Messages(messages)
     , Times(times)
+    , Summary(summary)
   {
   }
 
@@ -97,6 +98,11 @@ private:
         this->Messages.Warnings.push_back(
           "Bad input: " + bad + "those points get the default frame and are marked Singular.");
       }
+      for (const std::string& note : this->Frame.FieldNotes) // what vtkCurvatureFrame warns
+      {
+        this->Messages.Warnings.push_back("Cross field: " + note + ".");
+      }
+      this->Summary = this->Frame.FieldSummary;
       clock.AddTo(this->Times[stage]);
     }
   }
@@ -165,6 +171,7 @@ private:
   const ChainOptions& Options;
   StageMessages& Messages;
   StageTimes& Times;
+  CrossFieldSummary& Summary;
   bool HaveFrame = false;
   CurvatureField Frame;
   vtkSmartPointer<vtkPolyData> FramedInput;
@@ -393,7 +400,7 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
       "No usable faces: every polygon was dropped (" + DescribeDiagnostics(mesh.Diagnostics) +
         ").");
   }
-  FieldWeights fields(prepared, o, r.Messages, r.Times);
+  FieldWeights fields(prepared, o, r.Messages, r.Times, r.Field);
   FundamentalCycleOptions cycles = o.Cycles;
   cycles.RootPoint = RootPointOf(o.RootPoint);
   cycles.For = SMPFor;

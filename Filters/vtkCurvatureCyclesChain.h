@@ -78,6 +78,8 @@ struct ChainResult
    * tree, cograph, lengths, selection, extraction, output, pairing or merge; the second
    * set's with the suffix " (second set)"). */
   StageTimes Times;
+  /** The cross field's report when the frame was GloballyOptimal (Computed false else). */
+  CrossFieldSummary Field;
 };
 
 /** Runs the chain on `input`; messages name the options as `names` says. The

@@ -42,11 +42,14 @@
  *   turns, exact integers whose sum over a closed component is 4 x its Euler characteristic
  *   (Poincare-Hopf), and `Singular` marks the corners of the polygons of non-zero index
  *   (SingularKind bit 8) and the invalid points, so the hubs of vtkCurvatureEdgeWeights are
- *   the field's singular points. MinCurvature / MaxCurvature are the raw tensor's normal
- *   curvatures along the field's directions. SmoothingIterations, TurbulenceThreshold and
- *   MarkFlatAsSingular are not used. Not available on distributed pieces (the solve is
- *   global): under MPI the request fails. Cost: one sparse solve, about 1.5 s of CPU per
- *   100k faces (Testing/Benchmarks/README.md, "Cross field").
+ *   the field's singular points. A component without anisotropy anywhere (a sphere, a
+ *   plane) gets the smoothest field, a warning, and every point marked flat (bit 2), so
+ *   that its direction weights are all hubs. MinCurvature / MaxCurvature are the raw
+ *   tensor's normal curvatures along the field's directions. SmoothingIterations,
+ *   TurbulenceThreshold and MarkFlatAsSingular are not used. Not available on distributed
+ *   pieces (the solve is global): under MPI the request fails. Cost: one multigrid-
+ *   preconditioned sparse solve, about 0.3 s of CPU per 100k faces (genus4 and the
+ *   486k-face bracket of Testing/Benchmarks/README.md, "Cross field").
  *
  * Sharp features, boundaries and flat regions give finite, tangent frames. Bad input
  * (isolated points, non-finite coordinates, degenerate faces) raises one warning with the

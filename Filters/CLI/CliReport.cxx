@@ -307,6 +307,63 @@ void PrintTimes(std::ostream& os, const Report& r)
  * which the stages do not fill: option parsing, checks, messages) and "performance" (every
  * stage's wall and CPU time and page faults, the whole run's, peak memory, the parallel
  * backend), one line each. */
+/** Issue 12: the cross field's solve and, per component, its mode and Poincare-Hopf sums
+ * (real faces + boundary loops = 4 (2 - 2 genus), in quarter turns). */
+void PrintFieldText(std::ostream& os, const CrossFieldSummary& f)
+{
+  os << "cross field: " << f.Solver << " solver, " << f.SolverIterations
+     << " conjugate gradient iterations";
+  if (f.Solver != "cholesky")
+  {
+    os << ", relative residual " << std::setprecision(3) << f.SolverResidual << std::defaultfloat;
+  }
+  if (f.SolverLevels > 0)
+  {
+    os << ", " << f.SolverLevels << " multigrid levels";
+  }
+  os << (f.SolverConverged ? "" : " (NOT converged)") << "\n";
+  for (size_t c = 0; c < f.Components.size(); ++c)
+  {
+    const CrossFieldSummary::Component& k = f.Components[c];
+    os << "  component " << c << ": " << k.Mode << ", " << k.SingularFaces
+       << " singular faces, index sum " << k.IndexSum << " + boundary " << k.BoundaryIndexSum
+       << " = " << k.IndexSum + k.BoundaryIndexSum
+       << " quarter turns (Poincare-Hopf: " << k.ExpectedIndexSum << ")";
+    if (k.Mode == "smoothest" || k.Mode == "isotropic")
+    {
+      os << ", " << k.PowerIterations << " inverse power iterations"
+         << (k.Converged ? "" : " (NOT converged)");
+    }
+    os << "\n";
+  }
+}
+
+void PrintJsonField(std::ostream& os, const CrossFieldSummary& f)
+{
+  Id singular = 0;
+  for (const CrossFieldSummary::Component& k : f.Components)
+  {
+    singular += k.SingularFaces;
+  }
+  os << "  \"cross_field\": {\"solver\": " << JsonString(f.Solver)
+     << ", \"solver_iterations\": " << f.SolverIterations
+     << ", \"solver_residual\": " << f.SolverResidual
+     << ", \"solver_converged\": " << (f.SolverConverged ? "true" : "false")
+     << ", \"multigrid_levels\": " << f.SolverLevels << ", \"singular_faces\": " << singular
+     << ", \"components\": [";
+  for (size_t c = 0; c < f.Components.size(); ++c)
+  {
+    const CrossFieldSummary::Component& k = f.Components[c];
+    os << (c ? ", " : "") << "{\"component\": " << c << ", \"mode\": " << JsonString(k.Mode)
+       << ", \"singular_faces\": " << k.SingularFaces << ", \"index_sum\": " << k.IndexSum
+       << ", \"boundary_index_sum\": " << k.BoundaryIndexSum
+       << ", \"expected_index_sum\": " << k.ExpectedIndexSum
+       << ", \"power_iterations\": " << k.PowerIterations
+       << ", \"converged\": " << (k.Converged ? "true" : "false") << "}";
+  }
+  os << "]},\n";
+}
+
 void PrintJsonTimes(std::ostream& os, const Report& r)
 {
   const StageTime total = Total(r.Stages);
@@ -414,6 +471,10 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
        << " deg, edge angle " << angles.Edge.Angle << " deg (against the run's frame)"
        << std::defaultfloat << "\n";
   }
+  if (r.Field && r.Verbose)
+  {
+    PrintFieldText(os, *r.Field);
+  }
   PrintTimes(os, r);
 }
 
@@ -497,6 +558,10 @@ void PrintJson(std::ostream& os, const Report& r, vtkPolyData* cycles)
   {
     os << "  \"route_angle\": " << angles.Route.Angle
        << ",\n  \"edge_angle\": " << angles.Edge.Angle << ",\n";
+  }
+  if (r.Field)
+  {
+    PrintJsonField(os, *r.Field);
   }
   const BasisSummary basis = SummarizeBasis(r, cycles);
   if (basis.Known)

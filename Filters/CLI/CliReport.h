@@ -7,6 +7,7 @@
 #ifndef curvaturecycles_CliReport_h
 #define curvaturecycles_CliReport_h
 
+#include "CurvatureFrame.h" // CrossFieldSummary
 #include "StageTimes.h"
 
 #include <ostream>
@@ -39,6 +40,9 @@ struct Report
   std::string SetNames[2] = { "min", "max" };
   /** Lines of the loop stages (--remove-handles, --cut), also in the JSON's "notes". */
   std::vector<std::string> Notes;
+  /** --field optimal: the cross field's solve and indices (JSON "cross_field", and the text
+   * report with --verbose); null when no such frame was computed. */
+  const CrossFieldSummary* Field = nullptr;
 };
 
 /** cycles: the final cycle set (vtkFundamentalCycles' or vtkCyclePairing's output). */

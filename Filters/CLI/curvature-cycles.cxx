@@ -353,6 +353,7 @@ int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopSta
   }
   clock.Lap(StageNames::Write, report.Stages);
   report.Notes = stages.Notes;
+  report.Field = run.Field.Computed ? &run.Field : nullptr;
   report.Whole = process.Elapsed("whole");
   report.PeakMemoryBytes = ProcessUsage::Now().PeakResidentBytes;
   report.Parallel = std::string(vtkSMPTools::GetBackend()) + ", " +

@@ -82,12 +82,12 @@ std::vector<double> InverseDiagonal(const HermitianRows& a, const ParallelFor& p
 /** One grid level: its matrix, and how its points aggregate into the next level's. */
 struct Level
 {
-  HermitianRows Owned;            ///< coarse levels own their matrix
+  HermitianRows Owned; ///< coarse levels own their matrix
   const HermitianRows* A = nullptr;
   std::vector<double> InvDiagonal;
-  std::vector<int> Aggregate;       ///< per point: the next level's point
-  std::vector<FloatComplex> Phase;  ///< per point: P(i, Aggregate[i])
-  mutable ComplexVector X, B, R;    ///< work vectors of the V-cycle
+  std::vector<int> Aggregate;      ///< per point: the next level's point
+  std::vector<FloatComplex> Phase; ///< per point: P(i, Aggregate[i])
+  mutable ComplexVector X, B, R;   ///< work vectors of the V-cycle
 };
 
 /**
@@ -107,7 +107,8 @@ int Aggregate(const HermitianRows& a, double threshold, Level& level)
   auto strong = [&](Id i, int k)
   {
     const Id j = a.Columns[k];
-    return j != i && std::abs(Complex(a.Values[k])) >= threshold * std::sqrt(diagonal[i] * diagonal[j]) &&
+    return j != i &&
+      std::abs(Complex(a.Values[k])) >= threshold * std::sqrt(diagonal[i] * diagonal[j]) &&
       std::abs(Complex(a.Values[k])) > 0;
   };
   level.Aggregate.assign(n, -1);
@@ -217,8 +218,8 @@ HermitianRows Galerkin(const HermitianRows& a, const Level& level, int nc)
       const Complex v = row[t] == I ? Complex(sums[t].real(), 0.0) : sums[t];
       sorted.emplace_back(row[t], FloatComplex(v));
     }
-    std::sort(sorted.begin(), sorted.end(),
-      [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::sort(
+      sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     for (const auto& [col, value] : sorted)
     {
       c.Columns.push_back(col);

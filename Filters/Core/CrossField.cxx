@@ -856,7 +856,7 @@ void InverseIterationMultigrid(Work& w, const Group& g, const std::vector<double
     const double tol = std::max(w.Options.SolverTolerance, InnerReduction * start);
     const KrylovReport r = SolveHermitianCG(a, &multigrid, b, ys, tol, limit, w.For);
     diagnostics.SolverIterations += r.Iterations;
-    diagnostics.SolverResidual = std::max(diagnostics.SolverResidual, r.RelativeResidual);
+    diagnostics.SolverResidual = r.RelativeResidual; // the last solve's
     ComplexVector y = Eigen::Map<const ComplexVector>(ys.data(), n);
     NormalisePerComponent(w, g, y, x);
     std::copy(y.data(), y.data() + n, ys.begin());
@@ -1344,7 +1344,8 @@ std::vector<std::string> CrossFieldDiagnostics::Describe() const
   add(this->FlatPoints, "flat points", "point",
     "no curvature direction there; the field is interpolated smoothly");
   add(this->IsotropicComponents, "components without anisotropy", "component",
-    "no principal direction anywhere; they get the smoothest cross field");
+    "no principal direction anywhere; they get the smoothest cross field, and their points "
+    "are marked flat (Singular) so that direction weights make them hubs");
   add(this->SkippedComponents, "invalid components (non-manifold, non-orientable or non-finite)",
     "component", "no cross field there; they keep the tensor's frame and have no indices");
   add(this->FoldedPoints, "points whose edge ring folds over in their tangent plane", "point",

@@ -841,6 +841,26 @@ void AllocateField(CurvatureField& out, Id np)
   out.MaxCurvature.assign(np, 0.0);
   out.Turbulence.assign(np, 0.0);
 }
+CrossFieldSummary SummarizeCrossField(const CrossField& x, const CrossFieldOptions& o)
+{
+  CrossFieldSummary s;
+  s.Computed = true;
+  s.Solver = o.Solver == CrossFieldOptions::SolverType::Cholesky   ? "cholesky"
+    : o.Solver == CrossFieldOptions::SolverType::ConjugateGradient ? "jacobi"
+                                                                   : "multigrid";
+  s.SolverIterations = x.Diagnostics.SolverIterations;
+  s.SolverResidual = x.Diagnostics.SolverResidual;
+  s.SolverConverged = x.Diagnostics.SolverConverged;
+  s.SolverLevels = x.Diagnostics.SolverLevels;
+  const char* modes[] = { "aligned", "smoothest", "isotropic", "skipped" };
+  for (const CrossFieldComponent& c : x.Components)
+  {
+    s.Components.push_back({ modes[static_cast<int>(c.Mode)], c.IndexSum, c.BoundaryIndexSum,
+      c.ExpectedIndexSum, c.SingularFaces, c.PowerIterations, c.Converged });
+  }
+  return s;
+}
+
 /**
  * GloballyOptimal: replaces the raw directions of `out` by the cross field of CrossField.h
  * solved on the raw tensor, with the signed curvatures along the new directions (from the
@@ -894,6 +914,14 @@ void ApplyCrossField(Work& w, CurvatureField& out)
   for (Id p = 0; p < np; ++p)
   {
     out.Singular[p] &= SingularInvalid;
+    // A component without anisotropy anywhere has no preferred direction: its points stay
+    // flat, so direction weights make them hubs (all sides alike) instead of following the
+    // smoothest field's arbitrary rotation.
+    const Id c = p < mesh.NumberOfPoints ? mesh.VertexComponent[p] : NoId;
+    if (c != NoId && x.Components[c].Mode == CrossFieldMode::Isotropic)
+    {
+      out.Singular[p] |= SingularFlat;
+    }
     if (x.SingularPoints[p])
     {
       out.Singular[p] |= SingularIndex;
@@ -915,6 +943,7 @@ void ApplyCrossField(Work& w, CurvatureField& out)
     }
   }
   out.FieldNotes = x.Diagnostics.Describe();
+  out.FieldSummary = SummarizeCrossField(x, cross);
 }
 
 } // namespace

@@ -184,6 +184,27 @@ struct DiagnosticCount
   }
 };
 
+/** GloballyOptimal: what the cross field reports, per SurfaceMesh component and for its
+ * solves (CrossField.h's CrossFieldComponent and CrossFieldDiagnostics), for reports. */
+struct CrossFieldSummary
+{
+  bool Computed = false;
+  std::string Solver; ///< "multigrid", "jacobi" or "cholesky"
+  int SolverIterations = 0;
+  double SolverResidual = 0.0;
+  bool SolverConverged = true;
+  int SolverLevels = 0;
+  struct Component
+  {
+    std::string Mode; ///< "aligned", "smoothest", "isotropic" or "skipped"
+    int IndexSum = 0, BoundaryIndexSum = 0, ExpectedIndexSum = 0;
+    Id SingularFaces = 0;
+    int PowerIterations = 0;
+    bool Converged = true;
+  };
+  std::vector<Component> Components;
+};
+
 struct CurvatureField
 {
   std::vector<double> MinDirection; ///< 3 per point, unit, tangent
@@ -214,6 +235,7 @@ struct CurvatureField
   long long BoundaryIndexSum = 0;
   /** The cross field's diagnostics (CrossFieldDiagnostics::Describe), for warnings. */
   std::vector<std::string> FieldNotes;
+  CrossFieldSummary FieldSummary;
   /** Frame (estimate, turbulence, marks) and Smoothing (StageNames), as they ran. */
   StageTimes Times;
 };

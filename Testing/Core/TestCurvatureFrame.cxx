@@ -4,6 +4,7 @@
 // on sharp features, boundaries, flat regions and bad input, and the smoothing's effect.
 #include "CurvatureFrame.h"
 #include "CurvatureTestMeshes.h"
+#include "EdgeWeighting.h"
 #include "TestChecker.h"
 #include "TestMeshes.h"
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <limits>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -467,6 +469,43 @@ void TestGloballyOptimalTorus()
   }
   check(worst < 0.1, "optimal torus curvature values", worst);
 }
+/** Issue 12, bad input: a component without anisotropy anywhere (the unit sphere) gets the
+ * smoothest field, a note, and every point flat, so that its direction weights are all hubs
+ * (HubWeight); an anisotropic component (the torus) keeps its weights. */
+void TestGloballyOptimalIsotropic()
+{
+  const PolygonSoup sphere = MakeIcoEllipsoid(1.0, 1.0, 1.0, 3).Soup;
+  const CurvatureField f = OptimalFrame(sphere, Estimator::CurvatureTensor, 0.3);
+  Id flat = 0;
+  for (std::uint8_t s : f.Singular)
+  {
+    flat += (s & SingularFlat) ? 1 : 0;
+  }
+  check(f.FieldSummary.Computed && f.FieldSummary.Components.size() == 1 &&
+      f.FieldSummary.Components[0].Mode == "isotropic",
+    "sphere: the cross field reports an isotropic component");
+  check(flat == sphere.NumberOfPoints(), "sphere: every point flat", flat);
+  bool noted = false;
+  for (const std::string& n : f.FieldNotes)
+  {
+    noted = noted || n.find("1 components without anisotropy (first: component 0)") == 0;
+  }
+  check(noted, "sphere: the note gives the count and the first component");
+  EdgeWeightOptions w;
+  w.HubWeight = 0.0;
+  const EdgeWeights sides = ComputeEdgeWeights(sphere, f.MinDirection, f.Singular, w);
+  check(std::all_of(sides.Weights.begin(), sides.Weights.end(), [](double x) { return x == 0.0; }),
+    "sphere: every side a hub (HubWeight)");
+  const CurvatureField t =
+    OptimalFrame(MakeTorus(2.0, 0.7, 42, 15).Soup, Estimator::CurvatureTensor, 0.3);
+  Id torusFlat = 0;
+  for (std::uint8_t s : t.Singular)
+  {
+    torusFlat += (s & SingularFlat) ? 1 : 0;
+  }
+  check(t.FieldSummary.Components[0].Mode == "aligned" && torusFlat == 0,
+    "torus: aligned, no point flat", torusFlat);
+}
 } // namespace
 
 int main()
@@ -483,5 +522,6 @@ int main()
   TestAdjacencyOnBadInput();
   TestGloballyOptimalIndices();
   TestGloballyOptimalTorus();
+  TestGloballyOptimalIsotropic();
   return check.Result("TestCurvatureFrame");
 }

@@ -13,6 +13,8 @@ curvaturecycles_add_python_test(FundamentalCycles TestFundamentalCycles.py)
 curvaturecycles_add_python_test(CommandLine TestCommandLine.py)
 curvaturecycles_add_python_test(CurvatureFrame TestCurvatureFramePython.py)
 curvaturecycles_add_python_test(CurvatureCommandLine TestCurvatureCommandLine.py)
+# The cross field's diagnostics in the CLI report, against the filter and the topology (issue 12).
+curvaturecycles_add_python_test(CrossFieldCommandLine TestCrossFieldCommandLine.py)
 curvaturecycles_add_python_test(CyclePairing TestCyclePairing.py)
 curvaturecycles_add_python_test(CurvatureCyclesFilter TestCurvatureCyclesFilter.py)
 curvaturecycles_add_python_test(Determinism TestDeterminism.py)
