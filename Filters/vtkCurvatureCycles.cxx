@@ -90,7 +90,12 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Prepare.MergeTolerance = self->GetMergeTolerance();
   o.Prepare.SplitNonManifold = self->GetSplitNonManifold();
   o.Merge.SearchVerifiedChoice = self->GetSearchVerifiedChoice();
-  o.Basis = BasisOptionsOf(self->GetBasisMethod(), self->GetShortestBasisTolerance());
+  // COMBINED: the shortest bases of both metrics and the greedy over them (the chain's
+  // CombinedSelection, as --curvature sets it).
+  const bool combined = self->GetBasisMethod() == vtkCurvatureCycles::COMBINED;
+  o.Basis = BasisOptionsOf(combined ? vtkCurvatureCycles::SHORTEST : self->GetBasisMethod(),
+    self->GetShortestBasisTolerance());
+  o.CombinedSelection = combined;
   return o;
 }
 
@@ -114,6 +119,14 @@ int vtkCurvatureCycles::RequestData(
                      "Weighting to MINIMUM_CURVATURE or MAXIMUM_CURVATURE, or choose another "
                      "SecondSet (NEARER_ANGLE follows both fields in one set: SecondSet "
                      "NO_SECOND_SET).");
+    return 0;
+  }
+  if (this->BasisMethod == COMBINED &&
+    (this->Weighting != NEARER_ANGLE || this->SecondSet != NO_SECOND_SET))
+  {
+    vtkErrorMacro(<< "BasisMethod COMBINED selects from the Euclidean and the nearer-metric "
+                     "shortest bases: set Weighting to NEARER_ANGLE and SecondSet to "
+                     "NO_SECOND_SET, or choose another BasisMethod.");
     return 0;
   }
   // Under MPI the whole surface is gathered onto rank 0, as vtkFundamentalCycles does; the

@@ -60,7 +60,7 @@ public:
   /**
    * The line field whose alignment weights the edges (Sec. 5): the minimum (default) or
    * maximum principal curvature directions, the nearer of the two (NEARER_ANGLE, the
-   * curvature-aware metric of vtkCurvatureEdgeWeights' Nearer: with BasisMethod SHORTEST the
+   * curvature-aware metric of vtkCurvatureEdgeWeights' Nearer: with BasisMethod COMBINED the
    * recommended curvature-aware cycles, the command line's --curvature; no second set), or
    * none (the input's EdgeWeights cell array if any, else edge lengths).
    */
@@ -75,19 +75,25 @@ public:
   enum BasisMethods
   {
     TREE_COTREE = 0,
-    SHORTEST = 1
+    SHORTEST = 1,
+    COMBINED = 2
   };
   ///@{
   /**
    * Which basis each set is (vtkFundamentalCycles' BasisMethod): the paper's best cycles of
    * one spanning tree (TREE_COTREE, default), or the shortest homology basis in the metric
-   * of the weights (SHORTEST). ShortestBasisTolerance: 0 exact, eps > 0 a total at most
-   * (1 + 2 eps) x the optimum (field data BasisOptimal, BasisBound).
+   * of the weights (SHORTEST). COMBINED (Weighting NEARER_ANGLE, no second set only): the
+   * greedy over the candidates of the Euclidean and the nearer-metric shortest bases, with
+   * the guard that keeps it within 1.25x the Euclidean length (CombinedBasis.h; what the
+   * command line's --curvature runs; cell data CandidateMetric, field data
+   * CurvatureSelection). ShortestBasisTolerance: 0 exact, eps > 0 a total at most (1 + 2 eps)
+   * x the optimum (field data BasisOptimal, BasisBound).
    */
-  vtkSetClampMacro(BasisMethod, int, TREE_COTREE, SHORTEST);
+  vtkSetClampMacro(BasisMethod, int, TREE_COTREE, COMBINED);
   vtkGetMacro(BasisMethod, int);
   void SetBasisMethodToTreeCotree() { this->SetBasisMethod(TREE_COTREE); }
   void SetBasisMethodToShortest() { this->SetBasisMethod(SHORTEST); }
+  void SetBasisMethodToCombined() { this->SetBasisMethod(COMBINED); }
   vtkSetClampMacro(ShortestBasisTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShortestBasisTolerance, double);
   ///@}

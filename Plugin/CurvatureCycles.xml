@@ -69,11 +69,12 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Tree Cotree"/>
           <Entry value="1" text="Shortest"/>
+          <Entry value="2" text="Combined"/>
         </EnumerationDomain>
         <Documentation
-          long_help="Which basis each set is: Tree Cotree (default), the paper's best 2g cycles of one spanning tree (Sec. 3), or Shortest, the shortest homology basis of each component in the metric of the weights (field data BasisOptimal, BasisBound).">
-          Tree Cotree: the paper's cycles of one spanning tree (default). Shortest: the
-          shortest homology basis in the metric of the weights.
+          long_help="Which basis each set is: Tree Cotree (default), the paper's best 2g cycles of one spanning tree (Sec. 3); Shortest, the shortest homology basis of each component in the metric of the weights (field data BasisOptimal, BasisBound); or Combined (Weighting Nearer Angle, Second Set None): the greedy over the candidates of the Euclidean and the nearer-metric shortest bases, kept within 1.25x the Euclidean length, what curvature-cycles --curvature runs (cell data CandidateMetric, field data CurvatureSelection).">
+          Tree Cotree: the paper's (default). Shortest: the shortest homology basis in the
+          metric of the weights. Combined (with Nearer Angle): the command line's --curvature.
         </Documentation>
       </IntVectorProperty>
 
@@ -85,10 +86,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="BasisMethod" value="1"/>
+                                   property="BasisMethod" value="0" inverse="1"/>
         </Hints>
         <Documentation
-          long_help="With Basis Method Shortest: 0 = exact (BasisOptimal 1); eps &gt; 0 is faster, with a total at most (1 + 2 eps) times the optimum (BasisBound reports the ratio proved).">
+          long_help="With Basis Method Shortest or Combined: 0 = exact (BasisOptimal 1); eps &gt; 0 is faster, with a total at most (1 + 2 eps) times the optimum (BasisBound reports the ratio proved).">
           Shortest basis: 0 = exact; eps &gt; 0 is faster with a total at most (1 + 2 eps)
           times the optimum.
         </Documentation>

@@ -57,7 +57,7 @@ if (CURVATURECYCLES_XVFB_RUN)
     LABELS "paraview;gui")
   # The curvature-aware recipe of Plugin/README.md in the GUI (issue 12, item 4):
   # GuiRecipe.xml played by paraview (Open genus3.off, Curvature Cycles (all steps) with
-  # Weighting Nearer Angle, Second Set None, Basis Method Shortest, Apply), GuiRecipeCheck.py
+  # Weighting Nearer Angle, Second Set None, Basis Method Combined, Apply), GuiRecipeCheck.py
   # in its Python shell (the cycles as 4-pixel tubes coloured by PairId, the surface kept, the
   # decomposition hidden, pair colours on screen), the cycles against those of the command
   # line's `--curvature --json` on the same mesh (count, total length to 1e-9 relative, each

@@ -2,7 +2,7 @@
 <!-- The curvature-aware recipe of Plugin/README.md ("The curvature-aware cycles in the GUI"),
      played in the real ParaView GUI by TestGuiRecipe.sh (paraview with a test script): File >
      Open genus3.off, Apply; Filters > Curvature Cycles > Curvature Cycles (all steps); in its
-     Properties, Weighting Nearer Angle, Second Set None, Basis Method Shortest; Apply; then
+     Properties, Weighting Nearer Angle, Second Set None, Basis Method Combined; Apply; then
      GuiRecipeCheck.py in the GUI's Python shell. The events name widgets by the object names
      of ParaView 5.11 (a property's widget is named after the property, its combo box
      "ComboBox"). $PARAVIEW_DATA_ROOT and $PARAVIEW_TEST_ROOT are the data and test
@@ -16,7 +16,7 @@
   <pqevent object="pqClientMainWindow/menubar/menuFilters/Curvature Cycles" command="activate" arguments="CurvatureCycles" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Weighting/ComboBox" command="set_string" arguments="Nearer Angle" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/SecondSet/ComboBox" command="set_string" arguments="None" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/BasisMethod/ComboBox" command="set_string" arguments="Shortest" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/BasisMethod/ComboBox" command="set_string" arguments="Combined" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
 
   <!-- Check what the GUI shows and record the cycles (GuiRecipeCheck.py); it starts a grab of

@@ -1,6 +1,6 @@
 """Run inside the ParaView GUI's Python shell by GuiRecipe.xml, after the curvature-aware
 recipe of Plugin/README.md (Open genus3.off; Curvature Cycles (all steps) with Weighting
-Nearer Angle, Second Set None, Basis Method Shortest; Apply). Checks, on the GUI's own
+Nearer Angle, Second Set None, Basis Method Combined; Apply). Checks, on the GUI's own
 proxies, representations and view:
 
 - the playback set the recipe's properties (else the combo boxes were not found or not set);
@@ -27,7 +27,7 @@ sys.path.insert(0, os.environ["CURVATURECYCLES_GUI_WORK"])
 from GuiChecks import WORK, check_colours_on_screen, check_hidden  # noqa: E402
 from GuiChecks import check_thick_and_coloured, describe, report_and_grab, save_view  # noqa: E402
 
-RECIPE = {"Weighting": "Nearer Angle", "SecondSet": "None", "BasisMethod": "Shortest"}
+RECIPE = {"Weighting": "Nearer Angle", "SecondSet": "None", "BasisMethod": "Combined"}
 # The GUI names a source after its label, "Curvature Cycles (all steps)", without the
 # characters a Python name cannot have.
 SOURCE = "CurvatureCyclesallsteps1"

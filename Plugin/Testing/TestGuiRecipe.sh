@@ -3,7 +3,7 @@
 # the command line's `curvature-cycles MESH --curvature --json` on genus3.off first (cli.json),
 # then the GUI, started under Xvfb with the plugin on PV_PLUGIN_PATH, plays GuiRecipe.xml
 # (Open, Curvature Cycles (all steps) with Weighting Nearer Angle, Second Set None, Basis
-# Method Shortest, Apply) and runs GuiRecipeCheck.py in its Python shell. Then
+# Method Combined, Apply) and runs GuiRecipeCheck.py in its Python shell. Then
 # CheckGuiRecipe.py asserts what the GUI shows and that its cycles are the command line's,
 # and CompareBaselineImages.py compares the view with Testing/Data/Baseline/gui-recipe.png
 # (the picture of the recipe in Plugin/README.md).

@@ -4,7 +4,9 @@
 vtkCyclePairing): the same cycle count, point ids and lengths, on genus3.off; 2g cycles, and
 every cycle has its partner (PairedCycleId). The same for Nearer Angle + Shortest, and for
 the frame's estimator and field smoothing choices (both sets of settings)."""
+import json
 import os
+import subprocess
 import sys
 
 from curvaturecycles import (vtkCurvatureCycles, vtkCurvatureEdgeWeights, vtkCurvatureFrame,
@@ -184,6 +186,39 @@ for estimator, smoothing, alignment in (
             # The settings reach the frame: its directions differ from the default frame's.
             check(not close(frame_values(got), defaults_frame), "%s: a frame other than the "
                   "default one (the setting is not ignored)" % what)
+# Basis Method COMBINED: what the command line's --curvature runs (the combined selection),
+# the same cycles as `curvature-cycles genus3.off --curvature --json` (count, each cycle's
+# length and edge count, sorted); refused without Nearer Angle and no second set.
+combined = vtkCurvatureCycles()
+combined.SetInputConnection(reader.GetOutputPort())
+combined.SetWeightingToNearerAngle()
+combined.SetSecondSetToNone()
+combined.SetBasisMethodToCombined()
+combined.Update()
+cli = json.loads(subprocess.run(
+    [os.environ["CURVATURECYCLES_CLI"], os.path.join(os.environ["CURVATURECYCLES_DATA"],
+                                                     "genus3.off"), "--curvature", "--json",
+     "-o", os.path.join(os.environ.get("CURVATURECYCLES_TMP", "."), "combined-cycles.vtp")],
+    capture_output=True, text=True, check=True).stdout)
+out = combined.GetOutput()
+mine_combined = sorted((out.GetCellData().GetArray("Length").GetValue(c),
+                        int(out.GetCellData().GetArray("EdgeCount").GetValue(c)))
+                       for c in range(out.GetNumberOfCells()))
+theirs_combined = sorted((c["length"], c["edges"]) for c in cli["cycles"])
+check(len(mine_combined) == 6 and len(mine_combined) == len(theirs_combined) and all(
+      e1 == e2 and abs(l1 - l2) <= 1e-9 * l2
+      for (l1, e1), (l2, e2) in zip(mine_combined, theirs_combined)),
+      "Basis Method Combined: the command line's --curvature cycles (%s vs %s)"
+      % (mine_combined, theirs_combined))
+check(out.GetFieldData().GetAbstractArray("CurvatureSelection") is not None,
+      "Basis Method Combined: field data CurvatureSelection")
+refused = vtkCurvatureCycles()
+refused.SetInputConnection(reader.GetOutputPort())
+refused.SetBasisMethodToCombined()
+refused.GetExecutive().Update()
+check(refused.GetOutput().GetNumberOfCells() == 0,
+      "Basis Method Combined with the min + max merge is refused (no output)")
+
 printed = str(allsteps)
 for line in ("Estimator: CurvatureTensor", "FieldSmoothing: Laplacian", "FieldAlignment: 0.3"):
     check(line in printed, "PrintSelf prints '%s'" % line)
