@@ -130,6 +130,16 @@ public:
     }
     return s;
   }
+  /** Sum of the lengths over their number: the scale of the certified covering radius. */
+  double Mean() const
+  {
+    double sum = 0.0;
+    for (const BasisKey& k : this->Keys)
+    {
+      sum += k.Candidate.Length;
+    }
+    return sum / this->N;
+  }
   int Size() const { return this->N; }
   const BasisKey& Key(int i) const { return this->Keys[i]; }
   const Cycle& Walk(int i) const { return this->Walks[i]; }
@@ -152,6 +162,18 @@ private:
   std::vector<Word> Coefficients;
   int Longest = 0;
 };
+
+/**
+ * The covering radius that certifies 1 + 2 eps for a basis of mean length m: rho = eps m /
+ * (1 + 2 eps). The k-th greedy cycle is at most 2 rho above the k-th optimal one, so over the
+ * N cycles total <= optimum + 2 N rho = optimum + 2 eps total / (1 + 2 eps), that is total
+ * <= (1 + 2 eps) optimum. The mean, not the shortest cycle: on genus1000 the shortest cycle
+ * is a third of the mean, and eps x shortest was below one edge (every vertex a root).
+ */
+double CertifiedRadius(double eps, const MinimumBasis& basis)
+{
+  return eps > 0.0 ? eps * basis.Mean() / (1.0 + 2.0 * eps) : 0.0;
+}
 
 /** Bit-reversal permutation of 0..n-1: early prefixes spread over the whole list. */
 std::vector<Id> SpreadOrder(Id n)
@@ -441,7 +463,7 @@ bool SolveOnBasis(ComponentSolver& solver, const BitMatrix& form)
   for (int level = 0, iteration = 0; iteration < 4096; ++iteration)
   {
     const double s = solver.Basis.Shortest();
-    const double rho = eps > 0.0 ? eps * s / (1.0 + 2.0 * eps) : 0.0;
+    const double rho = CertifiedRadius(eps, solver.Basis);
     const double coarse = std::ldexp(s, -(level + 2));
     target = target || coarse <= rho || coarse < 1e-12 * s;
     const std::vector<double> need = DualRadii(solver.Basis, form);
@@ -580,8 +602,7 @@ bool SolveOnCutGraph(ComponentSolver& solver, const CutGraph& g)
   solver.Report.RootSetVertices = static_cast<Id>(g.Vertices.size());
   for (int iteration = 0; iteration < 4096; ++iteration)
   {
-    const double s = solver.Basis.Shortest();
-    const double rho = eps > 0.0 ? eps * s / (1.0 + 2.0 * eps) : 0.0;
+    const double rho = CertifiedRadius(eps, solver.Basis);
     const double need = 0.5 * solver.Basis.Bottleneck();
     double covering = 0.0;
     const std::vector<Id> roots = CutGraphNet(g, solver.Searched, need, rho, covering);
@@ -673,8 +694,8 @@ void AppendCycles(const ComponentSolver& solver, ShortestBasisResult& result)
     lower += std::max(0.0, solver.Basis.Key(i).Candidate.Length - 2.0 * report.CoveringRadius);
   }
   // The k-th greedy length is at most the k-th optimal one plus 2 rho (ShortestBasis.h), so
-  // the optimum is at least the sum of (L_k - 2 rho); with rho <= eps s / (1 + 2 eps) this
-  // ratio is at most 1 + 2 eps.
+  // the optimum is at least the sum of max(0, L_k - 2 rho); with rho <= eps x mean length /
+  // (1 + 2 eps) (CertifiedRadius) this ratio is at most 1 + 2 eps.
   report.Bound =
     report.Optimal ? 1.0 : (lower > 0.0 ? std::max(1.0, report.Total / lower) : Infinity);
   result.BasisOptimal = result.BasisOptimal && report.Optimal;

@@ -23,10 +23,12 @@
  *   the basis improves, until the final basis meets its own requirement: then it is optimal.
  *
  * Certified mode (Tolerance eps > 0): roots on a net of the root set, every vertex within
- * rho = eps s / (1 + 2 eps) of a root (s: the shortest cycle found). A cycle through y is
- * then, detoured through the root x near y, at most 2 rho longer, so the k-th greedy cycle
- * is at most 2 rho above the k-th optimal one, and rho <= eps x (the shortest cycle):
- * total <= (1 + 2 eps) x optimum. Bound reports the tighter sum / sum(L_k - 2 rho).
+ * rho = eps m / (1 + 2 eps) of a root (m: the mean length of the N basis cycles found). A
+ * cycle through y is then, detoured through the root x near y, at most 2 rho longer, so the
+ * k-th greedy cycle is at most 2 rho above the k-th optimal one: total <= optimum + 2 N rho
+ * = optimum + 2 eps total / (1 + 2 eps), so total <= (1 + 2 eps) x optimum. Bound reports
+ * the tighter sum / sum max(0, L_k - 2 rho). (The issue's d = eps x the shortest cycle is
+ * the same argument with a smaller rho; on genus1000 it was below one edge.)
  *
  * Phases per component: the greedy loops of one shortest-path tree seed the basis; sweeps
  * (searches from a net of the whole component, radius doubling) make it nearly optimal

@@ -23,6 +23,8 @@
 //                          over 600k faces too (minutes each)
 //            --no-weights  skip the weighted metric (min-curvature weights, as --weights min)
 //            --repeat N    best of N runs per timing (default 1)
+//            --one-thread  skip the 2-thread runs (and their determinism check): "-" in
+//                          the 2-thread columns; for the largest meshes on a loaded machine
 #include "BenchMeshes.h"
 
 #include "CurvatureFrame.h"
@@ -273,6 +275,7 @@ struct MeshReport
   bool HasWeighted = false;
   WeightedReport Weighted;
   bool Deterministic = true;
+  bool TwoThreads = true; ///< false with --one-thread: no 2-thread runs
   std::string Problems;
 };
 
@@ -285,7 +288,7 @@ const char* StrategyName(int s)
 }
 
 MeshReport Measure(const std::string& name, const PolygonSoup& soup,
-  const std::vector<double>& tolerances, bool strategies, bool weighted, int repeat)
+  const std::vector<double>& tolerances, bool strategies, bool weighted, int repeat, int threads)
 {
   MeshReport r;
   r.Name = name;
@@ -304,23 +307,25 @@ MeshReport Measure(const std::string& name, const PolygonSoup& soup,
   std::fprintf(stderr, "[bench] %s: %d faces, genus %d\n", name.c_str(), r.Faces, r.Genus);
   ShortestBasisOptions exactOptions;
   exactOptions.Tolerance = 0.0;
-  for (int ti = 0; ti < 2; ++ti)
+  for (int ti = 0; ti < threads; ++ti)
   {
     r.Exact[ti] = Solve(mesh, exactOptions, ti + 1, repeat);
   }
-  r.Deterministic = SameCycles(r.Exact[0].Result, r.Exact[1].Result);
+  r.TwoThreads = threads > 1;
+  r.Deterministic = !r.TwoThreads || SameCycles(r.Exact[0].Result, r.Exact[1].Result);
   for (double eps : tolerances)
   {
     r.Certified.emplace_back();
     r.Certified.back().first = eps;
-    for (int ti = 0; ti < 2; ++ti)
+    for (int ti = 0; ti < threads; ++ti)
     {
       ShortestBasisOptions o;
       o.Tolerance = eps;
       r.Certified.back().second[ti] = Solve(mesh, o, ti + 1, repeat);
     }
     r.Deterministic = r.Deterministic &&
-      SameCycles(r.Certified.back().second[0].Result, r.Certified.back().second[1].Result);
+      (!r.TwoThreads ||
+        SameCycles(r.Certified.back().second[0].Result, r.Certified.back().second[1].Result));
   }
   if (weighted)
   {
@@ -372,6 +377,12 @@ MeshReport Measure(const std::string& name, const PolygonSoup& soup,
   return r;
 }
 
+/** A 2-thread time in ms, "-" when the 2-thread runs were skipped (--one-thread). */
+std::string Ms2(const MeshReport& r, const Run& run)
+{
+  return r.TwoThreads ? std::to_string(static_cast<long long>(run.Ms + 0.5)) : std::string("-");
+}
+
 void PrintTables(const std::vector<MeshReport>& reports)
 {
   std::printf("\nExact shortest basis (Euclidean) against the paper's cycles (CLI defaults: "
@@ -385,17 +396,17 @@ void PrintTables(const std::vector<MeshReport>& reports)
     const Run& e = r.Exact[0];
     if (e.Total <= 0.0)
     {
-      std::printf("| %s | %d | 0 | - | - | - | - | - | %.0f (%.0f) | %.0f | 0 | 0 | 0 | - | %s |\n",
-        r.Name.c_str(), r.Faces, e.Ms, e.CpuMs, r.Exact[1].Ms,
+      std::printf("| %s | %d | 0 | - | - | - | - | - | %.0f (%.0f) | %s | 0 | 0 | 0 | - | %s |\n",
+        r.Name.c_str(), r.Faces, e.Ms, e.CpuMs, Ms2(r, r.Exact[1]).c_str(),
         r.Problems.empty() ? "pass" : ("FAIL: " + r.Problems).c_str());
       continue;
     }
     std::printf("| %s | %d | %d | %.4g | %.4g | %.4g | %.4g | %.2f / %.2f / %.2f | %.0f (%.0f) | "
-                "%.0f | %d | %d | %d | %.2fM (%.2fM) | %s |\n",
+                "%s | %d | %d | %d | %.2fM (%.2fM) | %s |\n",
       r.Name.c_str(), r.Faces, r.Genus, r.Paper[0], r.Paper[1], r.Paper[2], e.Total,
       r.Paper[0] / e.Total, r.Paper[1] / e.Total, r.Paper[2] / e.Total, e.Ms, e.CpuMs,
-      r.Exact[1].Ms, e.RootSet, e.Roots, e.Searches, e.Settled * 1e-6, e.SweepSettled * 1e-6,
-      r.Problems.empty() ? "pass" : ("FAIL: " + r.Problems).c_str());
+      Ms2(r, r.Exact[1]).c_str(), e.RootSet, e.Roots, e.Searches, e.Settled * 1e-6,
+      e.SweepSettled * 1e-6, r.Problems.empty() ? "pass" : ("FAIL: " + r.Problems).c_str());
   }
   std::printf("\nCertified mode: tolerance eps, bound <= 1 + 2 eps\n\n");
   std::printf("| mesh | eps | ms, 1 thread (CPU) | ms, 2 threads | total / exact | certified "
@@ -410,8 +421,8 @@ void PrintTables(const std::vector<MeshReport>& reports)
         continue;
       }
       std::printf(
-        "| %s | %g | %.0f (%.0f) | %.0f | %.5f | %.4f | %d | %d | %.2fM (%.2fM) | %d / %d |\n",
-        r.Name.c_str(), eps, runs[0].Ms, runs[0].CpuMs, runs[1].Ms,
+        "| %s | %g | %.0f (%.0f) | %s | %.5f | %.4f | %d | %d | %.2fM (%.2fM) | %d / %d |\n",
+        r.Name.c_str(), eps, runs[0].Ms, runs[0].CpuMs, Ms2(r, runs[1]).c_str(),
         runs[0].Total / r.Exact[0].Total, runs[0].Result.BasisBound, runs[0].Roots,
         runs[0].Searches, runs[0].Settled * 1e-6, runs[0].SweepSettled * 1e-6, runs[0].Tightened,
         runs[0].Rejected);
@@ -460,7 +471,7 @@ void PrintGoals(const std::vector<MeshReport>& reports)
   std::string worstName;
   for (const MeshReport& r : reports)
   {
-    if (r.Faces <= 25000 && r.Exact[1].Ms > worst)
+    if (r.TwoThreads && r.Faces <= 25000 && r.Exact[1].Ms > worst)
     {
       worst = r.Exact[1].Ms;
       worstName = r.Name;
@@ -474,7 +485,7 @@ void PrintGoals(const std::vector<MeshReport>& reports)
   }
   for (const MeshReport& r : reports)
   {
-    if (r.Name != "genus4")
+    if (r.Name != "genus4" || !r.TwoThreads)
     {
       continue;
     }
@@ -500,6 +511,7 @@ int main(int argc, char* argv[])
   std::string data = CURVATURECYCLES_DATA_DIR;
   int repeat = 1;
   bool smoke = false, strategies = true, weighted = true, allStrategies = false;
+  int threads = 2;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -535,6 +547,10 @@ int main(int argc, char* argv[])
     {
       strategies = false;
     }
+    else if (a == "--one-thread")
+    {
+      threads = 1;
+    }
     else if (a == "--all-strategies")
     {
       allStrategies = true;
@@ -551,7 +567,8 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: BenchShortestBasis [--smoke] [--mesh NAME]... [--set tuning|held-out] [--data DIR] "
-        "[--tolerance EPS]... [--no-strategies] [--all-strategies] [--no-weights] [--repeat N]\n");
+        "[--tolerance EPS]... [--no-strategies] [--all-strategies] [--no-weights] [--repeat N] "
+        "[--one-thread]\n");
       return 2;
     }
   }
@@ -598,8 +615,8 @@ int main(int argc, char* argv[])
     const bool withStrategies = strategies &&
       (allStrategies ||
         (soup.NumberOfFaces() <= 600000 && name != "genus100" && name != "genus1000"));
-    reports.push_back(Measure(
-      name, soup, tolerances, withStrategies, weighted && soup.NumberOfFaces() <= 600000, repeat));
+    reports.push_back(Measure(name, soup, tolerances, withStrategies,
+      weighted && soup.NumberOfFaces() <= 600000, repeat, threads));
     std::fflush(stdout);
   }
   PrintTables(reports);
