@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkPointData;
 class vtkPolyData;
@@ -82,6 +83,19 @@ struct StageMessages
 };
 
 /**
+ * The messages as `algorithm`'s own: each error with vtkErrorMacro, then each warning with
+ * vtkWarningMacro (the class name shown is the algorithm's). The filters forward their
+ * stages' messages this way, so the texts are composed once, in this file.
+ */
+CURVATURECYCLESFILTERS_EXPORT void ReportMessages(
+  vtkAlgorithm* algorithm, const StageMessages& messages);
+
+/** The warnings of `messages` only, as ReportMessages does (the loop filters report the
+ * surface's repairs, and refuse bad input with their own errors). */
+CURVATURECYCLESFILTERS_EXPORT void ReportWarnings(
+  vtkAlgorithm* algorithm, const StageMessages& messages);
+
+/**
  * What is wrong with the prepared surface: an error naming the components skipped
  * (non-manifold, non-orientable, non-finite), a warning for what was repaired or
  * ignored, and one for coincident boundary points. A repair is suggested only where
@@ -109,6 +123,12 @@ CURVATURECYCLESFILTERS_EXPORT std::vector<double> MetricWeightsOfArray(
  * of the first offending edge; "" when there is none. */
 CURVATURECYCLESFILTERS_EXPORT std::string DescribeBasisError(
   const PreparedInput& prepared, const CycleBasisReport& report);
+
+/** The core's basis options of a filter's BasisMethod (each filter static_asserts its enum
+ * against the core's BasisMethod) and ShortestBasisTolerance; the rest keeps the core's
+ * defaults. */
+CURVATURECYCLESFILTERS_EXPORT CycleBasisOptions BasisOptionsOf(
+  int method, double shortestTolerance);
 
 /** The core's RootPoint of a front end's root id (-1: none; beyond the core's ids: NoId). */
 CURVATURECYCLESFILTERS_EXPORT Id RootPointOf(long long root);
