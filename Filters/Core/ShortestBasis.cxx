@@ -758,6 +758,32 @@ std::vector<Id> CentralVertices(
   return center;
 }
 
+CutGraphDecomposition BuildCutGraphDecomposition(const SurfaceMesh& mesh,
+  const std::vector<double>& costs, const ShortestBasisSeed& seed, ShortestBasisRoots roots)
+{
+  CutGraphDecomposition cut;
+  if (roots == ShortestBasisRoots::TreeCotreeCutGraph)
+  {
+    // The paper's decomposition: breadth-first tree, leftovers by hop length (Sec. 3.4).
+    cut.Tree = BuildSpanningTree(mesh, TreeKind::BreadthFirst, {});
+    cut.Generators = SelectGeneratorsByMatroid(
+      BuildCograph(mesh, cut.Tree), CandidateCycleLengths(mesh, cut.Tree, false));
+  }
+  else if (roots == ShortestBasisRoots::LoopCutGraph)
+  {
+    cut.Tree = seed.Tree;
+    cut.Generators = seed.Generators;
+  }
+  else if (roots == ShortestBasisRoots::CentralLoopCutGraph)
+  {
+    cut.Tree = BuildSpanningTree(
+      mesh, TreeKind::ShortestPath, costs, CentralVertices(mesh, seed.Tree, costs));
+    cut.Generators = SelectGeneratorsByMatroid(
+      BuildCograph(mesh, cut.Tree), CandidateCycleCosts(mesh, cut.Tree, costs));
+  }
+  return cut;
+}
+
 std::vector<Id> CutGraphVertices(
   const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<Id>& generators, Id c)
 {
@@ -882,25 +908,14 @@ ShortestBasisResult ComputeShortestBasisWithCosts(const SurfaceMesh& mesh,
   }
   const SigmaSearch search(mesh, costs, seed.Annotation);
   std::vector<BitMatrix> forms;
-  RootedTree cutTree;
-  std::vector<Id> cutGenerators;
+  CutGraphDecomposition cut;
   if (options.Roots == ShortestBasisRoots::BasisCycles)
   {
     forms = GeneratorIntersectionForms(mesh, seed.Tree, seed.Annotation);
   }
-  else if (options.Roots == ShortestBasisRoots::TreeCotreeCutGraph)
+  else
   {
-    // The paper's decomposition: breadth-first tree, leftovers by hop length (Sec. 3.4).
-    cutTree = BuildSpanningTree(mesh, TreeKind::BreadthFirst, {});
-    cutGenerators = SelectGeneratorsByMatroid(
-      BuildCograph(mesh, cutTree), CandidateCycleLengths(mesh, cutTree, false));
-  }
-  else if (options.Roots == ShortestBasisRoots::CentralLoopCutGraph)
-  {
-    cutTree = BuildSpanningTree(
-      mesh, TreeKind::ShortestPath, costs, CentralVertices(mesh, seed.Tree, costs));
-    cutGenerators = SelectGeneratorsByMatroid(
-      BuildCograph(mesh, cutTree), CandidateCycleCosts(mesh, cutTree, costs));
+    cut = BuildCutGraphDecomposition(mesh, costs, seed, options.Roots);
   }
   std::vector<double> searched(mesh.NumberOfPoints, -1.0);
   const Id nc = static_cast<Id>(mesh.Components.size());
@@ -923,10 +938,7 @@ ShortestBasisResult ComputeShortestBasisWithCosts(const SurfaceMesh& mesh,
     }
     else if (ok)
     {
-      const bool loops = options.Roots == ShortestBasisRoots::LoopCutGraph;
-      ok = SolveOnCutGraph(solver,
-        BuildCutGraph(
-          mesh, loops ? seed.Tree : cutTree, loops ? seed.Generators : cutGenerators, c, costs));
+      ok = SolveOnCutGraph(solver, BuildCutGraph(mesh, cut.Tree, cut.Generators, c, costs));
     }
     if (!ok)
     {

@@ -162,6 +162,16 @@ ShortestBasisSeed BuildShortestBasisSeed(const SurfaceMesh& mesh, const std::vec
 std::vector<Id> CentralVertices(
   const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<double>& costs);
 
+/** The tree and leftovers whose cut graph roots the searches of a cut-graph strategy (empty
+ * for BasisCycles), from the seed of BuildShortestBasisSeed on the same costs. */
+struct CutGraphDecomposition
+{
+  RootedTree Tree;
+  std::vector<Id> Generators;
+};
+CutGraphDecomposition BuildCutGraphDecomposition(const SurfaceMesh& mesh,
+  const std::vector<double>& costs, const ShortestBasisSeed& seed, ShortestBasisRoots roots);
+
 /** Vertices of the cut graph of (tree, leftovers) on component c, dangling branches pruned. */
 std::vector<Id> CutGraphVertices(
   const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<Id>& generators, Id c);

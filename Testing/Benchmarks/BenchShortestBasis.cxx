@@ -23,6 +23,8 @@
 //                          over 600k faces too (minutes each)
 //            --no-weights  skip the weighted metric (min-curvature weights, as --weights min)
 //            --repeat N    best of N runs per timing (default 1)
+//            --root-sets   only the vertex counts of the cut graphs that would root the
+//                          searches (tree-cotree, loop, central loop), no search
 //            --one-thread  skip the 2-thread runs (and their determinism check): "-" in
 //                          the 2-thread columns; for the largest meshes on a loaded machine
 #include "BenchMeshes.h"
@@ -464,6 +466,32 @@ void PrintTables(const std::vector<MeshReport>& reports)
   }
 }
 
+/** --root-sets: per mesh, the vertices of each cut graph strategy's root set (no search). */
+void PrintRootSets(const std::string& name, const PolygonSoup& soup)
+{
+  const SurfaceMesh mesh = BuildSurfaceMesh(soup);
+  const std::vector<double> cost =
+    ComputeBasisMetric(mesh, {}, ShortestBasisOptions().WeightEpsilon).Cost;
+  const ShortestBasisSeed seed = BuildShortestBasisSeed(mesh, cost);
+  std::printf("| %s | %d |", name.c_str(), soup.NumberOfFaces());
+  for (ShortestBasisRoots s : { ShortestBasisRoots::TreeCotreeCutGraph,
+         ShortestBasisRoots::LoopCutGraph, ShortestBasisRoots::CentralLoopCutGraph })
+  {
+    const CutGraphDecomposition cut = BuildCutGraphDecomposition(mesh, cost, seed, s);
+    size_t vertices = 0;
+    for (Id c = 0; c < static_cast<Id>(mesh.Components.size()); ++c)
+    {
+      if (mesh.Components[c].Valid() && seed.Annotation.Generators[c] > 0)
+      {
+        vertices += CutGraphVertices(mesh, cut.Tree, cut.Generators, c).size();
+      }
+    }
+    std::printf(" %zu |", vertices);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 void PrintGoals(const std::vector<MeshReport>& reports)
 {
   std::printf("\nGoals (issue 11)\n\n");
@@ -510,7 +538,7 @@ int main(int argc, char* argv[])
   std::vector<double> tolerances;
   std::string data = CURVATURECYCLES_DATA_DIR;
   int repeat = 1;
-  bool smoke = false, strategies = true, weighted = true, allStrategies = false;
+  bool smoke = false, strategies = true, weighted = true, allStrategies = false, rootSets = false;
   int threads = 2;
   for (int i = 1; i < argc; ++i)
   {
@@ -547,6 +575,10 @@ int main(int argc, char* argv[])
     {
       strategies = false;
     }
+    else if (a == "--root-sets")
+    {
+      rootSets = true;
+    }
     else if (a == "--one-thread")
     {
       threads = 1;
@@ -568,7 +600,7 @@ int main(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: BenchShortestBasis [--smoke] [--mesh NAME]... [--set tuning|held-out] [--data DIR] "
         "[--tolerance EPS]... [--no-strategies] [--all-strategies] [--no-weights] [--repeat N] "
-        "[--one-thread]\n");
+        "[--one-thread] [--root-sets]\n");
       return 2;
     }
   }
@@ -587,6 +619,11 @@ int main(int argc, char* argv[])
     tolerances = { 0.01, 0.02, 0.05, 0.1, 0.2 };
   }
   std::vector<MeshReport> reports;
+  if (rootSets)
+  {
+    std::printf("| mesh | faces | tree-cotree cut graph | loop cut graph | central loop cut "
+                "graph |\n|---|---:|---:|---:|---:|\n");
+  }
   for (const std::string& name : meshes)
   {
     PolygonSoup soup;
@@ -611,6 +648,11 @@ int main(int argc, char* argv[])
         return 1;
       }
     }
+    if (rootSets)
+    {
+      PrintRootSets(name, soup);
+      continue;
+    }
     // The cut-graph strategies take minutes on the largest meshes: bundled and genus4 only.
     const bool withStrategies = strategies &&
       (allStrategies ||
@@ -618,6 +660,10 @@ int main(int argc, char* argv[])
     reports.push_back(Measure(name, soup, tolerances, withStrategies,
       weighted && soup.NumberOfFaces() <= 600000, repeat, threads));
     std::fflush(stdout);
+  }
+  if (rootSets)
+  {
+    return 0;
   }
   PrintTables(reports);
   PrintGoals(reports);
