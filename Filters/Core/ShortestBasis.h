@@ -61,7 +61,9 @@ enum class ShortestBasisRoots
   LoopCutGraph,       ///< cut graph of the greedy loops of one shortest-path tree
   BasisCycles,        ///< vertices of the best basis so far, radii from its dual basis
   /** LoopCutGraph with the tree rooted at a central vertex of each component (the middle of
-   * a double sweep's longest path), so the loops reach each handle from the middle. */
+   * a double sweep's longest path), so the loops reach each handle from the middle. Measured
+   * shorter than LoopCutGraph on large plates, not than TreeCotreeCutGraph overall, and every
+   * cut graph settles more vertices than BasisCycles (Testing/Benchmarks/README.md). */
   CentralLoopCutGraph
 };
 
@@ -71,7 +73,9 @@ struct ShortestBasisOptions
    * eps of the certified mode: total <= (1 + 2 eps) x optimum, BasisBound the certified
    * ratio; 0 = exact (BasisOptimal). The default: on the 22 tuning shapes of Testing/Meshes
    * the result stayed within 0.5% of the exact total (0.1: up to 1.3%), for 1.5-3x fewer
-   * settled vertices than exact from 12k faces on (Testing/Benchmarks/README.md).
+   * settled vertices than exact from 12k faces on (Testing/Benchmarks/README.md). With the
+   * radius from the mean cycle length (CertifiedRadius), still within 0.5% there (0.46%), for
+   * 2-9x fewer settled vertices than exact on 500k-1M faces.
    */
   double Tolerance = 0.05;
   ShortestBasisRoots Roots = ShortestBasisRoots::BasisCycles;
