@@ -23,10 +23,12 @@
  *   the basis improves, until the final basis meets its own requirement: then it is optimal.
  *
  * Certified mode (Tolerance eps > 0): roots on a net of the root set, every vertex within
- * rho = eps s / (1 + 2 eps) of a root (s: the shortest cycle found). A cycle through y is
- * then, detoured through the root x near y, at most 2 rho longer, so the k-th greedy cycle
- * is at most 2 rho above the k-th optimal one, and rho <= eps x (the shortest cycle):
- * total <= (1 + 2 eps) x optimum. Bound reports the tighter sum / sum(L_k - 2 rho).
+ * rho = eps m / (1 + 2 eps) of a root (m: the mean length of the N basis cycles found). A
+ * cycle through y is then, detoured through the root x near y, at most 2 rho longer, so the
+ * k-th greedy cycle is at most 2 rho above the k-th optimal one: total <= optimum + 2 N rho
+ * = optimum + 2 eps total / (1 + 2 eps), so total <= (1 + 2 eps) x optimum. Bound reports
+ * the tighter sum / sum max(0, L_k - 2 rho). (The issue's d = eps x the shortest cycle is
+ * the same argument with a smaller rho; on genus1000 it was below one edge.)
  *
  * Phases per component: the greedy loops of one shortest-path tree seed the basis; sweeps
  * (searches from a net of the whole component, radius doubling) make it nearly optimal
@@ -59,7 +61,9 @@ enum class ShortestBasisRoots
   LoopCutGraph,       ///< cut graph of the greedy loops of one shortest-path tree
   BasisCycles,        ///< vertices of the best basis so far, radii from its dual basis
   /** LoopCutGraph with the tree rooted at a central vertex of each component (the middle of
-   * a double sweep's longest path), so the loops reach each handle from the middle. */
+   * a double sweep's longest path), so the loops reach each handle from the middle. Measured
+   * shorter than LoopCutGraph on large plates, not than TreeCotreeCutGraph overall, and every
+   * cut graph settles more vertices than BasisCycles (Testing/Benchmarks/README.md). */
   CentralLoopCutGraph
 };
 
@@ -69,7 +73,9 @@ struct ShortestBasisOptions
    * eps of the certified mode: total <= (1 + 2 eps) x optimum, BasisBound the certified
    * ratio; 0 = exact (BasisOptimal). The default: on the 22 tuning shapes of Testing/Meshes
    * the result stayed within 0.5% of the exact total (0.1: up to 1.3%), for 1.5-3x fewer
-   * settled vertices than exact from 12k faces on (Testing/Benchmarks/README.md).
+   * settled vertices than exact from 12k faces on (Testing/Benchmarks/README.md). With the
+   * radius from the mean cycle length (CertifiedRadius), still within 0.5% there (0.46%), for
+   * 2-9x fewer settled vertices than exact on 500k-1M faces.
    */
   double Tolerance = 0.05;
   ShortestBasisRoots Roots = ShortestBasisRoots::BasisCycles;
@@ -159,6 +165,16 @@ ShortestBasisSeed BuildShortestBasisSeed(const SurfaceMesh& mesh, const std::vec
  */
 std::vector<Id> CentralVertices(
   const SurfaceMesh& mesh, const RootedTree& tree, const std::vector<double>& costs);
+
+/** The tree and leftovers whose cut graph roots the searches of a cut-graph strategy (empty
+ * for BasisCycles), from the seed of BuildShortestBasisSeed on the same costs. */
+struct CutGraphDecomposition
+{
+  RootedTree Tree;
+  std::vector<Id> Generators;
+};
+CutGraphDecomposition BuildCutGraphDecomposition(const SurfaceMesh& mesh,
+  const std::vector<double>& costs, const ShortestBasisSeed& seed, ShortestBasisRoots roots);
 
 /** Vertices of the cut graph of (tree, leftovers) on component c, dangling branches pruned. */
 std::vector<Id> CutGraphVertices(
