@@ -15,7 +15,8 @@
 # Besides Testing/Data, two meshes are generated here (deterministically) so that the repair
 # options have something to repair: seam-torus.off, a grid torus whose seam points are
 # duplicated (bounded until --merge-points glues them), and bowtie.off, two copies of
-# torus.off touching at one point (non-manifold until --split-non-manifold).
+# torus.off touching at one point (non-manifold until --split-non-manifold), both made by
+# Testing/Meshes/mesh_makers.py.
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cli="$(realpath "${1:-$here/build/bin/curvature-cycles}")"
@@ -23,40 +24,15 @@ data="$here/Testing/Data"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-/usr/bin/python3 - "$data" "$work" <<'EOF'
-import math, os, sys
-data, work = sys.argv[1], sys.argv[2]
-# A grid torus (R 2, r 0.7, 40 x 20 quads as triangles) whose u = 0 and u = 2 pi columns are
-# separate points: coincident up to rounding, an unmerged seam.
-nu, nv = 40, 20
-pts, tris = [], []
-for i in range(nu + 1):
-    u = 2 * math.pi * i / nu
-    for j in range(nv):
-        v = 2 * math.pi * j / nv
-        pts.append(((2 + 0.7 * math.cos(v)) * math.cos(u), (2 + 0.7 * math.cos(v)) * math.sin(u), 0.7 * math.sin(v)))
-for i in range(nu):
-    for j in range(nv):
-        a, b = i * nv + j, i * nv + (j + 1) % nv
-        c, d = (i + 1) * nv + j, (i + 1) * nv + (j + 1) % nv
-        tris += [(a, c, d), (a, d, b)]
-with open(os.path.join(work, "seam-torus.off"), "w") as f:
-    f.write("OFF\n%d %d 0\n" % (len(pts), len(tris)))
-    f.writelines("%.17g %.17g %.17g\n" % p for p in pts)
-    f.writelines("3 %d %d %d\n" % t for t in tris)
+/usr/bin/python3 - "$here" "$work" <<'EOF'
+import os, sys
+here, work = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(here, "Testing", "Meshes"))
+from mesh_makers import write_bowtie, write_seam_torus
+# A grid torus (R 2, r 0.7, 40 x 20 quads as triangles) with an unmerged seam.
+write_seam_torus(os.path.join(work, "seam-torus.off"), 40, 20)
 # Two tori touching at one point (a bowtie vertex), as in Testing/Python/TestCommandLine.py.
-with open(os.path.join(data, "torus.off")) as f:
-    lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
-nv, nf, _ = map(int, lines[1].split())
-verts, faces = lines[2:2 + nv], lines[2 + nv:2 + nv + nf]
-xs = [float(v.split()[0]) for v in verts]
-right = max(range(nv), key=lambda i: xs[i])
-shift = 2 * xs[right]
-verts2 = ["%r %s %s" % (shift - float(v.split()[0]), v.split()[1], v.split()[2]) for v in verts]
-mirror = {i: (right if i == right else nv + i) for i in range(nv)}
-faces2 = ["3 " + " ".join(str(mirror[int(k)]) for k in reversed(fl.split()[1:])) for fl in faces]
-with open(os.path.join(work, "bowtie.off"), "w") as f:
-    f.write("OFF\n%d %d 0\n%s\n%s\n" % (2 * nv, 2 * nf, "\n".join(verts + verts2), "\n".join(faces + faces2)))
+write_bowtie(os.path.join(here, "Testing", "Data", "torus.off"), os.path.join(work, "bowtie.off"))
 EOF
 
 bundled="torus.off genus3.off eight.obj bounded.ply sphere.stl quads.vtp multi.vtp"

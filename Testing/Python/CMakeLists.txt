@@ -1,12 +1,12 @@
 # Python tests: the wrapped filters from /usr/bin/python3, and the command-line tool.
 # curvaturecycles_add_python_test(NAME SCRIPT [ARGS...]) runs SCRIPT with the build tree's
-# package on PYTHONPATH, the bundled data in CURVATURECYCLES_DATA and the CLI in
+# package and Testing/Meshes (mesh_makers.py, the tests' code-made meshes) on PYTHONPATH, the bundled data in CURVATURECYCLES_DATA and the CLI in
 # CURVATURECYCLES_CLI.
 function (curvaturecycles_add_python_test name script)
   add_test(NAME Python-${name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${ARGN})
   set_tests_properties(Python-${name} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CURVATURECYCLES_PYTHONPATH};CURVATURECYCLES_DATA=${CMAKE_SOURCE_DIR}/Testing/Data;CURVATURECYCLES_CLI=$<TARGET_FILE:curvature-cycles>;CURVATURECYCLES_TMP=${CMAKE_CURRENT_BINARY_DIR}")
+    ENVIRONMENT "PYTHONPATH=${CURVATURECYCLES_PYTHONPATH}:${PROJECT_SOURCE_DIR}/Testing/Meshes;CURVATURECYCLES_DATA=${CMAKE_SOURCE_DIR}/Testing/Data;CURVATURECYCLES_CLI=$<TARGET_FILE:curvature-cycles>;CURVATURECYCLES_TMP=${CMAKE_CURRENT_BINARY_DIR}")
 endfunction ()
 
 curvaturecycles_add_python_test(FundamentalCycles TestFundamentalCycles.py)

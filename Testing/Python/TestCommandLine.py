@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 from checker import Checker
+from mesh_makers import write_bowtie, write_seam_torus
 
 DATA = os.environ["CURVATURECYCLES_DATA"]
 CLI = os.environ["CURVATURECYCLES_CLI"]
@@ -153,19 +154,8 @@ rc, _, stderr = run(os.path.join(DATA, "torus.off"), "--partners", "shortest")
 check(rc == 1 and "--partners needs --weights min or max" in stderr, "--partners needs min|max weights")
 
 # Repairs from the command line: a bowtie of two tori sharing one point is split.
-with open(os.path.join(DATA, "torus.off")) as f:
-    lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
-nv, nf, _ = map(int, lines[1].split())
-verts, faces = lines[2:2 + nv], lines[2 + nv:2 + nv + nf]
-xs = [float(v.split()[0]) for v in verts]
-right = max(range(nv), key=lambda i: xs[i])
-shift = 2 * xs[right]  # the second torus, mirrored, touches the first at `right`
-verts2 = ["%s %s %s" % (shift - float(v.split()[0]), v.split()[1], v.split()[2]) for v in verts]
-mirror = {i: (right if i == right else nv + i) for i in range(nv)}
-faces2 = ["3 " + " ".join(str(mirror[int(k)]) for k in reversed(fl.split()[1:])) for fl in faces]
 bowtie = os.path.join(TMP, "bowtie.off")
-with open(bowtie, "w") as f:
-    f.write("OFF\n%d %d 0\n%s\n%s\n" % (2 * nv, 2 * nf, "\n".join(verts + verts2), "\n".join(faces + faces2)))
+write_bowtie(os.path.join(DATA, "torus.off"), bowtie)
 rc, stdout, stderr = run(bowtie, "-o", os.path.join(TMP, "bow.vtp"), "--json")
 check(rc == 1 and "non-manifold vertices" in stderr, "bowtie refused (rc %d)" % rc)
 rc, stdout, stderr = run(bowtie, "-o", os.path.join(TMP, "bow.vtp"), "--json", "--split-non-manifold")
@@ -175,19 +165,7 @@ check(rc == 0 and [c["genus"] for c in report["components"]] == [1, 1] and len(r
 
 # Pairing and merging on repaired surfaces (issue 15): an unmerged seam glued, the bowtie split.
 seam = os.path.join(TMP, "seam.off")
-with open(seam, "w") as f:
-    n, m = 24, 12
-    f.write("OFF\n%d %d 0\n" % ((n + 1) * m, 2 * n * m))
-    for i in range(n + 1):
-        u = 2 * math.pi * i / n
-        for j in range(m):
-            v = 2 * math.pi * j / m
-            f.write("%.17g %.17g %.17g\n" % ((2 + 0.7 * math.cos(v)) * math.cos(u),
-                                             (2 + 0.7 * math.cos(v)) * math.sin(u), 0.7 * math.sin(v)))
-    for i in range(n):
-        for j in range(m):
-            a, b, c, d = i * m + j, i * m + (j + 1) % m, (i + 1) * m + j, (i + 1) * m + (j + 1) % m
-            f.write("3 %d %d %d\n3 %d %d %d\n" % (a, c, d, a, d, b))
+write_seam_torus(seam, 24, 12)
 for mesh, args, pairs in ((seam, ["--merge-points", "--pair"], 1),
                           (seam, ["--merge-points", "--merge"], 1),
                           (bowtie, ["--split-non-manifold", "--pair"], 2),

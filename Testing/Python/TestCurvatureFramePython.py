@@ -5,48 +5,20 @@ On a triangulated torus (R=2, r=0.7) whose principal directions are the parallel
 meridians: the frame arrays are unit, tangent and orthogonal with the minimum direction along
 the parallels; the weights follow the EdgeWeights contract; and the cycles
 weighted by the minimum (maximum) field contain a cycle along the parallels (meridians).
-Run: PYTHONPATH=<build>/lib/python3/dist-packages /usr/bin/python3 TestCurvatureFramePython.py
+Run: PYTHONPATH=<build>/lib/python3/dist-packages:Testing/Meshes /usr/bin/python3 TestCurvatureFramePython.py
 """
 import math
 import sys
 
 from checker import Checker
+from mesh_makers import jittered_torus, lat_long_ellipsoid
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from curvaturecycles import vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkFundamentalCycles
 
 check = Checker("TestCurvatureFramePython.py")
-
-
-def make_torus(R=2.0, r=0.7, nu=72, nv=26, jitter=0.0):
-    """Triangulated torus with alternating diagonals; point (i, j) has id j * nu + i. Points
-    move along the surface by up to jitter / 2 grid steps (fixed seed)."""
-    rng = np.random.default_rng(7)
-    i, j = np.meshgrid(np.arange(nu, dtype=float), np.arange(nv, dtype=float))
-    p = 2 * np.pi * (i + jitter * (rng.random(i.shape) - 0.5)) / nu
-    t = 2 * np.pi * (j + jitter * (rng.random(j.shape) - 0.5)) / nv
-    rho = R + r * np.cos(t)
-    xyz = np.stack([rho * np.cos(p), rho * np.sin(p), r * np.sin(t)], axis=-1).reshape(-1, 3)
-    tris = []
-    for j in range(nv):
-        for i in range(nu):
-            a, b = j * nu + i, j * nu + (i + 1) % nu
-            c, d = ((j + 1) % nv) * nu + (i + 1) % nu, ((j + 1) % nv) * nu + i
-            tris += [(a, b, c), (a, c, d)] if (i + j) % 2 == 0 else [(a, b, d), (b, c, d)]
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(xyz, deep=True))
-    tris = np.asarray(tris, dtype=np.int64)
-    cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(tris) + 1, 3), deep=True),
-                  numpy_to_vtkIdTypeArray(tris.ravel(), deep=True))
-    mesh = vtkPolyData()
-    mesh.SetPoints(points)
-    mesh.SetPolys(cells)
-    return mesh, xyz, tris
 
 
 def line_angle(a, b):
@@ -75,35 +47,6 @@ def euler_characteristic(xyz, tris):
     return len(np.unique(tris)) - len(np.unique(sides, axis=0)) + len(tris)
 
 
-def make_sphere(n=24):
-    """Lat-long unit sphere (poles as single points): chi = 2."""
-    xyz = [(0.0, 0.0, 1.0)]
-    for j in range(1, n):
-        t = math.pi * j / n
-        for i in range(2 * n):
-            p = math.pi * i / n
-            xyz.append((1.3 * math.sin(t) * math.cos(p), math.sin(t) * math.sin(p), 0.8 * math.cos(t)))
-    xyz.append((0.0, 0.0, -0.8))
-    ring = lambda j, i: 1 + (j - 1) * 2 * n + i % (2 * n)
-    tris = [(0, ring(1, i), ring(1, i + 1)) for i in range(2 * n)]
-    for j in range(1, n - 1):
-        for i in range(2 * n):
-            tris += [(ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)),
-                     (ring(j, i), ring(j + 1, i + 1), ring(j, i + 1))]
-    last = len(xyz) - 1
-    tris += [(ring(n - 1, i), last, ring(n - 1, i + 1)) for i in range(2 * n)]
-    xyz, tris = np.asarray(xyz), np.asarray(tris, dtype=np.int64)
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(xyz, deep=True))
-    cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(tris) + 1, 3), deep=True),
-                  numpy_to_vtkIdTypeArray(tris.ravel(), deep=True))
-    mesh = vtkPolyData()
-    mesh.SetPoints(points)
-    mesh.SetPolys(cells)
-    return mesh, xyz, tris
-
-
 def check_globally_optimal(torus, xyz, tris, parallels):
     """FieldSmoothing GloballyOptimal (issue 12): the cell data SingularityIndex sums to
     4 chi (Poincare-Hopf: 0 on the torus, 8 on the ellipsoid), Singular marks exactly the
@@ -119,7 +62,7 @@ def check_globally_optimal(torus, xyz, tris, parallels):
     for alignment in (0.0, 0.3, 1.0):
         frame.SetFieldAlignment(alignment)
         for name, (mesh, points, faces) in (("torus", (torus, xyz, tris)),
-                                            ("ellipsoid", make_sphere())):
+                                            ("ellipsoid", lat_long_ellipsoid())):
             frame.SetInputData(mesh)
             frame.Update()
             out = frame.GetOutput()
@@ -143,7 +86,7 @@ def check_globally_optimal(torus, xyz, tris, parallels):
 
 
 def main():
-    mesh, xyz, tris = make_torus(jitter=0.3)
+    mesh, xyz, tris = jittered_torus(jitter=0.3)
     parallels = np.stack([-xyz[:, 1], xyz[:, 0], 0 * xyz[:, 0]], axis=-1)
     rho = np.hypot(xyz[:, 0], xyz[:, 1])
     meridians = np.stack([-xyz[:, 2] * xyz[:, 0] / rho, -xyz[:, 2] * xyz[:, 1] / rho, rho - 2.0],

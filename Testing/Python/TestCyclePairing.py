@@ -1,35 +1,15 @@
 """vtkCyclePairing from Python: pairs of a torus cycle set and of two tori, the
 intersection matrix in field data (antisymmetric, determinant 1), and the merge of
 two weightings into a verified mixed basis (SourceSet 0 and 1 in every pair)."""
-import math
 import sys
 
 from checker import Checker
+from mesh_makers import torus
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 from curvaturecycles import vtkCyclePairing, vtkFundamentalCycles
-
-
-def torus(n, m, shift=0.0):
-    """n x m quad torus; EdgeWeights arrays for sides along u (0) and v (1) kept apart."""
-    points = vtkPoints()
-    for i in range(n):
-        for j in range(m):
-            u, v = 2 * math.pi * i / n, 2 * math.pi * j / m
-            points.InsertNextPoint((2 + 0.7 * math.cos(v)) * math.cos(u) + shift,
-                                   (2 + 0.7 * math.cos(v)) * math.sin(u), 0.7 * math.sin(v))
-    polys = vtkCellArray()
-    for i in range(n):
-        for j in range(m):
-            ids = [i * m + j, ((i + 1) % n) * m + j, ((i + 1) % n) * m + (j + 1) % m,
-                   i * m + (j + 1) % m]
-            polys.InsertNextCell(4, ids)
-    pd = vtkPolyData()
-    pd.SetPoints(points)
-    pd.SetPolys(polys)
-    return pd
 
 
 def append(a, b):
@@ -103,7 +83,7 @@ def check_pairing(check, out, genus, label):
 def main():
     check = Checker("TestCyclePairing.py")
     for label, surface, genus in (("torus", torus(12, 8), 1),
-                                  ("two tori", append(torus(10, 6), torus(8, 6, 6.0)), 2)):
+                                  ("two tori", append(torus(10, 6), torus(8, 6, shift=6.0)), 2)):
         sets = []
         for favour_u in (True, False):
             weighted = with_weights(surface, favour_u)

@@ -7,33 +7,11 @@ import math
 import sys
 
 from checker import Checker
-
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from mesh_makers import torus
 
 from curvaturecycles import vtkCutToDisk, vtkHandleTunnelLoops, vtkRemoveSmallHandles
 
 R, r = 2.0, 0.7
-
-
-def torus(n=24, m=12):
-    points = vtkPoints()
-    for i in range(n):
-        for j in range(m):
-            u, v = 2 * math.pi * i / n, 2 * math.pi * j / m
-            points.InsertNextPoint((R + r * math.cos(v)) * math.cos(u),
-                                   (R + r * math.cos(v)) * math.sin(u), r * math.sin(v))
-    polys = vtkCellArray()
-    for i in range(n):
-        for j in range(m):
-            a, b = i * m + j, ((i + 1) % n) * m + j
-            c, d = ((i + 1) % n) * m + (j + 1) % m, i * m + (j + 1) % m
-            polys.InsertNextCell(3, [a, b, c])
-            polys.InsertNextCell(3, [a, c, d])
-    pd = vtkPolyData()
-    pd.SetPoints(points)
-    pd.SetPolys(polys)
-    return pd
 
 
 def windings(pd, cell):
@@ -78,7 +56,7 @@ check = Checker("TestLoopFilters")
 
 
 def main():
-    surface = torus()
+    surface = torus(24, 12, triangles=True)
 
     loops = vtkHandleTunnelLoops()
     loops.SetInputData(surface)
