@@ -24,7 +24,8 @@
 #define CycleAlignment_h
 
 #include "ArrayNames.h"
-#include "CurvatureTestMeshes.h" // analytic torus (Testing/Core)
+#include "CurvatureTestMeshes.h" // analytic torus (Testing/Meshes)
+#include "SoupPolyData.h"
 
 #include "vtkOFFReader.h"
 #include <vtkCellArray.h>
@@ -223,24 +224,7 @@ inline vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
 inline vtkSmartPointer<vtkPolyData> AnalyticTorus(int nu = 150, int nv = 50)
 {
   const auto s = curvaturecycles::testing::MakeTorus(TorusR, Torusr, nu, nv, 0.3, true);
-  vtkNew<vtkPoints> points;
-  for (curvaturecycles::Id p = 0; p < s.Soup.NumberOfPoints(); ++p)
-  {
-    points->InsertNextPoint(&s.Soup.Points[3 * p]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (curvaturecycles::Id f = 0; f < s.Soup.NumberOfFaces(); ++f)
-  {
-    polys->InsertNextCell(s.Soup.Offsets[f + 1] - s.Soup.Offsets[f]);
-    for (curvaturecycles::Id k = s.Soup.Offsets[f]; k < s.Soup.Offsets[f + 1]; ++k)
-    {
-      polys->InsertCellPoint(s.Soup.Connectivity[k]);
-    }
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
+  return curvaturecycles::vtktesting::ToPolyData(s.Soup, VTK_FLOAT); // float, as always
 }
 
 /** The same torus as an isosurface of its distance function (flying edges on a grid of

@@ -10,6 +10,7 @@
 
 #include "ArrayNames.h"
 #include "Embedding.h"
+#include "SoupPolyData.h"
 #include "SurfaceMesh.h"
 #include "vtkCurvatureCyclesConversion.h"
 
@@ -31,28 +32,7 @@ namespace curvaturecycles
 namespace looptesting
 {
 
-inline vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
-{
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (Id v = 0; v < soup.NumberOfPoints(); ++v)
-  {
-    points->InsertNextPoint(&soup.Points[3 * static_cast<size_t>(v)]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
-  {
-    polys->InsertNextCell(soup.Offsets[f + 1] - soup.Offsets[f]);
-    for (Id c = soup.Offsets[f]; c < soup.Offsets[f + 1]; ++c)
-    {
-      polys->InsertCellPoint(soup.Connectivity[c]);
-    }
-  }
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
-}
+using vtktesting::ToPolyData; // SoupPolyData.h, double points
 
 /** The mesh of a filter's surface output. */
 inline SurfaceMesh MeshOf(vtkPolyData* pd)

@@ -5,7 +5,8 @@
 // line per edge, a custom field chosen by SetInputArrayToProcess, hubs, and a clear error
 // without a field.
 #include "ArrayNames.h"
-#include "CurvatureTestPolyData.h"
+#include "CurvatureTestMeshes.h"
+#include "SoupPolyData.h"
 #include "TestChecker.h"
 #include "vtkCurvatureEdgeWeights.h"
 #include "vtkCurvatureFrame.h"
@@ -24,13 +25,21 @@
 
 namespace ArrayNames = curvaturecycles::ArrayNames;
 
-using namespace curvaturetest;
 using curvaturecycles::testing::Checker;
+using curvaturecycles::testing::TestPi;
+using curvaturecycles::vtktesting::ToPolyData;
 
 namespace
 {
 Checker check;
+constexpr double Pi = TestPi;
 constexpr double Deg = Pi / 180;
+
+/** The analytic quad torus of Testing/Meshes with vtkPoints' default float points. */
+vtkSmartPointer<vtkPolyData> MakeQuadTorus(double R, double r, int nu, int nv)
+{
+  return ToPolyData(curvaturecycles::testing::MakeQuadTorus(R, r, nu, nv), VTK_FLOAT);
+}
 
 double SideAngle(vtkPolyData* mesh, vtkDataArray* field, vtkIdType a, vtkIdType b)
 {

@@ -3,7 +3,8 @@
 // along the parallels), both estimators, parameters passed through, and bad input (isolated
 // and NaN points, a degenerate face) giving one warning with counts and finite output.
 #include "ArrayNames.h"
-#include "CurvatureTestPolyData.h"
+#include "CurvatureTestMeshes.h"
+#include "SoupPolyData.h"
 #include "TestChecker.h"
 #include "vtkCurvatureFrame.h"
 
@@ -14,17 +15,40 @@
 #include <vtkTestErrorObserver.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 namespace ArrayNames = curvaturecycles::ArrayNames;
 
-using namespace curvaturetest;
 using curvaturecycles::testing::Checker;
+using curvaturecycles::testing::Quantile;
+using curvaturecycles::testing::TestPi;
+using curvaturecycles::vtktesting::ToPolyData;
 
 namespace
 {
 Checker check;
+constexpr double Pi = TestPi;
+
+/** The analytic quad torus of Testing/Meshes with vtkPoints' default float points. */
+vtkSmartPointer<vtkPolyData> MakeQuadTorus(double R, double r, int nu, int nv)
+{
+  return ToPolyData(curvaturecycles::testing::MakeQuadTorus(R, r, nu, nv), VTK_FLOAT);
+}
+
+/** Sign-free angle between the line field at point p and the torus parallel there. */
+double ParallelError(vtkPolyData* mesh, vtkDataArray* field, vtkIdType p)
+{
+  double x[3], d[3];
+  mesh->GetPoint(p, x);
+  field->GetTuple(p, d);
+  const double rho = std::hypot(x[0], x[1]);
+  const double c = std::abs(-x[1] / rho * d[0] + x[0] / rho * d[1]) /
+    std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  return std::acos(std::min(1.0, c));
+}
 
 double Dot(const double* a, const double* b)
 {

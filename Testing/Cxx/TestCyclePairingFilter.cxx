@@ -10,6 +10,7 @@
 #include "Intersection.h"
 #include "PairingTestMeshes.h"
 #include "PrepareSurface.h"
+#include "SoupPolyData.h"
 #include "TestChecker.h"
 #include "vtkCyclePairing.h"
 #include "vtkFundamentalCycles.h"
@@ -38,34 +39,12 @@
 using namespace curvaturecycles;
 using vtktesting::Checker;
 using vtktesting::EventCounter;
+using vtktesting::ToPolyData;
 
 namespace
 {
 
 Checker check;
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
-{
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (Id v = 0; v < soup.NumberOfPoints(); ++v)
-  {
-    points->InsertNextPoint(&soup.Points[3 * static_cast<size_t>(v)]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (Id f = 0; f < soup.NumberOfFaces(); ++f)
-  {
-    polys->InsertNextCell(soup.Offsets[f + 1] - soup.Offsets[f]);
-    for (Id c = soup.Offsets[f]; c < soup.Offsets[f + 1]; ++c)
-    {
-      polys->InsertCellPoint(soup.Connectivity[c]);
-    }
-  }
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
-}
 
 /** Per-side EdgeWeights preferring edges along an axis (vtkFundamentalCycles contract). */
 void AddAxisWeights(vtkPolyData* pd, int axis)

@@ -15,6 +15,7 @@
 #include "CliRender.h"
 #include "CurvatureCyclesTestUtilities.h"
 #include "GeneratedMeshes.h"
+#include "SoupPolyData.h"
 #include "TestChecker.h"
 #include "vtkCyclePairing.h"
 #include "vtkFundamentalCycles.h"
@@ -53,27 +54,9 @@ constexpr int MinPoints = 3;
 /** A generated surface of Testing/Meshes (make-test-mesh CASE). */
 vtkSmartPointer<vtkPolyData> GeneratedSurface(const std::string& name)
 {
-  const curvaturecycles::PolygonSoup soup =
-    curvaturecycles::testing::MakeGeneratedMesh(*curvaturecycles::testing::FindMeshCase(name)).Soup;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (curvaturecycles::Id p = 0; p < soup.NumberOfPoints(); ++p)
-  {
-    points->InsertNextPoint(&soup.Points[3 * p]);
-  }
-  vtkNew<vtkCellArray> polygons;
-  for (curvaturecycles::Id f = 0; f < soup.NumberOfFaces(); ++f)
-  {
-    polygons->InsertNextCell(static_cast<vtkIdType>(soup.Offsets[f + 1] - soup.Offsets[f]));
-    for (curvaturecycles::Id k = soup.Offsets[f]; k < soup.Offsets[f + 1]; ++k)
-    {
-      polygons->InsertCellPoint(static_cast<vtkIdType>(soup.Connectivity[k]));
-    }
-  }
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->SetPoints(points);
-  surface->SetPolys(polygons);
-  return surface;
+  return ToPolyData(
+    curvaturecycles::testing::MakeGeneratedMesh(*curvaturecycles::testing::FindMeshCase(name))
+      .Soup);
 }
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)

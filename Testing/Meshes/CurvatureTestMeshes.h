@@ -102,6 +102,33 @@ inline AnalyticSurface MakeTorus(
   return s;
 }
 
+/**
+ * Torus around z of nu x nv quads, as MakeTorus but not triangulated: point (i, j) has id
+ * j nu + i, quad (i, j) = (i, j), (i+1, j), (i+1, j+1), (i, j+1), outward oriented. The
+ * minimum curvature direction is the parallel (-sin p, cos p, 0) when R > 2r.
+ */
+inline PolygonSoup MakeQuadTorus(double R, double r, int nu, int nv)
+{
+  PolygonSoup soup;
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double p = 2 * TestPi * i / nu, t = 2 * TestPi * j / nv, rho = R + r * std::cos(t);
+      soup.AddPoint(rho * std::cos(p), rho * std::sin(p), r * std::sin(t));
+    }
+  }
+  auto id = [nu, nv](int i, int j) { return static_cast<Id>((j % nv) * nu + i % nu); };
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      soup.AddFace(std::array<Id, 4>{ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return soup;
+}
+
 /** Exact frame of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 at a point on it, from the
  * shape operator P H P / |grad F| of the implicit function. */
 inline void EllipsoidFrame(const Eigen::Vector3d& x, const Eigen::Vector3d& axes,
