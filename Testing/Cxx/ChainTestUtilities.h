@@ -149,18 +149,7 @@ struct Pipeline
 
 inline vtkSmartPointer<vtkPolyData> Read(const char* name)
 {
-  const std::string path = DataFile(name);
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".vtp")
-  {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    return r->GetOutput();
-  }
-  vtkNew<vtkOFFReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  return r->GetOutput();
+  return ReadSurfaceFile(DataFile(name));
 }
 
 } // namespace vtktesting

@@ -12,6 +12,7 @@
 #include "SurfaceMesh.h"
 #include "TestChecker.h"
 #include "vtkCurvatureCyclesConversion.h"
+#include "vtkOFFReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -23,9 +24,14 @@
 #include <vtkIdTypeArray.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkOBJReader.h>
 #include <vtkOutputWindow.h>
+#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cstdio>
 #include <string>
@@ -92,6 +98,40 @@ struct QuietPipeline
 inline std::string DataFile(const char* name)
 {
   return std::string(CURVATURECYCLES_TEST_DATA_DIR) + "/" + name;
+}
+
+/** The surface in a file, read by VTK's reader for its extension (.off: vtkOFFReader;
+ * anything else not .obj, .ply or .stl: the XML PolyData reader). */
+inline vtkSmartPointer<vtkPolyData> ReadSurfaceFile(const std::string& path)
+{
+  const std::string ext = path.substr(path.find_last_of('.') + 1);
+  vtkSmartPointer<vtkAbstractPolyDataReader> reader;
+  if (ext == "off")
+  {
+    reader = vtkSmartPointer<vtkOFFReader>::New();
+  }
+  else if (ext == "obj")
+  {
+    reader = vtkSmartPointer<vtkOBJReader>::New();
+  }
+  else if (ext == "ply")
+  {
+    reader = vtkSmartPointer<vtkPLYReader>::New();
+  }
+  else if (ext == "stl")
+  {
+    reader = vtkSmartPointer<vtkSTLReader>::New();
+  }
+  if (reader)
+  {
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    return reader->GetOutput();
+  }
+  vtkNew<vtkXMLPolyDataReader> xml;
+  xml->SetFileName(path.c_str());
+  xml->Update();
+  return xml->GetOutput();
 }
 
 /** The tests' one checker (Testing/Core/TestChecker.h). */

@@ -23,8 +23,7 @@ namespace vtktesting
 
 /** The soup's points (of `pointType`: VTK_DOUBLE keeps them exactly, VTK_FLOAT as vtkPoints
  * makes them by default) and its faces as polygons, both in the soup's order. */
-inline vtkSmartPointer<vtkPolyData> ToPolyData(
-  const PolygonSoup& soup, int pointType = VTK_DOUBLE)
+inline vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup, int pointType = VTK_DOUBLE)
 {
   vtkNew<vtkPoints> points;
   points->SetDataType(pointType);

@@ -29,41 +29,7 @@ namespace
 
 vtkSmartPointer<vtkPolyData> Read(const std::string& name)
 {
-  const std::string path = DataFile(name.c_str());
-  const std::string ext = name.substr(name.find_last_of('.') + 1);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == "off")
-  {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  reader->Update();
-  return vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  return ReadSurfaceFile(DataFile(name.c_str()));
 }
 
 void CheckDecomposition(

@@ -59,38 +59,6 @@ vtkSmartPointer<vtkPolyData> GeneratedSurface(const std::string& name)
       .Soup);
 }
 
-vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
-{
-  const std::string ext = path.substr(path.rfind('.') + 1);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == "off")
-  {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  reader->Update();
-  return vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-}
-
 /** Points of every cycle that the camera of `view` sees in front of the surface. */
 std::vector<int> PointsInSight(vtkPolyData* surface, vtkPolyData* cycles, const cli::View& view)
 {
@@ -196,7 +164,7 @@ int TestPictureViews(int, char*[])
   {
     vtkSmartPointer<vtkPolyData> surface = std::string(name).find('.') == std::string::npos
       ? GeneratedSurface(name)
-      : ReadSurface(DataFile(name));
+      : ReadSurfaceFile(DataFile(name));
     vtkNew<vtkFundamentalCycles> cycles;
     cycles->SetInputData(surface);
     vtkNew<vtkCyclePairing> pairing;
@@ -243,7 +211,7 @@ int TestPictureViews(int, char*[])
   check(oracleFailedOnce, "the oracle finds cycles hidden from the single view of before");
 
   // --views N: the first N standard views, in their order.
-  vtkSmartPointer<vtkPolyData> surface = ReadSurface(DataFile("genus3.off"));
+  vtkSmartPointer<vtkPolyData> surface = ReadSurfaceFile(DataFile("genus3.off"));
   vtkNew<vtkFundamentalCycles> cycles;
   cycles->SetInputData(surface);
   cycles->Update();
