@@ -291,10 +291,10 @@ struct LoopStages
   bool Refused = false;
 };
 
-/** Prints the problems, writes the files, prints the report; the exit status. `process`
- * started when main did: the report's whole run. */
-int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopStages& stages,
-  const StageClock& process)
+/** What the run found, as CliReport prints it (the timings of writing and of the whole
+ * process are added once the files are written). */
+Report MakeReport(
+  const Options& o, const Input& in, const ChainResult& run, const LoopStages& stages)
 {
   Report report;
   report.Input = o.Input;
@@ -320,6 +320,84 @@ int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopSta
     report.SetNames[0] = o.Chain.Weighting == ChainOptions::Field::Maximum ? "max" : "min";
     report.SetNames[1] = "shortest-path";
   }
+  report.Notes = stages.Notes;
+  return report;
+}
+
+/** Writes the files the options ask for: the cycles (unless kept), the decomposition, the
+ * repaired surface, the disk and the picture (its views in `views`); false with `error`. */
+bool WriteOutputs(const Options& o, const Input& in, const ChainResult& run,
+  const LoopStages& stages, vtkPolyData* result, std::vector<std::string>& views,
+  std::string& error)
+{
+  if ((!o.KeepOutput && !Write(result, o.Output, error)) ||
+    (!o.Edges.empty() && !Write(run.Decomposition, o.Edges, error)) ||
+    (stages.Removal && !Write(stages.Removal->GetOutput(), o.Repaired, error)) ||
+    (stages.Cut && !Write(stages.Cut->GetOutput(0), o.Cut, error)))
+  {
+    return false;
+  }
+  if (!o.Png.empty())
+  {
+    std::string renderError;
+    std::vector<long long> hidden;
+    if (!RenderPicture(in.Surface, result, o.Png, o.Views, views, hidden, renderError))
+    {
+      error = "cannot render " + o.Png + ": " + renderError;
+      return false;
+    }
+    for (long long c : hidden)
+    {
+      std::cerr << "warning: cycle " << c << " does not show in any view of " << o.Png
+                << (o.Views > 0 ? " (try --views auto)" : "") << "\n";
+    }
+  }
+  return true;
+}
+
+/** The text report's last line: what was written ("wrote A and B ..."). */
+void PrintWritten(const Options& o, const LoopStages& stages, vtkPolyData* result,
+  const std::vector<std::string>& views)
+{
+  std::vector<std::string> written;
+  if (!o.KeepOutput)
+  {
+    written.push_back(o.Output + " (" + std::to_string(result->GetNumberOfCells()) + " cycles)");
+  }
+  if (stages.Removal)
+  {
+    written.push_back(o.Repaired);
+  }
+  if (stages.Cut)
+  {
+    written.push_back(o.Cut);
+  }
+  if (!o.Edges.empty())
+  {
+    written.push_back(o.Edges);
+  }
+  if (!o.Png.empty())
+  {
+    std::string entry = o.Png + " (";
+    for (size_t k = 0; k < views.size(); ++k)
+    {
+      entry += (k ? ", " : "") + views[k];
+    }
+    written.push_back(entry + ")");
+  }
+  for (size_t i = 0; i < written.size(); ++i)
+  {
+    std::cout << (i == 0 ? "wrote " : " and ") << written[i]
+              << (i + 1 == written.size() ? "\n" : "");
+  }
+}
+
+/** Prints the problems, writes the files, prints the report; the exit status. `process`
+ * started when main did: the report's whole run. */
+int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopStages& stages,
+  const StageClock& process)
+{
+  Report report = MakeReport(o, in, run, stages);
   const size_t errors = run.Messages.Errors.size();
   for (size_t i = 0; i < report.Problems.size(); ++i)
   {
@@ -329,30 +407,12 @@ int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopSta
   vtkPolyData* result = stages.Loops ? stages.Loops->GetOutput() : run.Result.Get();
   StageClock clock;
   std::string error;
-  if ((!o.KeepOutput && !Write(result, o.Output, error)) ||
-    (!o.Edges.empty() && !Write(run.Decomposition, o.Edges, error)) ||
-    (stages.Removal && !Write(stages.Removal->GetOutput(), o.Repaired, error)) ||
-    (stages.Cut && !Write(stages.Cut->GetOutput(0), o.Cut, error)))
+  std::vector<std::string> views;
+  if (!WriteOutputs(o, in, run, stages, result, views, error))
   {
     return Fail(o, error);
   }
-  std::vector<std::string> views;
-  if (!o.Png.empty())
-  {
-    std::string renderError;
-    std::vector<long long> hidden;
-    if (!RenderPicture(in.Surface, result, o.Png, o.Views, views, hidden, renderError))
-    {
-      return Fail(o, "cannot render " + o.Png + ": " + renderError);
-    }
-    for (long long c : hidden)
-    {
-      std::cerr << "warning: cycle " << c << " does not show in any view of " << o.Png
-                << (o.Views > 0 ? " (try --views auto)" : "") << "\n";
-    }
-  }
   clock.Lap(StageNames::Write, report.Stages);
-  report.Notes = stages.Notes;
   report.Whole = process.Elapsed("whole");
   report.PeakMemoryBytes = ProcessUsage::Now().PeakResidentBytes;
   report.Parallel = std::string(vtkSMPTools::GetBackend()) + ", " +
@@ -368,37 +428,7 @@ int ReportRun(const Options& o, Input& in, const ChainResult& run, const LoopSta
     {
       std::cout << note << "\n";
     }
-    std::vector<std::string> written;
-    if (!o.KeepOutput)
-    {
-      written.push_back(o.Output + " (" + std::to_string(result->GetNumberOfCells()) + " cycles)");
-    }
-    if (stages.Removal)
-    {
-      written.push_back(o.Repaired);
-    }
-    if (stages.Cut)
-    {
-      written.push_back(o.Cut);
-    }
-    if (!o.Edges.empty())
-    {
-      written.push_back(o.Edges);
-    }
-    if (!o.Png.empty())
-    {
-      std::string entry = o.Png + " (";
-      for (size_t k = 0; k < views.size(); ++k)
-      {
-        entry += (k ? ", " : "") + views[k];
-      }
-      written.push_back(entry + ")");
-    }
-    for (size_t i = 0; i < written.size(); ++i)
-    {
-      std::cout << (i == 0 ? "wrote " : " and ") << written[i]
-                << (i + 1 == written.size() ? "\n" : "");
-    }
+    PrintWritten(o, stages, result, views);
   }
   return errors == 0 && !stages.Refused ? 0 : 3;
 }
