@@ -340,7 +340,7 @@ def main():
     pictures = make_scratch(source, build, scratch)
     env = environment(scratch, build)
 
-    check = Checker("TestDocCommands.py")
+    checker = Checker("TestDocCommands.py")
     ran, skipped, failed = 0, [], []
     for document in [args.only] if args.only else DOCUMENTS:
         with open(os.path.join(source, document)) as f:
@@ -354,7 +354,7 @@ def main():
                 skipped.append((block, "--no-plugin"))
                 print("SKIP %s: needs the ParaView plugin (--no-plugin)" % block.where())
                 continue
-            if not check(not block.needs_plugin() or os.path.exists(os.path.join(build, PLUGIN)),
+            if not checker(not block.needs_plugin() or os.path.exists(os.path.join(build, PLUGIN)),
                          "%s: needs the ParaView plugin, which is not built (%s): run ctest -R "
                          "ParaViewPlugin, or pass --no-plugin" % (block.where(), PLUGIN)):
                 failed.append(block)
@@ -367,12 +367,12 @@ def main():
             ran += 1
             print("     %.1f s" % (time.time() - began))
             for failure in failures:
-                check(False, "%s: %s" % (block.where(), failure))
+                checker(False, "%s: %s" % (block.where(), failure))
             if failures:
                 failed.append(block)
     print("%d blocks run, %d skipped, %d failed" % (ran, len(skipped), len(failed)))
-    check(ran > 0, "no block ran")
-    return check.result()
+    checker(ran > 0, "no block ran")
+    return checker.result()
 
 
 if __name__ == "__main__":
