@@ -15,6 +15,7 @@
 #include "CliRender.h"
 #include "CurvatureCyclesTestUtilities.h"
 #include "GeneratedMeshes.h"
+#include "SoupPolyData.h"
 #include "TestChecker.h"
 #include "vtkCyclePairing.h"
 #include "vtkFundamentalCycles.h"
@@ -53,59 +54,9 @@ constexpr int MinPoints = 3;
 /** A generated surface of Testing/Meshes (make-test-mesh CASE). */
 vtkSmartPointer<vtkPolyData> GeneratedSurface(const std::string& name)
 {
-  const curvaturecycles::PolygonSoup soup =
-    curvaturecycles::testing::MakeGeneratedMesh(*curvaturecycles::testing::FindMeshCase(name)).Soup;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (curvaturecycles::Id p = 0; p < soup.NumberOfPoints(); ++p)
-  {
-    points->InsertNextPoint(&soup.Points[3 * p]);
-  }
-  vtkNew<vtkCellArray> polygons;
-  for (curvaturecycles::Id f = 0; f < soup.NumberOfFaces(); ++f)
-  {
-    polygons->InsertNextCell(static_cast<vtkIdType>(soup.Offsets[f + 1] - soup.Offsets[f]));
-    for (curvaturecycles::Id k = soup.Offsets[f]; k < soup.Offsets[f + 1]; ++k)
-    {
-      polygons->InsertCellPoint(static_cast<vtkIdType>(soup.Connectivity[k]));
-    }
-  }
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->SetPoints(points);
-  surface->SetPolys(polygons);
-  return surface;
-}
-
-vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
-{
-  const std::string ext = path.substr(path.rfind('.') + 1);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == "off")
-  {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  reader->Update();
-  return vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  return ToPolyData(
+    curvaturecycles::testing::MakeGeneratedMesh(*curvaturecycles::testing::FindMeshCase(name))
+      .Soup);
 }
 
 /** Points of every cycle that the camera of `view` sees in front of the surface. */
@@ -213,7 +164,7 @@ int TestPictureViews(int, char*[])
   {
     vtkSmartPointer<vtkPolyData> surface = std::string(name).find('.') == std::string::npos
       ? GeneratedSurface(name)
-      : ReadSurface(DataFile(name));
+      : ReadSurfaceFile(DataFile(name));
     vtkNew<vtkFundamentalCycles> cycles;
     cycles->SetInputData(surface);
     vtkNew<vtkCyclePairing> pairing;
@@ -260,7 +211,7 @@ int TestPictureViews(int, char*[])
   check(oracleFailedOnce, "the oracle finds cycles hidden from the single view of before");
 
   // --views N: the first N standard views, in their order.
-  vtkSmartPointer<vtkPolyData> surface = ReadSurface(DataFile("genus3.off"));
+  vtkSmartPointer<vtkPolyData> surface = ReadSurfaceFile(DataFile("genus3.off"));
   vtkNew<vtkFundamentalCycles> cycles;
   cycles->SetInputData(surface);
   cycles->Update();
