@@ -32,16 +32,12 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 from curvaturecycles import vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkOFFReader
 
+from checker import Checker  # noqa: E402
+
 CLI = os.environ["CURVATURECYCLES_CLI"]
 DATA = os.environ["CURVATURECYCLES_DATA"]
 TMP = os.environ.get("CURVATURECYCLES_TMP", ".")
-FAILURES = []
-
-
-def check(ok, what):
-    if not ok:
-        FAILURES.append(what)
-        print("FAIL:", what)
+check = Checker("TestCrossFieldCommandLine.py")  # the tests' one checker (checker.py)
 
 
 def run(*args):
@@ -243,11 +239,7 @@ def main():
     values = vtk_to_numpy(w) if w is not None else None
     check(values is not None and np.all(values == weights.GetHubWeight()),
           "icosphere: every direction weight is the hub weight")
-    if FAILURES:
-        print("%d failures" % len(FAILURES))
-        return 1
-    print("TestCrossFieldCommandLine: passed")
-    return 0
+    return check.result()
 
 
 if __name__ == "__main__":

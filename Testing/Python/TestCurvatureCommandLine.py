@@ -21,16 +21,12 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from checker import Checker  # noqa: E402
+
 CLI = os.environ["CURVATURECYCLES_CLI"]
 DATA = os.environ["CURVATURECYCLES_DATA"]
 TMP = os.environ.get("CURVATURECYCLES_TMP", ".")
-FAILURES = []
-
-
-def check(ok, what):
-    if not ok:
-        FAILURES.append(what)
-        print("FAIL:", what)
+check = Checker("TestCurvatureCommandLine.py")  # the tests' one checker (checker.py)
 
 
 def run(*args):
@@ -168,8 +164,7 @@ def main():
     check("--field laplacian|optimal" in stdout and "--field-alignment" in stdout and
           "min|max|nearer" in stdout and "Euclidean and the nearer-metric" in stdout,
           "--help documents --field and --field-alignment")
-    print("passed" if not FAILURES else "FAILED: %d failure(s)" % len(FAILURES))
-    return 1 if FAILURES else 0
+    return check.result()
 
 
 if __name__ == "__main__":
