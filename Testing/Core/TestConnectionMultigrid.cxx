@@ -7,6 +7,7 @@
 // flat connection's parallel field exactly (the coarse eigenvector has zero energy).
 #include "ConnectionMultigrid.h"
 #include "TestChecker.h"
+#include "TestThreads.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -24,27 +25,6 @@ using Complex = std::complex<double>;
 
 namespace
 {
-ParallelFor ThreadedFor(int threads)
-{
-  return [threads](Id n, const std::function<void(Id, Id)>& body)
-  {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-    {
-      const Id begin = static_cast<Id>(static_cast<long long>(n) * t / threads);
-      const Id end = static_cast<Id>(static_cast<long long>(n) * (t + 1) / threads);
-      if (begin < end)
-      {
-        pool.emplace_back([&body, begin, end] { body(begin, end); });
-      }
-    }
-    for (std::thread& th : pool)
-    {
-      th.join();
-    }
-  };
-}
-
 /**
  * sum_edges |u_j - exp(i theta_ij) u_i|^2 + shift sum_i |u_i|^2 on a W x H periodic grid:
  * theta = phi_j - phi_i for random phi (flat: u = exp(i phi) has zero energy), curved by a

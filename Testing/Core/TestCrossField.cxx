@@ -10,6 +10,7 @@
 #include "GeneratedMeshes.h"
 #include "TestChecker.h"
 #include "TestMeshes.h"
+#include "TestThreads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,28 +44,6 @@ Run Compute(const PolygonSoup& soup, const CrossFieldOptions& options)
   r.Curvature = ComputeCurvatureFrame(soup, frame);
   r.Field = ComputeCrossField(r.Mesh, r.Curvature, options);
   return r;
-}
-
-/** Runs body over [0, n) in `threads` contiguous chunks on std::threads. */
-ParallelFor ThreadedFor(int threads)
-{
-  return [threads](Id n, const std::function<void(Id, Id)>& body)
-  {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-    {
-      const Id begin = static_cast<Id>(static_cast<long long>(n) * t / threads);
-      const Id end = static_cast<Id>(static_cast<long long>(n) * (t + 1) / threads);
-      if (begin < end)
-      {
-        pool.emplace_back([&body, begin, end] { body(begin, end); });
-      }
-    }
-    for (std::thread& th : pool)
-    {
-      th.join();
-    }
-  };
 }
 
 /** Poincare-Hopf from the face indices alone, against topology known independently:
