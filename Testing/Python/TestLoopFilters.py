@@ -7,6 +7,7 @@ import math
 import sys
 
 from checker import Checker
+from surface_topology import topology
 from mesh_makers import torus
 
 from curvaturecycles import vtkCutToDisk, vtkHandleTunnelLoops, vtkRemoveSmallHandles
@@ -27,30 +28,6 @@ def windings(pd, cell):
         tube += (dt + math.pi) % (2 * math.pi) - math.pi
     return round(axis / (2 * math.pi)), round(tube / (2 * math.pi))
 
-
-def topology(pd):
-    """Euler characteristic and number of boundary loops of the polygons of pd."""
-    edges = {}
-    for c in range(pd.GetNumberOfCells()):
-        ids = pd.GetCell(c).GetPointIds()
-        n = ids.GetNumberOfIds()
-        for k in range(n):
-            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % n))))
-            edges[e] = edges.get(e, 0) + 1
-    used = {p for e in edges for p in e}
-    boundary = [e for e, count in edges.items() if count == 1]
-    parent = {p: p for e in boundary for p in e}
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    for a, b in boundary:
-        parent[find(a)] = find(b)
-    loops = len({find(p) for p in parent})
-    return len(used) - len(edges) + pd.GetNumberOfCells(), loops
 
 check = Checker("TestLoopFilters")
 

@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 from checker import Checker
+from surface_topology import topology
 
 from curvaturecycles import vtkOFFReader, vtkSurfacePLYReader
 
@@ -38,40 +39,6 @@ def field(pd, name):
     return pd.GetFieldData().GetArray(name).GetValue(0)
 
 
-def euler_and_boundary(pd):
-    edges = {}
-    for c in range(pd.GetNumberOfCells()):
-        ids = pd.GetCell(c).GetPointIds()
-        n = ids.GetNumberOfIds()
-        for k in range(n):
-            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % n))))
-            edges[e] = edges.get(e, 0) + 1
-    used = {p for e in edges for p in e}
-    return len(used) - len(edges) + pd.GetNumberOfCells(), sum(1 for c in edges.values() if c == 1)
-
-
-def boundary_loops(pd):
-    """Connected components of the boundary edges (each a closed loop on a manifold)."""
-    edges = {}
-    for c in range(pd.GetNumberOfCells()):
-        ids = pd.GetCell(c).GetPointIds()
-        n = ids.GetNumberOfIds()
-        for k in range(n):
-            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % n))))
-            edges[e] = edges.get(e, 0) + 1
-    parent = {}
-
-    def find(x):
-        while parent.setdefault(x, x) != x:
-            x = parent[x]
-        return x
-
-    for (a, b), count in edges.items():
-        if count == 1:
-            parent[find(a)] = find(b)
-    return len({find(x) for x in list(parent)})
-
-
 def main():
     check = Checker("TestLoopsCommandLine")
     genus3 = os.path.join(DATA, "genus3.off")
@@ -95,14 +62,14 @@ def main():
     pd = read(repaired)
     check((field(pd, "GenusBefore"), field(pd, "GenusAfter"), field(pd, "RemovedLoops")) == (1, 0, 1),
           "--repaired: field data GenusBefore 1, GenusAfter 0, RemovedLoops 1")
-    check(euler_and_boundary(pd) == (2, 0),
-          "--repaired: a closed sphere, got %s" % (euler_and_boundary(pd),))
+    check(topology(pd) == (2, 0),
+          "--repaired: a closed sphere, got %s" % (topology(pd),))
     check(read(cycles).GetNumberOfCells() == 0,
           "after --remove-handles the cycles are those of the sphere (none)")
 
     disk = os.path.join(TMP, "loops-cli-disk.vtp")
     code, out, err = run(genus3, "--cut", disk, "-o", cycles)
-    check(code == 0 and "cut to disks" in out and euler_and_boundary(read(disk))[0] == 1,
+    check(code == 0 and "cut to disks" in out and topology(read(disk))[0] == 1,
           "--cut on genus3.off: %s %s" % (out, err))
 
     # A bounded surface: no loop is labelled or cut, stderr says why (no label guessed), and
@@ -116,7 +83,7 @@ def main():
     check(code == 3 and "removed 0 loops" in out and "left alone" in err,
           "--remove-handles on bounded.ply: exit 3, nothing cut: %d %s %s" % (code, out, err))
     code, out, err = run(bounded, "--cut", disk, "-o", cycles)
-    got = (euler_and_boundary(read(disk))[0], boundary_loops(read(disk))) if code == 0 else ()
+    got = topology(read(disk)) if code == 0 else ()
     check(code == 0 and got == (1, 1),
           "--cut on bounded.ply: exit 0 and one disk (Euler 1, one boundary loop), got %d %s %s"
           % (code, got, err))
