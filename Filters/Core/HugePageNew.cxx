@@ -20,13 +20,7 @@
  * comparisons); plain malloc where MADV_HUGEPAGE or glibc is missing; absent under
  * AddressSanitizer.
  */
-#if defined(__SANITIZE_ADDRESS__)
-#define CURVATURECYCLES_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CURVATURECYCLES_ASAN 1
-#endif
-#endif
+#include "AddressSanitizer.h" // CURVATURECYCLES_ASAN
 #if defined(CURVATURECYCLES_ASAN)
 // AddressSanitizer has its own operator new (it checks new/delete pairs): keep it.
 #else

@@ -16,13 +16,7 @@
 #include <string>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CURVATURECYCLES_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CURVATURECYCLES_ASAN 1
-#endif
-#endif
+#include "AddressSanitizer.h" // CURVATURECYCLES_ASAN
 
 using namespace curvaturecycles;
 
