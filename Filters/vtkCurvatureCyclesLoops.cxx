@@ -17,6 +17,8 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
+
 namespace curvaturecycles
 {
 
@@ -57,7 +59,16 @@ bool LoopFilterInputs(vtkAlgorithm* self, vtkInformationVector** inputVector, bo
     status = 0;
     return false;
   }
-  ReportWarnings(self, SurfaceMessages(inputs.Prepared, OptionNames()));
+  // Invalid components (non-manifold, non-orientable, non-finite) are errors, as in
+  // vtkFundamentalCycles: the others are processed, and the request fails when none is valid.
+  ReportMessages(self, SurfaceMessages(inputs.Prepared, OptionNames()));
+  const std::vector<ComponentInfo>& components = inputs.Prepared.Surface.Mesh.Components;
+  if (std::none_of(
+        components.begin(), components.end(), [](const ComponentInfo& c) { return c.Valid(); }))
+  {
+    status = 0;
+    return false;
+  }
   return true;
 }
 

@@ -42,9 +42,10 @@ void FillLoopInputPortInformation(int port, vtkInformation* info);
 /**
  * The preamble the loop filters share: the surface of port 0 and the optional cycles of
  * port 1 (when `cyclesPort`), the one gather (UseWholeSurfaces), PrepareInput, the
- * preparation's warnings on `self`. False when RequestData should return `status` now:
- * another rank's job (1), no surface or no polygons (0, an error on `self`; `noPolygons`
- * says why a surface is needed).
+ * preparation's errors (invalid components) and warnings on `self`. False when
+ * RequestData should return `status` now: another rank's job (1), no surface or no polygons
+ * (0, an error on `self`; `noPolygons` says why a surface is needed), no valid component (0,
+ * the error says why).
  */
 bool LoopFilterInputs(vtkAlgorithm* self, vtkInformationVector** inputVector, bool cyclesPort,
   const char* noPolygons, LoopInputs& inputs, int& status);

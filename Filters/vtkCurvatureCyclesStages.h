@@ -90,8 +90,7 @@ struct StageMessages
 CURVATURECYCLESFILTERS_EXPORT void ReportMessages(
   vtkAlgorithm* algorithm, const StageMessages& messages);
 
-/** The warnings of `messages` only, as ReportMessages does (the loop filters report the
- * surface's repairs, and refuse bad input with their own errors). */
+/** The warnings of `messages` only, as ReportMessages does. */
 CURVATURECYCLESFILTERS_EXPORT void ReportWarnings(
   vtkAlgorithm* algorithm, const StageMessages& messages);
 

@@ -37,7 +37,12 @@ std::vector<Cycle> BasisLoops(const LinkingContext& context, std::vector<std::st
   for (Id c = 0; c < static_cast<Id>(mesh.Components.size()); ++c)
   {
     const ComponentInfo& ci = mesh.Components[c];
-    if (!ci.Valid() || ci.Genus == 0)
+    if (!ci.Valid())
+    {
+      problems.push_back(context.Problem(c)); // "component c is not a valid surface (...)"
+      continue;
+    }
+    if (ci.Genus == 0)
     {
       continue;
     }

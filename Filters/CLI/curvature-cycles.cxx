@@ -19,6 +19,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
 #include <vtkErrorCode.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
@@ -447,6 +448,23 @@ bool RefusedSome(vtkPolyData* data)
   return a != nullptr && a->GetNumberOfTuples() > 0;
 }
 
+/**
+ * Updates a loop filter; false, with its last error, when its request failed. The errors of
+ * a request that succeeded name invalid components, which the chain reports itself (with
+ * the command line's names): they are dropped from the log.
+ */
+bool UpdateLoopFilter(vtkAlgorithm* filter, MessageLog& log, std::string& error)
+{
+  const size_t before = log.Errors.size();
+  if (filter->GetExecutive()->Update() == 0)
+  {
+    error = log.Errors.size() > before ? log.Errors.back() : "the loop filter failed";
+    return false;
+  }
+  log.Errors.resize(before);
+  return true;
+}
+
 /** --remove-handles: the repaired surface (the chain then runs on it). */
 bool RemoveHandles(
   const Options& o, vtkPolyData* surface, MessageLog& log, LoopStages& stages, std::string& error)
@@ -457,10 +475,8 @@ bool RemoveHandles(
   stages.Removal->SetInputData(surface);
   stages.Removal->SetMaximumLoopLength(o.Removal.MaximumLoopLength);
   stages.Removal->SetLoopKinds(static_cast<int>(o.Removal.Kinds));
-  stages.Removal->Update();
-  if (!log.Errors.empty())
+  if (!UpdateLoopFilter(stages.Removal, log, error))
   {
-    error = log.Errors.back();
     return false;
   }
   clock.Lap(StageNames::HandleRemoval, stages.Before);
@@ -484,7 +500,10 @@ bool LoopsAndCut(const Options& o, vtkPolyData* surface, vtkPolyData* cycles, Me
     stages.Loops = vtkSmartPointer<vtkHandleTunnelLoops>::New();
     log.Watch(stages.Loops);
     stages.Loops->SetInputData(surface);
-    stages.Loops->Update();
+    if (!UpdateLoopFilter(stages.Loops, log, error))
+    {
+      return false;
+    }
     cycles = stages.Loops->GetOutput();
     stages.Refused = stages.Refused || RefusedSome(cycles);
     clock.Lap(StageNames::Loops, stages.After);
@@ -495,17 +514,21 @@ bool LoopsAndCut(const Options& o, vtkPolyData* surface, vtkPolyData* cycles, Me
     log.Watch(stages.Cut);
     stages.Cut->SetInputData(0, surface);
     stages.Cut->SetInputData(1, cycles);
-    stages.Cut->Update();
+    if (!UpdateLoopFilter(stages.Cut, log, error))
+    {
+      return false;
+    }
     clock.Lap(StageNames::Cut, stages.After);
+    // No loops to follow (every component refused by --loops, or none has genus): the
+    // seams are still made, by the dual spanning tree alone; say so.
     std::ostringstream note;
-    note << "cut to disks along " << cycles->GetNumberOfCells() << " loops: seam length "
-         << Field(stages.Cut->GetOutput(0), ArrayNames::SeamLength);
+    const vtkIdType loops = cycles->GetNumberOfCells();
+    note << "cut to disks along "
+         << (loops > 0 ? std::to_string(loops) + " loops"
+                       : std::string("the cut graph of a dual spanning tree (no loops to follow)"))
+         << ": seam length " << Field(stages.Cut->GetOutput(0), ArrayNames::SeamLength) << ", "
+         << stages.Cut->GetOutput(1)->GetNumberOfCells() << " seam edges";
     stages.Notes.push_back(note.str());
-  }
-  if (!log.Errors.empty())
-  {
-    error = log.Errors.back();
-    return false;
   }
   return true;
 }

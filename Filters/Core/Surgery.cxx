@@ -216,11 +216,11 @@ std::vector<RoundLoop> ShortLoops(const SurfaceMesh& mesh, const HandleRemovalOp
   for (Id c = 0; c < static_cast<Id>(mesh.Components.size()); ++c)
   {
     const ComponentInfo& ci = mesh.Components[c];
-    if (!ci.Valid() || ci.Genus == 0)
+    if (ci.Valid() && ci.Genus == 0)
     {
       continue;
     }
-    if (!context.Classifiable(c))
+    if (!context.Classifiable(c)) // invalid, bounded, self-intersecting, no volume
     {
       if (reportProblems)
       {

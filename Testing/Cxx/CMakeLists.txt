@@ -22,6 +22,7 @@ set(cxx_tests
   TestHandleTunnelLoopsFilter.cxx,NO_DATA,NO_VALID,NO_OUTPUT
   TestRemoveSmallHandlesFilter.cxx,NO_DATA,NO_VALID,NO_OUTPUT
   TestCutToDiskFilter.cxx,NO_DATA,NO_VALID,NO_OUTPUT
+  TestLoopFiltersBadInput.cxx,NO_DATA,NO_VALID,NO_OUTPUT
   )
 vtk_add_test_cxx(CurvatureCyclesCxxTests tests ${cxx_tests})
 vtk_test_cxx_executable(CurvatureCyclesCxxTests tests)

@@ -87,6 +87,13 @@ def main():
     check(code == 0 and got == (1, 1),
           "--cut on bounded.ply: exit 0 and one disk (Euler 1, one boundary loop), got %d %s %s"
           % (code, got, err))
+    # With --loops the cut has no loops to follow (refused): it is still made, and the report
+    # says how, not "along 0 loops".
+    code, out, err = run(bounded, "--loops", "handle-tunnel", "--cut", disk, "-o", cycles)
+    got = topology(read(disk)) if os.path.exists(disk) else ()
+    check(code == 3 and got == (1, 1) and "0 loops" not in out and "dual spanning tree" in out,
+          "--loops handle-tunnel --cut on bounded.ply: exit 3, one disk, the report says how: "
+          "%d %s %s" % (code, got, out))
 
     # A closed torus and a bounded surface in one file: the torus gets its handle and its
     # tunnel loop, the bounded component is refused by name, exit status 3.
