@@ -9,10 +9,10 @@
 //   compared, not ids). Exceptions, where vtkOBJReader is the one that refuses or differs:
 //   statements this parser skips but VTK parses ("l", "p", "usemtl", "mtllib": VTK errors
 //   there), faces VTK drops with a "Skipping poly" warning, coordinates beyond float range
-//   (VTK's float stream fails), comments after a statement (VTK reads '#' as a value), CRLF
-//   continuation lines (VTK knows "\\\n" only), NUL bytes
-//   (VTK's C strings end there). Inputs with
-//   "usemtl" are not given to VTK: it copies the name into a 100-byte stack buffer.
+//   (VTK's float stream fails), comments after a statement or on a line that continues one
+//   (VTK reads '#' as a value), CRLF continuation lines (VTK knows "\\\n" only), NUL bytes
+//   (VTK's C strings end there). Inputs with "usemtl" are not given to VTK: it copies the
+//   name into a 100-byte stack buffer.
 // - The soup written back as OBJ (17 digits) reads back identical.
 // Built by Utilities/fuzz.sh.
 #include "FuzzReaderSupport.h"
@@ -52,7 +52,8 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
   {
     return true;
   }
-  // A comment after a statement: VTK reads '#' as a corner or coordinate.
+  // A comment after a statement, or at the start of a line continued from the one before
+  // ("f 1 2 3 \\" then "# c"): VTK reads '#' as a corner or coordinate.
   for (std::size_t at = text.find('#'); at != std::string_view::npos; at = text.find('#', at + 1))
   {
     std::size_t b = at;
@@ -60,7 +61,7 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
     {
       --b;
     }
-    if (b > 0 && text[b - 1] != '\n')
+    if ((b > 0 && text[b - 1] != '\n') || (b > 1 && text[b - 2] == '\\'))
     {
       return true;
     }
