@@ -218,7 +218,11 @@ struct ObjParser
     return true;
   }
 
-  /** Lines and points ("l", "p") may continue as faces do; skipped with their continuation. */
+  /**
+   * Lines and points ("l", "p") may continue as faces do; skipped with their continuation.
+   * As in vtkOBJReader, only a '\' that is a token of its own continues ("l 1 2 \"); one
+   * glued to an index ("l 1 2\") does not, and the next line is a statement.
+   */
   void SkipStatement(const char*& p, bool continues)
   {
     for (;;)
@@ -226,7 +230,7 @@ struct ObjParser
       p = LineEnd(p, this->End);
       const char* q = p;
       q -= (q > this->Begin && q[-1] == '\r') ? 1 : 0;
-      if (!continues || p == this->End || q == this->Begin || q[-1] != '\\')
+      if (!continues || p == this->End || q - this->Begin < 2 || q[-1] != '\\' || !IsBlank(q[-2]))
       {
         return;
       }

@@ -242,6 +242,13 @@ void CheckObj(Checker& check)
       CheckObjAgainstVtk(check, path, data, what);
     }
   }
+  // A backslash glued to the last index of an "l" does not continue it (vtkOBJReader skips it
+  // with the index): the face on the next line is read (the fuzz target found it).
+  const std::string glued =
+    WriteTestFile("glued-backslash.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\\\nf 1 2 3\n");
+  CheckObjAgainstVtk(check, glued, nullptr, "l with a glued backslash");
+  check(Read<vtkSurfaceOBJReader>(glued).Output->GetNumberOfPolys() == 1,
+    "l with a glued backslash: the next line's face is read");
   // A texture seam: vt indices differ from v's, so vtkOBJReader splits the points of each
   // corner; the surface itself is the same (per corner coordinates agree), and ours keeps
   // the shared vertices.
