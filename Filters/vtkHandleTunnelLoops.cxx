@@ -4,7 +4,7 @@
 #include "ArrayNames.h"
 #include "HandleTunnel.h"
 #include "Parallel/vtkCurvatureCyclesParallel.h"
-#include "ShortestBasis.h"
+#include "Surgery.h"
 #include "vtkCurvatureCyclesConversion.h"
 #include "vtkCurvatureCyclesLoops.h"
 #include "vtkCurvatureCyclesStages.h"
@@ -21,66 +21,7 @@
 
 vtkStandardNewMacro(vtkHandleTunnelLoops);
 
-namespace
-{
 using namespace curvaturecycles;
-
-/** The g + g basis of every closed component: the shortest basis filtered by type. */
-std::vector<Cycle> BasisLoops(const LinkingContext& context, std::vector<std::string>& problems)
-{
-  const SurfaceMesh& mesh = context.Mesh();
-  const std::vector<Cycle> reference = ReferenceBasis(mesh);
-  ShortestBasisOptions so;
-  so.For = SMPFor;
-  const ShortestBasisResult shortest = ComputeShortestBasis(mesh, {}, so);
-  std::vector<Cycle> loops;
-  for (Id c = 0; c < static_cast<Id>(mesh.Components.size()); ++c)
-  {
-    const ComponentInfo& ci = mesh.Components[c];
-    if (!ci.Valid())
-    {
-      problems.push_back(context.Problem(c)); // "component c is not a valid surface (...)"
-      continue;
-    }
-    if (ci.Genus == 0)
-    {
-      continue;
-    }
-    const ReferenceLinking ref = ComputeReferenceLinking(context, c, reference);
-    if (!ref.Valid)
-    {
-      problems.push_back(ref.Problem);
-      continue;
-    }
-    std::vector<Cycle> mine;
-    for (const Cycle& cy : shortest.Cycles)
-    {
-      if (cy.Component == c)
-      {
-        mine.push_back(cy);
-      }
-    }
-    size_t at = 0;
-    const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref,
-      [&](Cycle& next)
-      {
-        if (at >= mine.size())
-        {
-          return false;
-        }
-        next = mine[at++];
-        return true;
-      });
-    if (!basis.Complete)
-    {
-      problems.push_back(basis.Problem);
-    }
-    loops.insert(loops.end(), basis.Loops.begin(), basis.Loops.end());
-  }
-  return loops;
-}
-
-} // namespace
 
 vtkHandleTunnelLoops::vtkHandleTunnelLoops()
 {
@@ -138,7 +79,9 @@ int vtkHandleTunnelLoops::RequestData(
   }
   else
   {
-    loops = BasisLoops(context, problems);
+    HandleTunnelLoopsResult basis = ComputeHandleTunnelLoops(context);
+    loops = std::move(basis.Loops);
+    problems = std::move(basis.Problems);
   }
   this->UpdateProgress(0.6);
   const LoopClassification result = ClassifyLoops(context, loops);

@@ -16,7 +16,12 @@
  * data vtkOriginalPointIds). With port 1 the output is those cycles with cell data LoopType
  * (0 handle, 1 tunnel, 2 mixed, 3 trivial, -1 unclassified); without it the filter computes
  * a short handle-and-tunnel basis, g handle loops and g tunnel loops per closed component
- * (the shortest basis filtered by type, missing types searched directly), output as
+ * (curvaturecycles::ComputeHandleTunnelLoops, Surgery.h: the typed greedy over the sigma(x,
+ * e) loops of the reference basis' vertices, classified shortest first, equal in total
+ * length to an independent typed greedy over every vertex's loops on the test surfaces;
+ * where that stream is too large, more than about 8 million vertex visits, or has no loop
+ * of a type, the shortest basis filtered by type with the missing types searched
+ * directly), output as
  * polylines with point data vtkOriginalPointIds and cell data LoopType, Component, Length.
  * Field data: LinkingMatrix (lk(c_i-, c_j+) of the output loops, n tuples of n values) and
  * LoopProblems (one string per component that got no labels: bounded, self-intersecting,

@@ -310,29 +310,132 @@ bool CutAndCap(const PolygonSoup& soup, const SurfaceMesh& mesh, const std::vect
 
 struct ShortLoopCandidates::Impl
 {
+  const SurfaceMesh* Mesh = nullptr;
   Id Component = NoId;
+  std::vector<Id> Roots;
+  size_t MaxCount = 0;
+  ParallelFor For;
+  bool Exceeded = false;
   BasisMetric Metric;
   ShortestBasisSeed Seed;
   std::unique_ptr<SigmaSearch> Search;
   SigmaCandidates Items;
 };
 
-ShortLoopCandidates::ShortLoopCandidates(
-  const SurfaceMesh& mesh, Id c, const std::vector<Id>& roots, double maxLength)
+namespace
+{
+
+/** Vertices within `radius` of v (edge lengths), by a plain Dijkstra on a closed component:
+ * the size of the ball a sigma search from v to that radius settles. */
+size_t BallSize(const SurfaceMesh& mesh, Id v, double radius, std::vector<double>& distance)
+{
+  using Entry = std::pair<double, Id>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::vector<Id> touched{ v };
+  distance[v] = 0.0;
+  heap.push({ 0.0, v });
+  size_t settled = 0;
+  while (!heap.empty())
+  {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > distance[u])
+    {
+      continue;
+    }
+    ++settled;
+    const Id first = mesh.VertexHalfEdge[u];
+    Id h = first;
+    do
+    {
+      const Id w = mesh.Target(h);
+      const double dw = d + mesh.EdgeLength(mesh.HalfEdgeEdge[h]);
+      if (dw <= radius && dw < distance[w])
+      {
+        if (distance[w] == std::numeric_limits<double>::infinity())
+        {
+          touched.push_back(w);
+        }
+        distance[w] = dw;
+        heap.push({ dw, w });
+      }
+      h = mesh.RotateCcw(h);
+    } while (h != first && h != NoId);
+  }
+  for (Id t : touched)
+  {
+    distance[t] = std::numeric_limits<double>::infinity();
+  }
+  return settled;
+}
+
+} // namespace
+
+ShortLoopCandidates::ShortLoopCandidates(const SurfaceMesh& mesh, Id c,
+  const std::vector<Id>& roots, double maxLength, size_t maxCount, const ParallelFor& pfor)
   : P(std::make_unique<Impl>())
 {
+  P->Mesh = &mesh;
   P->Component = c;
-  P->Metric = ComputeBasisMetric(mesh, {}, FundamentalCycleOptions().WeightEpsilon);
-  if (!P->Metric.Error.empty() || roots.empty())
-  {
-    return;
-  }
-  P->Seed = BuildShortestBasisSeed(mesh, P->Metric.Cost);
-  P->Search = std::make_unique<SigmaSearch>(mesh, P->Metric.Cost, P->Seed.Annotation);
-  P->Items = P->Search->Collect(roots, maxLength, false, {});
+  P->Roots = roots;
+  P->MaxCount = maxCount;
+  P->For = pfor;
+  this->Collect(maxLength);
 }
 
 ShortLoopCandidates::~ShortLoopCandidates() = default;
+
+void ShortLoopCandidates::Collect(double maxLength)
+{
+  Impl& p = *P;
+  const SurfaceMesh& mesh = *p.Mesh;
+  p.Items = SigmaCandidates();
+  p.Exceeded = false;
+  if (p.Roots.empty())
+  {
+    return;
+  }
+  if (p.MaxCount > 0 && mesh.Components[p.Component].BoundaryLoops == 0)
+  {
+    // The roots of one basis see balls of similar size: a few of them estimate the cost
+    // of all the searches (a sigma of length <= L has both ends within L/2 of its root).
+    const size_t samples = std::min<size_t>(4, p.Roots.size());
+    std::vector<double> distance(mesh.NumberOfPoints, std::numeric_limits<double>::infinity());
+    double settled = 0.0;
+    for (size_t k = 0; k < samples; ++k)
+    {
+      settled += static_cast<double>(
+        BallSize(mesh, p.Roots[k * p.Roots.size() / samples], 0.5 * maxLength, distance));
+    }
+    if (settled / static_cast<double>(samples) * static_cast<double>(p.Roots.size()) >
+      8.0 * static_cast<double>(p.MaxCount))
+    {
+      p.Exceeded = true;
+      return;
+    }
+  }
+  if (!p.Search)
+  {
+    p.Metric = ComputeBasisMetric(mesh, {}, FundamentalCycleOptions().WeightEpsilon);
+    if (!p.Metric.Error.empty())
+    {
+      return;
+    }
+    p.Seed = BuildShortestBasisSeed(mesh, p.Metric.Cost);
+    p.Search = std::make_unique<SigmaSearch>(mesh, p.Metric.Cost, p.Seed.Annotation);
+  }
+  p.Items = p.Search->Collect(p.Roots, maxLength, false, p.For);
+  if (p.MaxCount > 0 && p.Items.Items.size() > p.MaxCount)
+  {
+    p.Items = SigmaCandidates();
+    p.Exceeded = true;
+  }
+}
+
+bool ShortLoopCandidates::Exceeded() const
+{
+  return P->Exceeded;
+}
 
 size_t ShortLoopCandidates::Size() const
 {
@@ -877,6 +980,124 @@ CutToDiskResult CutToDisk(const PolygonSoup& soup, const SurfaceMesh& mesh, cons
       result.Problems.push_back("component " + std::to_string(c) + " is not a valid surface (" +
         mesh.Components[c].Problem + "): left uncut");
     }
+  }
+  return result;
+}
+
+namespace
+{
+
+/** The vertices of the reference cycles, sorted, once each. */
+std::vector<Id> RootsOf(const ReferenceLinking& ref)
+{
+  std::vector<Id> roots;
+  for (const Cycle& r : ref.Cycles)
+  {
+    roots.insert(roots.end(), r.Vertices.begin(), r.Vertices.end());
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  return roots;
+}
+
+/** The typed greedy over the classified stream, its length bound doubled until complete. */
+HandleTunnelBasis StreamBasis(const ReferenceLinking& ref, const std::vector<Cycle>& shortest,
+  const HandleTunnelLoopsOptions& options, const ParallelFor& pfor)
+{
+  double bound = 0.0;
+  for (const Cycle& cy : shortest)
+  {
+    bound = std::max(bound, cy.Length);
+  }
+  HandleTunnelBasis basis;
+  const std::vector<Id> roots = RootsOf(ref);
+  if (!(bound > 0.0) || roots.empty())
+  {
+    return basis;
+  }
+  HandleTunnelBasisOptions bo;
+  bo.SearchCover = false; // the fallback searches the cover
+  ShortLoopCandidates candidates(
+    ref.Surface(), ref.Component, roots, bound, options.MaximumCandidates, pfor);
+  for (int round = 0; !candidates.Exceeded(); ++round)
+  {
+    basis = ComputeHandleTunnelBasis(ref, candidates.View(), bo);
+    if (basis.Complete || round >= options.LengthDoublings)
+    {
+      break;
+    }
+    bound *= 2.0;
+    candidates.Collect(bound);
+  }
+  return basis;
+}
+
+/** The loops of the component's shortest basis of the right types, then the cover. */
+HandleTunnelBasis ShortestBasisByType(const ReferenceLinking& ref, const std::vector<Cycle>& mine)
+{
+  size_t at = 0;
+  return ComputeHandleTunnelBasis(ref,
+    [&](Cycle& next)
+    {
+      if (at >= mine.size())
+      {
+        return false;
+      }
+      next = mine[at++];
+      return true;
+    });
+}
+
+} // namespace
+
+HandleTunnelLoopsResult ComputeHandleTunnelLoops(
+  const LinkingContext& context, const HandleTunnelLoopsOptions& options)
+{
+  const SurfaceMesh& mesh = context.Mesh();
+  HandleTunnelLoopsResult result;
+  result.FromStream.assign(mesh.Components.size(), 0);
+  const std::vector<Cycle> reference = ReferenceBasis(mesh);
+  ShortestBasisOptions so;
+  so.For = context.Options().For;
+  const ShortestBasisResult shortest = ComputeShortestBasis(mesh, {}, so);
+  for (Id c = 0; c < static_cast<Id>(mesh.Components.size()); ++c)
+  {
+    const ComponentInfo& ci = mesh.Components[c];
+    if (!ci.Valid())
+    {
+      result.Problems.push_back(context.Problem(c)); // "component c is not a valid surface"
+      continue;
+    }
+    if (ci.Genus == 0)
+    {
+      continue;
+    }
+    const ReferenceLinking ref = ComputeReferenceLinking(context, c, reference);
+    if (!ref.Valid)
+    {
+      result.Problems.push_back(ref.Problem);
+      continue;
+    }
+    std::vector<Cycle> mine;
+    for (const Cycle& cy : shortest.Cycles)
+    {
+      if (cy.Component == c)
+      {
+        mine.push_back(cy);
+      }
+    }
+    HandleTunnelBasis basis = StreamBasis(ref, mine, options, context.Options().For);
+    result.FromStream[c] = basis.Complete ? 1 : 0;
+    if (!basis.Complete)
+    {
+      basis = ShortestBasisByType(ref, mine);
+    }
+    if (!basis.Complete)
+    {
+      result.Problems.push_back(basis.Problem);
+    }
+    result.Loops.insert(result.Loops.end(), basis.Loops.begin(), basis.Loops.end());
+    result.Types.insert(result.Types.end(), basis.Types.begin(), basis.Types.end());
   }
   return result;
 }

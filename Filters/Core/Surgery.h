@@ -28,6 +28,7 @@
 #include "FundamentalCycles.h"
 #include "HandleTunnel.h"
 #include "Linking.h"
+#include "SigmaSearch.h"
 #include "SurfaceMesh.h"
 
 #include <memory>
@@ -109,9 +110,17 @@ HandleRemovalResult RemoveSmallHandles(
 class ShortLoopCandidates
 {
 public:
-  ShortLoopCandidates(
-    const SurfaceMesh& mesh, Id c, const std::vector<Id>& roots, double maxLength);
+  /** maxCount > 0: collect nothing (Exceeded) when the stream would hold more candidates
+   * than that, or its searches would settle more than 8 maxCount vertices (estimated by
+   * plain searches from 4 roots, before anything is built); pfor runs the searches (the
+   * stream does not depend on it). */
+  ShortLoopCandidates(const SurfaceMesh& mesh, Id c, const std::vector<Id>& roots, double maxLength,
+    size_t maxCount = 0, const ParallelFor& pfor = {});
   ~ShortLoopCandidates();
+  /** The stream again, up to a new maxLength (the search structures are kept). */
+  void Collect(double maxLength);
+  /** The last Collect was refused by maxCount (the stream is then empty). */
+  bool Exceeded() const;
   ClassedCandidates View() const;
   size_t Size() const;
 
@@ -119,6 +128,42 @@ private:
   struct Impl;
   std::unique_ptr<Impl> P;
 };
+
+struct HandleTunnelLoopsOptions
+{
+  /** Largest classified stream (candidates; its searches may settle 8 times as many
+   * vertices) a component may use; above it, or when the
+   * stream does not complete the basis, the shortest basis filtered by type and the cover
+   * search of ComputeHandleTunnelBasis are used instead. */
+  size_t MaximumCandidates = 1000000;
+  /** The stream starts at the longest cycle of the component's shortest basis and doubles
+   * its length bound at most this many times before giving up. */
+  int LengthDoublings = 2;
+};
+
+/** The loops of vtkHandleTunnelLoops without given cycles. */
+struct HandleTunnelLoopsResult
+{
+  std::vector<Cycle> Loops;
+  std::vector<LoopType> Types;
+  /** Components refused (invalid, bounded, not embedded, no volume) or left incomplete. */
+  std::vector<std::string> Problems;
+  /** Per component: 1 when its loops come from the classified stream, 0 otherwise. */
+  std::vector<unsigned char> FromStream;
+};
+
+/**
+ * g handle loops and g tunnel loops of every closed, embedded component, short: the greedy
+ * of ComputeHandleTunnelBasis (shortest first, independent mod 2, of a type still needed)
+ * over ShortLoopCandidates, the sigma(x, e) of the reference basis' vertices x, classified
+ * without their walks. Per type this greedy is the matroid greedy over the handle (tunnel)
+ * classes, so among loops of the stream it is the shortest: TestHandleTunnel compares its
+ * total length with an independent typed greedy over the loops of every vertex. A
+ * component whose stream is too large or does not complete falls back to the shortest
+ * basis filtered by type and the cover search (FromStream 0).
+ */
+HandleTunnelLoopsResult ComputeHandleTunnelLoops(
+  const LinkingContext& context, const HandleTunnelLoopsOptions& options = {});
 
 /** A cut graph: per mesh edge, 1 if it is cut (boundary edges always are). */
 struct CutGraph

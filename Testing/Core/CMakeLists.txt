@@ -41,7 +41,7 @@ target_link_libraries(TestShortestBasis PRIVATE Threads::Threads)
 
 # Handles, tunnels and surgery along loops (issue 13), on the generated surfaces of
 # Testing/Meshes as well.
-foreach (test IN ITEMS TestHandleTunnel TestSurgery)
+foreach (test IN ITEMS TestHandleTunnel TestSurgery TestTypedBasis)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE CurvatureCycles::Core CurvatureCyclesTestMeshes)
   target_compile_options(${test} PRIVATE ${curvaturecycles_warning_flags})

@@ -111,14 +111,14 @@ int TestLoopFiltersBadInput(int, char*[])
     const Outcome n = Run(make, fin);
     check(n.Status == 0 && n.Events.Errors >= 1 && n.Says("non-manifold"),
       name + ", non-manifold surface: an error naming it, failed request (status " +
-        std::to_string(n.Status) + ", " + std::to_string(n.Events.Errors) + " errors: " +
-        n.Events.LastError + ")");
+        std::to_string(n.Status) + ", " + std::to_string(n.Events.Errors) +
+        " errors: " + n.Events.LastError + ")");
 
     const Outcome k = Run(make, klein);
     check(k.Status == 0 && k.Events.Errors >= 1 && k.Says("non-orientable"),
       name + ", Klein bottle: an error naming it, failed request (status " +
-        std::to_string(k.Status) + ", " + std::to_string(k.Events.Errors) + " errors: " +
-        k.Events.LastError + ")");
+        std::to_string(k.Status) + ", " + std::to_string(k.Events.Errors) +
+        " errors: " + k.Events.LastError + ")");
 
     // A valid torus beside the fin torus: the error, and the torus still processed.
     const Outcome b = Run(make, beside);
@@ -127,7 +127,8 @@ int TestLoopFiltersBadInput(int, char*[])
         std::to_string(b.Status) + ", " + std::to_string(b.Events.Errors) + " errors)");
     if (name == "vtkHandleTunnelLoops")
     {
-      check(b.Output->GetNumberOfCells() == 2 && b.Problems().find("component 1") != std::string::npos,
+      check(
+        b.Output->GetNumberOfCells() == 2 && b.Problems().find("component 1") != std::string::npos,
         name + ": the torus's 2 loops, LoopProblems names component 1 (" + b.Problems() + ")");
     }
     else if (name == "vtkRemoveSmallHandles")
@@ -146,8 +147,8 @@ int TestLoopFiltersBadInput(int, char*[])
         disks += c.Valid() && c.EulerCharacteristic == 1 && c.BoundaryLoops == 1;
       }
       check(disks == 1 && b.Events.LastWarning.find("component 1") != std::string::npos,
-        name + ": the torus cut to a disk, a warning names component 1 (" +
-          b.Events.LastWarning + ")");
+        name + ": the torus cut to a disk, a warning names component 1 (" + b.Events.LastWarning +
+          ")");
     }
   }
   return check.Result("TestLoopFiltersBadInput");
