@@ -309,16 +309,17 @@ CycleSet SecondSet(const PreparedInput& prepared, const ChainOptions& o,
 /**
  * The first set as --curvature makes it (CombinedBasis.h): the nearer-metric shortest basis
  * as ComputeCycleBasis gives it (its tree and roles for the decomposition, its report),
- * with the cycles replaced by the combined selection's; `choices` gets the guard's choice
+ * with the cycles replaced by the combined selection's, which reuses that basis instead of
+ * computing it again; `choices` gets the guard's choice
  * per component, `sources` each cycle's pool.
  */
 CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
-  const std::vector<double>& treeWeights, const std::vector<double>& metric,
-  const FundamentalCycleOptions& cycles, FieldWeights& fields, CycleBasisReport& report,
-  std::vector<int>& choices, std::vector<int>& sources)
+  const std::vector<double>& metric, const FundamentalCycleOptions& cycles, FieldWeights& fields,
+  CycleBasisReport& report, std::vector<int>& choices, std::vector<int>& sources)
 {
   const SurfaceMesh& mesh = prepared.Surface.Mesh;
-  CycleSet set = ComputeCycleBasis(mesh, treeWeights, metric, cycles, o.Basis, report);
+  ShortestBasisResult curved; // the nearer-metric basis, computed once for both
+  CycleSet set = ComputeShortestCycleBasis(mesh, metric, cycles, o.Basis, report, curved);
   if (!report.Error.empty() || report.Aborted)
   {
     return set;
@@ -329,7 +330,7 @@ CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
   co.Shortest.Tighten = cycles.Tighten;
   co.Shortest.WiderTightening = cycles.WiderTightening;
   co.Shortest.For = cycles.For;
-  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co);
+  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co, curved);
   if (!combined.Error.empty() || combined.Aborted)
   {
     report.Error = combined.Error;
@@ -439,8 +440,8 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
   const bool combined = o.CombinedSelection && o.Weighting == ChainOptions::Field::Nearer &&
     o.SecondSet == ChainOptions::Second::None;
   const CycleSet first = combined
-    ? CombinedFirstSet(prepared, o, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
-        cycles, fields, firstBasis, choices, sources)
+    ? CombinedFirstSet(prepared, o, MetricWeights(prepared, o.Weighting, firstSides), cycles,
+        fields, firstBasis, choices, sources)
     : ComputeCycleBasis(mesh, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
         cycles, o.Basis, firstBasis);
   if (first.Times.empty())

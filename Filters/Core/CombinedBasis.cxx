@@ -194,39 +194,98 @@ std::vector<size_t> SelectIndependent(
   return kept;
 }
 
-CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
-  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
-  bool (*progress)(void*, double), void* progressData)
+namespace
 {
-  CombinedBasisResult out;
+
+/** The frame covers the mesh's points; else the error to report. */
+std::string CheckFrame(const SurfaceMesh& mesh, const CurvatureField& frame)
+{
   if (frame.MinDirection.size() != mesh.Points.size() ||
     frame.MaxDirection.size() != mesh.Points.size() ||
     frame.MinCurvature.size() != static_cast<size_t>(mesh.NumberOfPoints) ||
     frame.MaxCurvature.size() != static_cast<size_t>(mesh.NumberOfPoints))
   {
-    out.Error = "the curvature frame does not cover the mesh's points (" +
+    return "the curvature frame does not cover the mesh's points (" +
       std::to_string(frame.MinCurvature.size()) + " of " + std::to_string(mesh.NumberOfPoints) +
       ")";
+  }
+  return std::string();
+}
+
+/** Copies a basis' failure into out; true when there was one. */
+bool Failed(const ShortestBasisResult& basis, CombinedBasisResult& out)
+{
+  if (basis.Error.empty() && !basis.Aborted)
+  {
+    return false;
+  }
+  out.Error = basis.Error;
+  out.BadEdge = basis.BadEdge;
+  out.Aborted = basis.Aborted;
+  return true;
+}
+
+CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  const ShortestBasisResult& euclid, const ShortestBasisResult& curved,
+  bool (*progress)(void*, double), void* progressData);
+
+} // namespace
+
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  bool (*progress)(void*, double), void* progressData)
+{
+  CombinedBasisResult out;
+  out.Error = CheckFrame(mesh, frame);
+  if (!out.Error.empty())
+  {
     return out;
   }
   const ShortestBasisResult euclid =
     BasisWithShare(mesh, {}, options.Shortest, progress, progressData, 0.0);
-  if (!euclid.Error.empty() || euclid.Aborted)
+  if (Failed(euclid, out))
   {
-    out.Error = euclid.Error;
-    out.BadEdge = euclid.BadEdge;
-    out.Aborted = euclid.Aborted;
     return out;
   }
   const ShortestBasisResult curved =
     BasisWithShare(mesh, curvatureWeights, options.Shortest, progress, progressData, 0.4);
-  if (!curved.Error.empty() || curved.Aborted)
+  if (Failed(curved, out))
   {
-    out.Error = curved.Error;
-    out.BadEdge = curved.BadEdge;
-    out.Aborted = curved.Aborted;
     return out;
   }
+  return Combine(mesh, frame, curvatureWeights, options, euclid, curved, progress, progressData);
+}
+
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  const ShortestBasisResult& curved, bool (*progress)(void*, double), void* progressData)
+{
+  CombinedBasisResult out;
+  out.Error = CheckFrame(mesh, frame);
+  if (!out.Error.empty() || Failed(curved, out))
+  {
+    return out;
+  }
+  const ShortestBasisResult euclid =
+    BasisWithShare(mesh, {}, options.Shortest, progress, progressData, 0.0);
+  if (Failed(euclid, out))
+  {
+    return out;
+  }
+  return Combine(mesh, frame, curvatureWeights, options, euclid, curved, progress, progressData);
+}
+
+namespace
+{
+
+/** The pools, the greedy and the guard on both finished shortest bases. */
+CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  const ShortestBasisResult& euclid, const ShortestBasisResult& curved,
+  bool (*progress)(void*, double), void* progressData)
+{
+  CombinedBasisResult out;
   out.Messages = euclid.Messages;
   out.BasisOptimal = euclid.BasisOptimal && curved.BasisOptimal;
   out.BasisBound = std::max(euclid.BasisBound, curved.BasisBound);
@@ -364,5 +423,7 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
   }
   return out;
 }
+
+} // namespace
 
 } // namespace curvaturecycles

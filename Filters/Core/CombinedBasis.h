@@ -107,6 +107,18 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
   bool (*progress)(void*, double) = nullptr, void* progressData = nullptr);
 
+/**
+ * The same with the curvature-metric shortest basis the caller has already computed (the
+ * command line's chain computes it for its own report), so that it is not computed twice:
+ * `curved` must be ComputeShortestBasis(mesh, curvatureWeights, options.Shortest) (its
+ * Tree, Generators and LoopLength are not read); the result is then bit-identical to the
+ * overload above. progress covers the rest of the work.
+ */
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  const ShortestBasisResult& curved, bool (*progress)(void*, double) = nullptr,
+  void* progressData = nullptr);
+
 /** One candidate of the greedy, ordered by Score, then Source, Root, Edge (ties by ids). */
 struct ScoredCandidate
 {

@@ -43,7 +43,7 @@ std::vector<EdgeRole> SeedRoles(
 /** The shortest basis as a CycleSet (ShortestBasis.h), its guarantee in `report`. */
 CycleSet ShortestCycleSet(const SurfaceMesh& mesh, const BasisMetric& metric,
   const FundamentalCycleOptions& options, const CycleBasisOptions& basis, CycleBasisReport& report,
-  bool (*progress)(void*, double), void* progressData)
+  bool (*progress)(void*, double), void* progressData, ShortestBasisResult* keep)
 {
   ShortestBasisOptions shortest = basis.Shortest;
   shortest.WeightEpsilon = options.WeightEpsilon;
@@ -62,6 +62,17 @@ CycleSet ShortestCycleSet(const SurfaceMesh& mesh, const BasisMetric& metric,
   }
   report.Optimal = result.BasisOptimal;
   report.Bound = result.BasisBound;
+  if (keep != nullptr)
+  {
+    *keep = ShortestBasisResult();
+    keep->Cycles = result.Cycles;
+    keep->WeightedLength = result.WeightedLength;
+    keep->Roots = result.Roots;
+    keep->BasisOptimal = result.BasisOptimal;
+    keep->BasisBound = result.BasisBound;
+    keep->Components = result.Components;
+    keep->Messages = result.Messages;
+  }
   set.Roles = SeedRoles(mesh, result.Tree, result.Generators);
   set.CandidateLength = std::move(result.LoopLength);
   set.Tree = std::move(result.Tree);
@@ -84,10 +95,13 @@ BasisMetric CycleBasisMetric(const SurfaceMesh& mesh, const std::vector<double>&
   return ComputeBasisMetric(mesh, metricWeights, options.WeightEpsilon);
 }
 
-CycleSet ComputeCycleBasis(const SurfaceMesh& mesh, const std::vector<double>& treeWeights,
+namespace
+{
+
+CycleSet CycleBasisOf(const SurfaceMesh& mesh, const std::vector<double>& treeWeights,
   const std::vector<double>& metricWeights, const FundamentalCycleOptions& options,
   const CycleBasisOptions& basis, CycleBasisReport& report, bool (*progress)(void*, double),
-  void* progressData)
+  void* progressData, ShortestBasisResult* keep)
 {
   report = CycleBasisReport();
   report.Method = basis.Method;
@@ -101,7 +115,7 @@ CycleSet ComputeCycleBasis(const SurfaceMesh& mesh, const std::vector<double>& t
       report.BadEdge = metric.BadEdge;
       return set;
     }
-    set = ShortestCycleSet(mesh, metric, options, basis, report, progress, progressData);
+    set = ShortestCycleSet(mesh, metric, options, basis, report, progress, progressData, keep);
     if (!report.Error.empty() || report.Aborted)
     {
       return CycleSet();
@@ -125,6 +139,28 @@ CycleSet ComputeCycleBasis(const SurfaceMesh& mesh, const std::vector<double>& t
     report.WeightedLength.push_back(MetricLength(c, metric.Cost));
   }
   return set;
+}
+
+} // namespace
+
+CycleSet ComputeCycleBasis(const SurfaceMesh& mesh, const std::vector<double>& treeWeights,
+  const std::vector<double>& metricWeights, const FundamentalCycleOptions& options,
+  const CycleBasisOptions& basis, CycleBasisReport& report, bool (*progress)(void*, double),
+  void* progressData)
+{
+  return CycleBasisOf(
+    mesh, treeWeights, metricWeights, options, basis, report, progress, progressData, nullptr);
+}
+
+CycleSet ComputeShortestCycleBasis(const SurfaceMesh& mesh,
+  const std::vector<double>& metricWeights, const FundamentalCycleOptions& options,
+  const CycleBasisOptions& basis, CycleBasisReport& report, ShortestBasisResult& shortest,
+  bool (*progress)(void*, double), void* progressData)
+{
+  CycleBasisOptions method = basis;
+  method.Method = BasisMethod::Shortest;
+  return CycleBasisOf(
+    mesh, {}, metricWeights, options, method, report, progress, progressData, &shortest);
 }
 
 } // namespace curvaturecycles

@@ -79,6 +79,17 @@ CycleSet ComputeCycleBasis(const SurfaceMesh& mesh, const std::vector<double>& t
   const CycleBasisOptions& basis, CycleBasisReport& report,
   bool (*progress)(void*, double) = nullptr, void* progressData = nullptr);
 
+/**
+ * ComputeCycleBasis with the shortest basis (basis.Method is read as Shortest), handing
+ * back in `shortest` the basis as ComputeShortestBasis returned it (cycles before any
+ * boundary loop, roots, components, guarantee; not its Tree, Generators, LoopLength, which
+ * move into the CycleSet), for CombinedBasis.h to reuse instead of computing it again.
+ */
+CycleSet ComputeShortestCycleBasis(const SurfaceMesh& mesh,
+  const std::vector<double>& metricWeights, const FundamentalCycleOptions& options,
+  const CycleBasisOptions& basis, CycleBasisReport& report, ShortestBasisResult& shortest,
+  bool (*progress)(void*, double) = nullptr, void* progressData = nullptr);
+
 } // namespace curvaturecycles
 
 #endif

@@ -218,6 +218,24 @@ void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
       where + ": Euclidean length as the oracle's");
   }
 
+  // With the curvature-metric basis handed in (as the chain does): the same result.
+  const CombinedBasisResult given =
+    ComputeCombinedBasis(m, frame, w, o, ComputeShortestBasis(m, w, o.Shortest));
+  bool same = given.Error == r.Error && given.Cycles.size() == r.Cycles.size() &&
+    given.Source == r.Source && given.Score == r.Score &&
+    given.WeightedLength == r.WeightedLength && given.Components.size() == r.Components.size();
+  for (size_t i = 0; same && i < r.Cycles.size(); ++i)
+  {
+    same = given.Cycles[i].Vertices == r.Cycles[i].Vertices &&
+      given.Cycles[i].Edges == r.Cycles[i].Edges;
+  }
+  for (size_t i = 0; same && i < r.Components.size(); ++i)
+  {
+    same = given.Components[i].Choice == r.Components[i].Choice &&
+      given.Components[i].Candidates == r.Components[i].Candidates;
+  }
+  check(same, name + ": a given curvature basis changes nothing");
+
   // AngleWeight 0 ranks by length alone: the Euclidean shortest basis's total (or the
   // guard's better-routed set within the bound).
   CombinedBasisOptions plain = o;
