@@ -226,30 +226,32 @@ ChainResult Failed(ChainResult r, const std::string& why)
   return r;
 }
 
-/** Sec. 4 on the core cycles of the prepared mesh: the merge of two sets, or the pairs. */
-void PairOrMerge(const SurfaceMesh& mesh, const ChainOptions& o, const CycleSet& first,
-  const CycleSet* second, const OptionNames& names, ChainResult& r)
+/** Sec. 4 on the core cycles of the prepared mesh: the merge of two sets, or the pairs,
+ * written from r.Cycles (and r.SecondCycles); their warning goes to r.Messages. */
+vtkSmartPointer<vtkPolyData> PairOrMerge(const SurfaceMesh& mesh, const ChainOptions& o,
+  const CycleSet& first, const CycleSet* second, const OptionNames& names, ChainResult& r)
 {
-  r.Result = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
   std::string warning;
   if (second != nullptr)
   {
     const CycleMerge merge = MergeCycleSets(mesh, first.Cycles, second->Cycles, o.Merge);
     vtkPolyData* sets[2] = { r.Cycles, r.SecondCycles };
-    WriteMerge(sets, merge, r.Result);
+    WriteMerge(sets, merge, result);
     warning = MergeWarning(merge, names);
   }
   else
   {
     const std::vector<int> matrix = IntersectionMatrix(mesh, first.Cycles);
     const CyclePairing pairing = PairCycles(matrix, static_cast<Id>(first.Cycles.size()));
-    WritePairing(r.Cycles, pairing, matrix, r.Result);
+    WritePairing(r.Cycles, pairing, matrix, result);
     warning = PairingWarning(pairing);
   }
   if (!warning.empty())
   {
     r.Messages.Warnings.push_back(warning);
   }
+  return result;
 }
 
 /** The second set of a merge (Sec. 4.2): the other field's cycles, or the Euclidean
@@ -379,18 +381,166 @@ void WriteCombinedArrays(
   }
 }
 
+/** Why `input` cannot be a surface (it has no polygons), or empty when it has some. */
+std::string NoPolygons(vtkPolyData* input)
+{
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() != 0)
+  {
+    return std::string();
+  }
+  return "The input has no polygons (" + std::to_string(input->GetNumberOfPoints()) + " points, " +
+    std::to_string(input->GetNumberOfLines()) + " lines, " +
+    std::to_string(input->GetNumberOfVerts()) +
+    " verts): fundamental cycles need a surface made of polygons.";
+}
+
+/** The first set's cycle options: the root as the front end named it, SMP threads. */
+FundamentalCycleOptions FirstCycleOptions(const ChainOptions& o)
+{
+  FundamentalCycleOptions cycles = o.Cycles;
+  cycles.RootPoint = RootPointOf(o.RootPoint);
+  cycles.For = SMPFor;
+  return cycles;
+}
+
+/** The surface's messages (and the repairs they may try, to advise), their time added to
+ * the connectivity stage in `times`. */
+StageMessages TimedSurfaceMessages(
+  const PreparedInput& prepared, const OptionNames& names, StageTimes& times)
+{
+  StageClock clock;
+  StageMessages messages = SurfaceMessages(prepared, names);
+  for (StageTime& t : times)
+  {
+    if (t.Name == StageNames::Connectivity)
+    {
+      clock.AddTo(t);
+    }
+  }
+  return messages;
+}
+
+/** The weights of one set: the field's per-corner sides (empty without a field) and the
+ * tree's per-edge weights (Sec. 3). */
+struct SetWeights
+{
+  std::vector<double> Sides;
+  std::vector<double> Tree;
+};
+
+/** The first set's weights, with the messages in the pipeline's order: the frame and the
+ * weights, then the cycles' (the surface, the weights array, the root); the surface's
+ * once, for every set. */
+SetWeights FirstSetWeights(const PreparedInput& prepared, const ChainOptions& o,
+  const FundamentalCycleOptions& cycles, const OptionNames& names, FieldWeights& fields,
+  ChainResult& r)
+{
+  SetWeights weights;
+  if (o.Weighting != ChainOptions::Field::None)
+  {
+    weights.Sides = fields.Sides(o.Weighting);
+  }
+  Append(r.Messages, TimedSurfaceMessages(prepared, names, r.Times));
+  weights.Tree = TreeWeights(prepared, o.Weighting, weights.Sides, cycles, r.Messages, r.Times);
+  RootMessage(prepared.Surface.Mesh, o.RootPoint, names, r.Messages);
+  return weights;
+}
+
+/** Whether some component of `mesh` is a valid closed orientable surface. */
+bool AnyValidComponent(const SurfaceMesh& mesh)
+{
+  for (const ComponentInfo& ci : mesh.Components)
+  {
+    if (ci.Valid())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/** Whether the first set is the combined selection (--curvature, CombinedBasis.h). */
+bool UsesCombinedSelection(const ChainOptions& o)
+{
+  return o.CombinedSelection && o.Weighting == ChainOptions::Field::Nearer &&
+    o.SecondSet == ChainOptions::Second::None;
+}
+
+/** What the combined selection adds to its cycles: the guard's choice per component and
+ * each cycle's pool (WriteCombinedArrays). */
+struct CombinedChoices
+{
+  std::vector<int> Choices;
+  std::vector<int> Sources;
+};
+
+/** The first set (Sec. 3, or the combined selection), its stages appended to `times`
+ * (the shortest basis is one stage, the tree-cotree reports its own), its report in
+ * `report`, the combined selection's choices in `combined`. */
+CycleSet FirstSet(const PreparedInput& prepared, const ChainOptions& o,
+  const FundamentalCycleOptions& cycles, const SetWeights& weights, FieldWeights& fields,
+  CycleBasisReport& report, CombinedChoices& combined, StageTimes& times)
+{
+  StageClock basisClock;
+  const CycleSet first = UsesCombinedSelection(o)
+    ? CombinedFirstSet(prepared, o, weights.Tree,
+        MetricWeights(prepared, o.Weighting, weights.Sides), cycles, fields, report,
+        combined.Choices, combined.Sources)
+    : ComputeCycleBasis(prepared.Surface.Mesh, weights.Tree,
+        MetricWeights(prepared, o.Weighting, weights.Sides), cycles, o.Basis, report);
+  if (first.Times.empty())
+  {
+    basisClock.Lap(StageNames::Basis, times);
+  }
+  AppendStageTimes(times, first.Times);
+  return first;
+}
+
+/** vtkFundamentalCycles' outputs of the first set in r.Cycles and (when asked)
+ * r.Decomposition; the weighted cycles carry the frame's point data, as they do in the
+ * pipeline. */
+void WriteFirstSet(const PreparedInput& prepared, const ChainOptions& o, const CycleSet& first,
+  const FundamentalCycleOptions& cycles, const CycleBasisReport& report,
+  const CombinedChoices& combined, FieldWeights& fields, ChainResult& r)
+{
+  StageClock clock;
+  r.Cycles = vtkSmartPointer<vtkPolyData>::New();
+  r.Decomposition = o.Decomposition ? vtkSmartPointer<vtkPolyData>::New() : nullptr;
+  WriteCycleOutputs(prepared, first, cycles, r.Cycles, r.Decomposition,
+    o.Weighting == ChainOptions::Field::None ? nullptr : fields.Framed(), &report);
+  if (UsesCombinedSelection(o))
+  {
+    WriteCombinedArrays(combined.Choices, combined.Sources, r.Cycles);
+  }
+  clock.Lap(StageNames::Output, r.Times);
+}
+
+/** The final cycles (ChainResult::Result): the merge with `second` or the pairs of
+ * `first` (Sec. 4, its stage in r.Times), else the first set's own outputs. */
+vtkSmartPointer<vtkPolyData> FinalCycles(const SurfaceMesh& mesh, const ChainOptions& o,
+  const CycleSet& first, const CycleSet& second, const OptionNames& names, ChainResult& r)
+{
+  const bool merge = o.SecondSet != ChainOptions::Second::None;
+  if (!merge && !o.Pair)
+  {
+    return r.Cycles;
+  }
+  StageClock clock;
+  vtkSmartPointer<vtkPolyData> result =
+    PairOrMerge(mesh, o, first, merge ? &second : nullptr, names, r);
+  clock.Lap(merge ? StageNames::Merge : StageNames::Pairing, r.Times);
+  return result;
+}
+
 } // namespace
 
 ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionNames& names)
 {
   ChainResult r;
-  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  const std::string noPolygons = NoPolygons(input);
+  if (!noPolygons.empty())
   {
-    return Failed(r,
-      "The input has no polygons (" + std::to_string(input->GetNumberOfPoints()) + " points, " +
-        std::to_string(input->GetNumberOfLines()) + " lines, " +
-        std::to_string(input->GetNumberOfVerts()) +
-        " verts): fundamental cycles need a surface made of polygons.");
+    return Failed(r, noPolygons);
   }
   const PreparedInput prepared = PrepareInput(input, o.Prepare, &r.Times);
   const SurfaceMesh& mesh = prepared.Surface.Mesh;
@@ -401,69 +551,22 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
         ").");
   }
   FieldWeights fields(prepared, o, r.Messages, r.Times, r.Field);
-  FundamentalCycleOptions cycles = o.Cycles;
-  cycles.RootPoint = RootPointOf(o.RootPoint);
-  cycles.For = SMPFor;
-  // Messages in the pipeline's order: the frame and the weights, then the cycles' (the
-  // surface, the weights array, the root); the surface's once, for every set.
-  const std::vector<double> firstSides =
-    o.Weighting == ChainOptions::Field::None ? std::vector<double>() : fields.Sides(o.Weighting);
-  {
-    // The surface's messages (and the repairs they may try, to advise): connectivity's time.
-    StageClock clock;
-    Append(r.Messages, SurfaceMessages(prepared, names));
-    for (StageTime& t : r.Times)
-    {
-      if (t.Name == StageNames::Connectivity)
-      {
-        clock.AddTo(t);
-      }
-    }
-  }
-  const std::vector<double> firstWeights =
-    TreeWeights(prepared, o.Weighting, firstSides, cycles, r.Messages, r.Times);
-  RootMessage(mesh, o.RootPoint, names, r.Messages);
-  bool anyValid = false;
-  for (const ComponentInfo& ci : mesh.Components)
-  {
-    anyValid = anyValid || ci.Valid();
-  }
-  if (!anyValid)
+  const FundamentalCycleOptions cycles = FirstCycleOptions(o);
+  const SetWeights weights = FirstSetWeights(prepared, o, cycles, names, fields, r);
+  if (!AnyValidComponent(mesh))
   {
     r.Failure = r.Messages.Errors.empty() ? "cycle computation failed" : r.Messages.Errors.front();
     return r;
   }
   CycleBasisReport firstBasis;
-  StageClock basisClock;
-  std::vector<int> choices, sources;
-  const bool combined = o.CombinedSelection && o.Weighting == ChainOptions::Field::Nearer &&
-    o.SecondSet == ChainOptions::Second::None;
-  const CycleSet first = combined
-    ? CombinedFirstSet(prepared, o, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
-        cycles, fields, firstBasis, choices, sources)
-    : ComputeCycleBasis(mesh, firstWeights, MetricWeights(prepared, o.Weighting, firstSides),
-        cycles, o.Basis, firstBasis);
-  if (first.Times.empty())
-  {
-    // The shortest basis is one stage (the tree-cotree reports its own stages).
-    basisClock.Lap(StageNames::Basis, r.Times);
-  }
-  AppendStageTimes(r.Times, first.Times);
+  CombinedChoices combined;
+  const CycleSet first =
+    FirstSet(prepared, o, cycles, weights, fields, firstBasis, combined, r.Times);
   if (!firstBasis.Error.empty())
   {
     return Failed(r, DescribeBasisError(prepared, firstBasis));
   }
-  StageClock clock;
-  r.Cycles = vtkSmartPointer<vtkPolyData>::New();
-  r.Decomposition = o.Decomposition ? vtkSmartPointer<vtkPolyData>::New() : nullptr;
-  // The weighted cycles carry the frame's point data, as they do in the pipeline.
-  WriteCycleOutputs(prepared, first, cycles, r.Cycles, r.Decomposition,
-    o.Weighting == ChainOptions::Field::None ? nullptr : fields.Framed(), &firstBasis);
-  if (combined)
-  {
-    WriteCombinedArrays(choices, sources, r.Cycles);
-  }
-  clock.Lap(StageNames::Output, r.Times);
+  WriteFirstSet(prepared, o, first, cycles, firstBasis, combined, fields, r);
   CycleSet second;
   if (o.SecondSet != ChainOptions::Second::None)
   {
@@ -474,18 +577,7 @@ ChainResult RunChain(vtkPolyData* input, const ChainOptions& o, const OptionName
       return Failed(r, DescribeBasisError(prepared, secondBasis));
     }
   }
-  clock.Restart();
-  if (o.SecondSet != ChainOptions::Second::None || o.Pair)
-  {
-    PairOrMerge(
-      mesh, o, first, o.SecondSet != ChainOptions::Second::None ? &second : nullptr, names, r);
-    clock.Lap(
-      o.SecondSet != ChainOptions::Second::None ? StageNames::Merge : StageNames::Pairing, r.Times);
-  }
-  else
-  {
-    r.Result = r.Cycles;
-  }
+  r.Result = FinalCycles(mesh, o, first, second, names, r);
   r.Computed = true;
   return r;
 }
