@@ -86,7 +86,9 @@ private:
     {
       CurvatureFrameOptions frame = this->Options.Frame;
       frame.For = SMPFor;
-      this->Frame = ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame);
+      // The prepared half-edge mesh serves the cross field too (no second BuildSurfaceMesh).
+      this->Frame =
+        ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame, &this->Prepared.Surface.Mesh);
       AppendStageTimes(this->Times, this->Frame.Times);
       const size_t stage = this->Times.size() - this->Frame.Times.size(); // StageNames::Frame
       StageClock clock;

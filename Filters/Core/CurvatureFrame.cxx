@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -861,15 +862,47 @@ CrossFieldSummary SummarizeCrossField(const CrossField& x, const CrossFieldOptio
   return s;
 }
 
+/** Whether `mesh` can stand for BuildSurfaceMesh(soup): the same points, and real faces of
+ * the soup (a cheap check against a caller's mix-up, not a proof). */
+bool MeshOfSoup(const SurfaceMesh* mesh, const PolygonSoup& soup)
+{
+  // Bitwise, so that a non-finite coordinate (NaN != NaN) does not fail the check.
+  if (mesh == nullptr || mesh->NumberOfPoints != soup.NumberOfPoints() ||
+    mesh->Points.size() != soup.Points.size() ||
+    (!soup.Points.empty() &&
+      std::memcmp(mesh->Points.data(), soup.Points.data(), sizeof(double) * soup.Points.size()) !=
+        0) ||
+    mesh->NumberOfRealFaces > soup.NumberOfFaces())
+  {
+    return false;
+  }
+  for (Id f = 0; f < mesh->NumberOfRealFaces; ++f)
+  {
+    const Id source = mesh->FaceSource[f];
+    if (source < 0 || source >= soup.NumberOfFaces() ||
+      mesh->FaceOffsets[f + 1] - mesh->FaceOffsets[f] !=
+        soup.Offsets[source + 1] - soup.Offsets[source])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /**
  * GloballyOptimal: replaces the raw directions of `out` by the cross field of CrossField.h
  * solved on the raw tensor, with the signed curvatures along the new directions (from the
  * raw principal pair: II(t) = k_min (t.e_min)^2 + k_max (t.e_max)^2), their turbulence, and
  * Singular = the corners of the faces of non-zero index (plus the invalid points).
  */
-void ApplyCrossField(Work& w, CurvatureField& out)
+void ApplyCrossField(Work& w, CurvatureField& out, const SurfaceMesh* given)
 {
-  const SurfaceMesh mesh = BuildSurfaceMesh(w.Soup);
+  SurfaceMesh built;
+  if (!MeshOfSoup(given, w.Soup))
+  {
+    built = BuildSurfaceMesh(w.Soup);
+  }
+  const SurfaceMesh& mesh = MeshOfSoup(given, w.Soup) ? *given : built;
   CrossFieldOptions cross = w.Options.CrossField;
   cross.FlatTolerance = w.Options.FlatTolerance;
   cross.For = w.For;
@@ -993,7 +1026,8 @@ VertexNeighbors BuildVertexNeighbors(const PolygonSoup& soup)
   return NeighborsFromFaces(soup, BuildVertexFaces(soup), ParallelFor(SerialFor));
 }
 
-CurvatureField ComputeCurvatureFrame(const PolygonSoup& soup, const CurvatureFrameOptions& options)
+CurvatureField ComputeCurvatureFrame(
+  const PolygonSoup& soup, const CurvatureFrameOptions& options, const SurfaceMesh* mesh)
 {
   Work w{ soup, options, options.For ? options.For : ParallelFor(SerialFor), {}, {}, {}, {}, {} };
   StageClock clock;
@@ -1026,7 +1060,7 @@ CurvatureField ComputeCurvatureFrame(const PolygonSoup& soup, const CurvatureFra
   clock.AddTo(out.Times.front());
   if (optimal)
   {
-    ApplyCrossField(w, out);
+    ApplyCrossField(w, out, mesh);
     clock.Lap(StageNames::Smoothing, out.Times);
   }
   return out;

@@ -240,8 +240,17 @@ struct CurvatureField
   StageTimes Times;
 };
 
-/** Sec. 5: principal curvature frame, smoothed line field, turbulence and twirls. */
-CurvatureField ComputeCurvatureFrame(const PolygonSoup& soup, const CurvatureFrameOptions& options);
+class SurfaceMesh;
+
+/**
+ * Sec. 5: principal curvature frame, smoothed line field, turbulence and twirls.
+ * GloballyOptimal solves the cross field on a half-edge mesh of `soup`: pass `mesh` when the
+ * caller already has it (BuildSurfaceMesh(soup), e.g. PrepareSurface's Mesh, as the chain
+ * does) so that it is not built a second time; without it (or when it does not have the
+ * soup's points and faces) the mesh is built here. The result is the same either way.
+ */
+CurvatureField ComputeCurvatureFrame(
+  const PolygonSoup& soup, const CurvatureFrameOptions& options, const SurfaceMesh* mesh = nullptr);
 
 /**
  * Vertex -> face incidence in compressed rows: the faces of point p are

@@ -17,6 +17,8 @@
 //   BenchCrossField --jacobi        the timing also with the Jacobi-preconditioned CG
 //   BenchCrossField --alignment A   the timing at FieldAlignment A (0: the smoothest field,
 //                                   one Cholesky factor and inverse power iteration)
+//   BenchCrossField --write MESH FILE.off  writes a timing MESH (as above) as an OFF file,
+//                                   e.g. genus4 for the command-line benchmark
 //   BenchCrossField --smoke         CTest: a tiny mesh, Poincare-Hopf and identical results
 //                                   on 1 and 2 threads; no time asserted
 // The loops are partitioned by vtkSMPTools, as the VTK filters will do.
@@ -25,6 +27,7 @@
 #include "CurvatureTestMeshes.h"
 #include "GeneratedMeshes.h"
 #include "MeshFileParsing.h"
+#include "MeshFiles.h"
 #include "ShapeLibrary.h" // the implicit functions behind the catalog (exact frames)
 
 #include <vtkSMPTools.h>
@@ -475,6 +478,10 @@ int main(int argc, char* argv[])
     if (!std::strcmp(argv[i], "--smoke"))
     {
       return Smoke();
+    }
+    else if (!std::strcmp(argv[i], "--write") && i + 2 < argc)
+    {
+      return WriteOffFile(TimingMesh(argv[i + 1]).Soup, argv[i + 2]) ? 0 : 1;
     }
     else if (!std::strcmp(argv[i], "--accuracy"))
     {

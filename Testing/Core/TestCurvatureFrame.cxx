@@ -5,6 +5,8 @@
 #include "CurvatureFrame.h"
 #include "CurvatureTestMeshes.h"
 #include "EdgeWeighting.h"
+#include "PrepareSurface.h"
+#include "SurfaceMesh.h"
 #include "TestChecker.h"
 #include "TestMeshes.h"
 
@@ -506,6 +508,36 @@ void TestGloballyOptimalIsotropic()
   check(t.FieldSummary.Components[0].Mode == "aligned" && torusFlat == 0,
     "torus: aligned, no point flat", torusFlat);
 }
+/** Every output array of two frames, bit for bit. */
+bool SameFrame(const CurvatureField& a, const CurvatureField& b)
+{
+  return a.MinDirection == b.MinDirection && a.MaxDirection == b.MaxDirection &&
+    a.Normals == b.Normals && a.MinCurvature == b.MinCurvature &&
+    a.MaxCurvature == b.MaxCurvature && a.Turbulence == b.Turbulence && a.Singular == b.Singular &&
+    a.SingularityIndex == b.SingularityIndex && a.IndexSum == b.IndexSum &&
+    a.BoundaryIndexSum == b.BoundaryIndexSum && a.FieldNotes == b.FieldNotes;
+}
+
+/** GloballyOptimal with the caller's half-edge mesh (the chain passes its prepared one, so
+ * the mesh is not built twice): the same frame as without it; a mesh of another soup is not
+ * used (the frame is still the soup's own). */
+void TestGloballyOptimalGivenMesh()
+{
+  std::vector<TestMesh> meshes = ValidTestMeshes();
+  const PolygonSoup other = MakeTorus(2.0, 0.7, 42, 15).Soup;
+  const SurfaceMesh otherMesh = BuildSurfaceMesh(other);
+  for (const TestMesh& m : meshes)
+  {
+    CurvatureFrameOptions options;
+    options.FieldSmoothing = CurvatureFrameOptions::Smoothing::GloballyOptimal;
+    const CurvatureField alone = ComputeCurvatureFrame(m.Soup, options);
+    const PreparedSurface prepared = PrepareSurface(m.Soup, PrepareOptions());
+    check(SameFrame(alone, ComputeCurvatureFrame(m.Soup, options, &prepared.Mesh)),
+      ("prepared mesh gives the same frame: " + m.Name).c_str());
+    check(SameFrame(alone, ComputeCurvatureFrame(m.Soup, options, &otherMesh)),
+      ("a mesh of another soup is not used: " + m.Name).c_str());
+  }
+}
 } // namespace
 
 int main()
@@ -523,5 +555,6 @@ int main()
   TestGloballyOptimalIndices();
   TestGloballyOptimalTorus();
   TestGloballyOptimalIsotropic();
+  TestGloballyOptimalGivenMesh();
   return check.Result("TestCurvatureFrame");
 }
