@@ -112,6 +112,7 @@ struct Rings
 {
   std::vector<Id> Offsets;
   std::vector<Id> HalfEdges;
+  std::vector<Id> Targets; ///< Target(HalfEdges[k]): the neighbour, without the face lookup
   Id Size(Id v) const { return this->Offsets[v + 1] - this->Offsets[v]; }
   const Id* Begin(Id v) const { return this->HalfEdges.data() + this->Offsets[v]; }
   const Id* End(Id v) const { return this->HalfEdges.data() + this->Offsets[v + 1]; }
@@ -135,6 +136,7 @@ Rings BuildRings(const SurfaceMesh& m, const ParallelFor& parallel)
     r.Offsets[v + 1] += r.Offsets[v];
   }
   r.HalfEdges.resize(r.Offsets[np]);
+  r.Targets.resize(r.Offsets[np]);
   parallel(np,
     [&](Id begin, Id end)
     {
@@ -144,6 +146,7 @@ Rings BuildRings(const SurfaceMesh& m, const ParallelFor& parallel)
         for (Id k = r.Offsets[v]; k < r.Offsets[v + 1]; ++k)
         {
           r.HalfEdges[k] = h;
+          r.Targets[k] = m.Target(h);
           h = m.RotateCcw(h);
         }
       }
@@ -347,6 +350,8 @@ struct EdgeData
 {
   std::vector<double> Weight;
   std::vector<double> Rho;
+  /** -Weight exp(4 i Rho): the matrix entry A(b, a) of the edge a -> b, one sincos per edge. */
+  std::vector<Complex> Transport;
 };
 
 /** Transport angle along half-edge h (origin to target); the twin turns back by 2 pi - rho. */
@@ -363,6 +368,7 @@ EdgeData BuildEdges(const SurfaceMesh& m, const Frames& fr, const std::vector<do
   const Id ne = m.NumberOfEdges();
   ed.Weight.assign(ne, 0.0);
   ed.Rho.assign(ne, 0.0);
+  ed.Transport.assign(ne, Complex(0.0, 0.0));
   parallel(ne,
     [&](Id begin, Id end)
     {
@@ -376,6 +382,7 @@ EdgeData BuildEdges(const SurfaceMesh& m, const Frames& fr, const std::vector<do
         const double w = SideWeight(m, faceArea, h) + SideWeight(m, faceArea, m.HalfEdgeTwin[h]);
         ed.Weight[e] = std::isfinite(w) ? std::max(0.0, w) : 0.0;
         ed.Rho[e] = EdgeAngle(m, fr, m.HalfEdgeTwin[h]) - EdgeAngle(m, fr, h) + Pi;
+        ed.Transport[e] = std::polar(-ed.Weight[e], N * ed.Rho[e]);
       }
     });
   return ed;
@@ -473,12 +480,14 @@ Eigen::SparseMatrix<Value, Eigen::ColMajor, int> AssembleFieldMatrix(const Surfa
         const Id v = g.Points[j];
         int k = outer[j];
         double diagonal = shift[j];
-        for (const Id* h = rings.Begin(v); h != rings.End(v); ++h, ++k)
+        for (Id r = rings.Offsets[v]; r < rings.Offsets[v + 1]; ++r, ++k)
         {
-          const Id e = m.HalfEdgeEdge[*h];
-          const double rho = m.EdgeVertices[e][0] == v ? ed.Rho[e] : -ed.Rho[e];
-          rows[k] = g.Local[m.Target(*h)];
-          values[k] = Value(std::polar(-ed.Weight[e], N * rho));
+          const Id e = m.HalfEdgeEdge[rings.HalfEdges[r]];
+          // -w exp(4 i rho) from EdgeVertices[e][0]; its conjugate the other way (exactly
+          // polar(-w, -4 rho): cos is even and sin odd).
+          const Complex t = ed.Transport[e];
+          rows[k] = g.Local[rings.Targets[r]];
+          values[k] = Value(m.EdgeVertices[e][0] == v ? t : std::conj(t));
           diagonal += ed.Weight[e];
         }
         rows[k] = static_cast<int>(j);
@@ -969,25 +978,58 @@ CrossLines RawScores(const Work& w, std::vector<double>& score)
 constexpr double LabelAlignmentFloor = 0.1;
 constexpr int LabelSweeps = 8;
 
-/** One Jacobi sweep of the label energy at every point: the data term pulls the score to
- * its raw value, each edge to the neighbour's score, negated across odd jumps. */
-void LabelSweep(const Work& w, const std::vector<int>& jump, const std::vector<double>& data,
-  const std::vector<double>& raw, const std::vector<double>& from, std::vector<double>& to)
+/** The label energy's couplings, gathered once for all sweeps: per ring entry the edge
+ * weight, negated across odd jumps (w (-x) = (-w) x exactly), and per point the data term
+ * and the total weight (summed in ring order, as a sweep would). */
+struct LabelCouplings
+{
+  std::vector<double> Signed; ///< per ring entry
+  std::vector<double> Data;   ///< per point: the data weight
+  std::vector<double> Total;  ///< per point: Data + the ring's weights
+};
+
+LabelCouplings GatherLabelCouplings(
+  const Work& w, const std::vector<int>& jump, const std::vector<double>& data)
 {
   const SurfaceMesh& m = w.Mesh;
+  LabelCouplings c;
+  c.Signed.resize(w.Ring.HalfEdges.size());
+  c.Data = data;
+  c.Total.resize(m.NumberOfPoints);
   w.For(m.NumberOfPoints,
     [&](Id begin, Id end)
     {
       for (Id v = begin; v < end; ++v)
       {
-        double sum = data[v] * raw[v], weight = data[v];
-        for (const Id* h = w.Ring.Begin(v); h != w.Ring.End(v); ++h)
+        double weight = data[v];
+        for (Id r = w.Ring.Offsets[v]; r < w.Ring.Offsets[v + 1]; ++r)
         {
-          const Id e = m.HalfEdgeEdge[*h];
-          sum += w.Edges.Weight[e] * ((jump[e] & 1) ? -from[m.Target(*h)] : from[m.Target(*h)]);
+          const Id e = m.HalfEdgeEdge[w.Ring.HalfEdges[r]];
+          c.Signed[r] = (jump[e] & 1) ? -w.Edges.Weight[e] : w.Edges.Weight[e];
           weight += w.Edges.Weight[e];
         }
-        to[v] = weight > 0 ? sum / weight : raw[v];
+        c.Total[v] = weight;
+      }
+    });
+  return c;
+}
+
+/** One Jacobi sweep of the label energy at every point: the data term pulls the score to
+ * its raw value, each edge to the neighbour's score, negated across odd jumps. */
+void LabelSweep(const Work& w, const LabelCouplings& c, const std::vector<double>& raw,
+  const std::vector<double>& from, std::vector<double>& to)
+{
+  w.For(w.Mesh.NumberOfPoints,
+    [&](Id begin, Id end)
+    {
+      for (Id v = begin; v < end; ++v)
+      {
+        double sum = c.Data[v] * raw[v];
+        for (Id r = w.Ring.Offsets[v]; r < w.Ring.Offsets[v + 1]; ++r)
+        {
+          sum += c.Signed[r] * from[w.Ring.Targets[r]];
+        }
+        to[v] = c.Total[v] > 0 ? sum / c.Total[v] : raw[v];
       }
     });
 }
@@ -1004,10 +1046,11 @@ CrossLines DecideLines(const Work& w, const std::vector<int>& jump)
     const Id c = m.VertexComponent[v];
     data[v] = w.Ring.Size(v) > 0 && !w.Align.Flat[v] ? factor * w.Fr.Mass[v] / w.MeanMass[c] : 0.0;
   }
+  const LabelCouplings couplings = GatherLabelCouplings(w, jump, data);
   std::vector<double> smooth(score), next(score.size());
   for (int sweep = 0; sweep < LabelSweeps; ++sweep)
   {
-    LabelSweep(w, jump, data, score, smooth, next);
+    LabelSweep(w, couplings, score, smooth, next);
     smooth.swap(next);
   }
   for (Id v = 0; v < m.NumberOfPoints; ++v)

@@ -327,6 +327,24 @@ void MeshTable(MeshSet set)
   }
 }
 
+/** FNV-1a of the field's bytes (min directions, face indices): equal fingerprints on 1 and
+ * 2 threads, and before and after a change that must not move a bit. */
+unsigned long long Fingerprint(const CrossField& x)
+{
+  unsigned long long h = 1469598103934665603ull;
+  auto add = [&h](const void* data, size_t bytes)
+  {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i)
+    {
+      h = (h ^ p[i]) * 1099511628211ull;
+    }
+  };
+  add(x.MinDirection.data(), x.MinDirection.size() * sizeof(double));
+  add(x.FaceIndex.data(), x.FaceIndex.size() * sizeof(int));
+  return h;
+}
+
 struct Timing
 {
   double Wall = 1e30, Cpu = 1e30;
@@ -411,7 +429,8 @@ void TimingTable(const std::string& name, bool cholesky, double alignment, bool 
   std::printf("\n%s: %d faces, %d points, genus %d; ComputeCrossField at FieldAlignment %.2f "
               "(after BuildSurfaceMesh and the raw CurvatureFrame), first run and best of 3:\n\n"
               "| solver | threads | first wall ms | first CPU ms | best wall ms | best CPU ms | "
-              "iterations | singular |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
+              "iterations | singular | index sum | fingerprint |\n"
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
     name.c_str(), b.Soup.NumberOfFaces(), b.Soup.NumberOfPoints(), b.Genus, alignment);
   std::vector<CrossFieldOptions::SolverType> solvers = { CrossFieldOptions::SolverType::Multigrid };
   if (jacobi)
@@ -435,10 +454,15 @@ void TimingTable(const std::string& name, bool cholesky, double alignment, bool 
       Timing cold, best;
       const bool slow = solver != solvers[0] || !(alignment > 0);
       TimeField(mesh, tensor, o, slow ? 1 : 3, x, cold, best);
-      std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %d | %d |\n", SolverName(solver).c_str(),
-        threads, cold.Wall, cold.Cpu, best.Wall, best.Cpu,
+      int indexSum = 0;
+      for (const CrossFieldComponent& c : x.Components)
+      {
+        indexSum += c.IndexSum + c.BoundaryIndexSum;
+      }
+      std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %d | %d | %d | %016llx |\n",
+        SolverName(solver).c_str(), threads, cold.Wall, cold.Cpu, best.Wall, best.Cpu,
         alignment > 0 ? x.Diagnostics.SolverIterations : x.Components[0].PowerIterations,
-        x.Components[0].SingularFaces);
+        x.Components[0].SingularFaces, indexSum, Fingerprint(x));
     }
   }
 }
