@@ -117,8 +117,9 @@ void MakeEdgeLines(vtkPolyData* input, const SoupConversion& conv,
   lines->GetCellData()->AddArray(weight);
 }
 
-/** Direction Nearer: the frame of vtkCurvatureFrame's point arrays (the min direction is
- * input array 0); false when one is missing or malformed. */
+/** Direction Nearer: the frame of vtkCurvatureFrame's point arrays, read by name (the min
+ * direction is input array 0, which DescribeNearerSelection made sure names it); false when
+ * one is missing or malformed. */
 bool ReadNearerFrame(vtkPolyData* input, vtkDataArray* minDirection, CurvatureField& frame)
 {
   vtkPointData* pd = input->GetPointData();
@@ -226,6 +227,52 @@ std::string vtkCurvatureEdgeWeights::DescribeMissingField(vtkDataArray* field, v
   return s.str();
 }
 
+std::string vtkCurvatureEdgeWeights::DescribeNearerSelection(vtkPolyData* input)
+{
+  // Nearer reads both principal directions of vtkCurvatureFrame by name; input array 0 must
+  // still be the minimum direction SetDirectionToNearer() selected. Anything else (most
+  // often SetInputArrayToProcess(0, ..., MaxCurvatureDirection) after SetDirectionToNearer())
+  // would be ignored, and the weights would not be what the caller asked for.
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  const char* selected = info != nullptr && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  const int association = info != nullptr && info->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* chosen = this->GetInputArrayToProcess(0, input);
+  vtkDataArray* minimum = input->GetPointData()->GetArray(ArrayNames::MinCurvatureDirection);
+  const bool byName = selected != nullptr &&
+    std::string(selected) == ArrayNames::MinCurvatureDirection &&
+    association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (byName || (chosen != nullptr && chosen == minimum))
+  {
+    return std::string();
+  }
+  std::ostringstream s;
+  s << "Direction Nearer weighs each side by its angle to the nearer of the two principal "
+       "directions and reads them by name, the point arrays "
+    << ArrayNames::MinCurvatureDirection << " and " << ArrayNames::MaxCurvatureDirection
+    << " of vtkCurvatureFrame; but input array 0 selects ";
+  if (selected != nullptr)
+  {
+    s << "'" << selected << "'"
+      << (association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "" : " (not a point array)");
+  }
+  else
+  {
+    s << "an array by attribute type"
+      << (chosen != nullptr && chosen->GetName() != nullptr
+             ? std::string(" ('") + chosen->GetName() + "')"
+             : std::string());
+  }
+  s << ", which Nearer would ignore. To follow that one field, use Direction Minimum "
+       "(SetDirectionToMinimum() first, then SetInputArrayToProcess(0, ...)); for Nearer, call "
+       "SetDirectionToNearer() last (it selects "
+    << ArrayNames::MinCurvatureDirection << ").";
+  return s.str();
+}
+
 const char* vtkCurvatureEdgeWeights::GetDirectionAsString()
 {
   return this->Direction == MAXIMUM ? "Maximum" : this->Direction == NEARER ? "Nearer" : "Minimum";
@@ -259,6 +306,15 @@ int vtkCurvatureEdgeWeights::RequestData(
     return 1;
   }
   output->ShallowCopy(input);
+  if (this->Direction == NEARER)
+  {
+    const std::string misread = this->DescribeNearerSelection(input);
+    if (!misread.empty())
+    {
+      vtkErrorMacro(<< misread);
+      return 0;
+    }
+  }
   vtkDataArray* field = this->GetInputArrayToProcess(0, input);
   const vtkIdType np = input->GetNumberOfPoints();
   if (field == nullptr || field->GetNumberOfComponents() != 3 || field->GetNumberOfTuples() != np)

@@ -70,6 +70,13 @@ public:
    * weighted metric length x (0.1 + weight) it gives the curvature-aware shortest basis
    * (Testing/Benchmarks/README.md, "Curvature-aware bases"). Setting it re-selects input
    * array 0 (Nearer: MinCurvatureDirection).
+   *
+   * Nearer reads both directions by name, MinCurvatureDirection and MaxCurvatureDirection
+   * (with MinCurvature and MaxCurvature), and so does not follow a field chosen by
+   * SetInputArrayToProcess(0, ...): when input array 0 selects anything but
+   * MinCurvatureDirection (say MaxCurvatureDirection, set after SetDirectionToNearer()),
+   * the request fails with an error that says so, instead of weights the caller did not ask
+   * for. Call SetDirectionToNearer() last.
    */
   void SetDirection(int direction);
   vtkGetMacro(Direction, int);
@@ -105,6 +112,10 @@ protected:
 
   /** The error for a missing or malformed field, naming the array input 0 selects. */
   std::string DescribeMissingField(vtkDataArray* field, vtkIdType numberOfPoints);
+
+  /** Direction Nearer: empty when input array 0 selects MinCurvatureDirection (what Nearer
+   * reads), else the error that says what it selects and how to fix it. */
+  std::string DescribeNearerSelection(vtkPolyData* input);
 
 private:
   vtkCurvatureEdgeWeights(const vtkCurvatureEdgeWeights&) = delete;

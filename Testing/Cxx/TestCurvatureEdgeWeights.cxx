@@ -2,8 +2,8 @@
 // vtkCurvatureEdgeWeights on a torus of quads after vtkCurvatureFrame: the EdgeWeights
 // contract (component i of cell c weights side i, recomputed here by brute force), weights
 // in [0, pi/2], parallels preferred by Minimum and meridians by Maximum, port 1 with one
-// line per edge, a custom field chosen by SetInputArrayToProcess, hubs, and a clear error
-// without a field.
+// line per edge, a custom field chosen by SetInputArrayToProcess, hubs, a clear error
+// without a field, and Direction Nearer refusing an input array 0 it would not read.
 #include "ArrayNames.h"
 #include "CurvatureTestMeshes.h"
 #include "SoupPolyData.h"
@@ -13,6 +13,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkPointData.h>
@@ -20,8 +21,11 @@
 #include <vtkTestErrorObserver.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
 
 namespace ArrayNames = curvaturecycles::ArrayNames;
 
@@ -196,11 +200,107 @@ void TestCustomFieldAndHubs()
   check(chosen->GetErrorMessage().find("has 1 components") != std::string::npos,
     "a chosen field of the wrong shape says its shape");
 }
+/** Direction Nearer reads both principal directions by name: an input array 0 that selects
+ * anything but MinCurvatureDirection fails the request with an error that says so (before,
+ * SetInputArrayToProcess(0, ..., MaxCurvatureDirection) after SetDirectionToNearer() gave
+ * the angle to the maximum direction alone, silently); SetDirectionToNearer() last works. */
+void TestNearerSelection()
+{
+  vtkNew<vtkCurvatureFrame> frame;
+  frame->SetInputData(MakeQuadTorus(2.0, 0.7, 30, 12));
+  frame->Update();
+  vtkPolyData* surface = frame->GetOutput();
+  auto weightsOf = [](vtkCurvatureEdgeWeights* filter)
+  { return filter->GetOutput(0)->GetCellData()->GetArray(ArrayNames::EdgeWeights); };
+
+  vtkNew<vtkCurvatureEdgeWeights> reference;
+  reference->SetInputData(surface);
+  reference->SetDirectionToNearer();
+  reference->Update();
+  vtkDataArray* expected = weightsOf(reference);
+  check(expected != nullptr, "Nearer computes with the frame's arrays");
+
+  struct Selection
+  {
+    const char* What;
+    int Attribute; // -1: by name
+    const char* Name;
+    const char* Said; // what the error must name
+  };
+  const Selection wrong[] = {
+    { "MaxCurvatureDirection after SetDirectionToNearer()", -1, ArrayNames::MaxCurvatureDirection,
+      "'MaxCurvatureDirection'" },
+    { "a field of its own", -1, "Up", "'Up'" },
+    { "the active normals", vtkDataSetAttributes::NORMALS, nullptr, "attribute type ('Normals')" },
+  };
+  for (const Selection& selection : wrong)
+  {
+    vtkNew<vtkTest::ErrorObserver> observer;
+    vtkNew<vtkCurvatureEdgeWeights> filter;
+    filter->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->SetInputData(surface);
+    filter->SetDirectionToNearer();
+    if (selection.Attribute < 0)
+    {
+      filter->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, selection.Name);
+    }
+    else
+    {
+      filter->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, selection.Attribute);
+    }
+    const int status = filter->GetExecutive()->Update();
+    const std::string message = observer->GetErrorMessage();
+    check(status == 0 && observer->GetError() && weightsOf(filter) == nullptr,
+      std::string("Nearer with input array 0 = ") + selection.What + ": the request fails");
+    check(message.find(selection.Said) != std::string::npos &&
+        message.find("Nearer") != std::string::npos &&
+        message.find("SetDirectionToNearer() last") != std::string::npos,
+      std::string("the error names ") + selection.Said + " and the fix: " + message);
+  }
+
+  // SetDirectionToNearer() after a selection re-selects MinCurvatureDirection: computes, and
+  // gives the reference's weights.
+  vtkNew<vtkCurvatureEdgeWeights> last;
+  last->SetInputData(surface);
+  last->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, ArrayNames::MaxCurvatureDirection);
+  last->SetDirectionToNearer();
+  last->Update();
+  vtkDataArray* got = weightsOf(last);
+  bool same = got != nullptr && expected != nullptr &&
+    got->GetNumberOfTuples() == expected->GetNumberOfTuples() &&
+    got->GetNumberOfComponents() == expected->GetNumberOfComponents();
+  for (vtkIdType c = 0; same && c < got->GetNumberOfTuples(); ++c)
+  {
+    for (int i = 0; i < got->GetNumberOfComponents(); ++i)
+    {
+      same = same && got->GetComponent(c, i) == expected->GetComponent(c, i);
+    }
+  }
+  check(same, "SetDirectionToNearer() after SetInputArrayToProcess(Max): the Nearer weights");
+  // The Maximum direction followed alone differs from Nearer (so the refusal above is no
+  // formality: those were different weights).
+  vtkNew<vtkCurvatureEdgeWeights> maximum;
+  maximum->SetInputData(surface);
+  maximum->SetDirectionToMaximum();
+  maximum->Update();
+  vtkDataArray* max = weightsOf(maximum);
+  double largest = 0.0;
+  for (vtkIdType c = 0; max != nullptr && expected != nullptr && c < max->GetNumberOfTuples(); ++c)
+  {
+    largest = std::max(largest, std::abs(max->GetComponent(c, 0) - expected->GetComponent(c, 0)));
+  }
+  check(largest > 0.1, "Maximum's weights differ from Nearer's", largest);
+}
 } // namespace
 
 int TestCurvatureEdgeWeights(int, char*[])
 {
   TestTorus();
   TestCustomFieldAndHubs();
+  TestNearerSelection();
   return check.Result("TestCurvatureEdgeWeights");
 }
