@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvatureCycles.h"
 
+#include "CombinedBasis.h"
 #include "CycleBasis.h"
 #include "Parallel/vtkCurvatureCyclesParallel.h"
 #include "PipelineOptions.h"
@@ -42,15 +43,22 @@ vtkCurvatureCycles::vtkCurvatureCycles()
   const CycleBasisOptions basis;
   const ShortestBasisOptions shortest;
   const CrossFieldOptions cross;
+  const CombinedBasisOptions combined;
   this->BasisMethod = static_cast<int>(basis.Method);
   this->ShortestBasisTolerance = shortest.Tolerance;
+  this->AngleWeight = combined.AngleWeight;
+  this->MaxLengthRatio = combined.MaxLengthRatio;
+  this->RootsPerCycle = combined.RootsPerCycle;
   this->Weighting = static_cast<int>(pipeline.Weighting);
   this->SecondSet = static_cast<int>(pipeline.SecondSet);
   this->Pair = pipeline.Pair;
   this->Estimator = static_cast<int>(frame.Method);
+  this->AreaWeighted = frame.AreaWeighted;
+  this->NeighborhoodRings = frame.NeighborhoodRings;
   this->FieldSmoothing = static_cast<int>(frame.FieldSmoothing);
   this->FieldAlignment = cross.FieldAlignment;
   this->SmoothingIterations = frame.SmoothingIterations;
+  this->TurbulenceThreshold = frame.TurbulenceThreshold;
   this->TreeType = static_cast<int>(cycles.Tree);
   this->Tighten = cycles.Tighten;
   this->RootPointId = cycles.RootPoint;
@@ -80,6 +88,9 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.SecondSet = static_cast<SecondSetKind>(self->GetSecondSet());
   o.Pair = self->GetPair() && o.SecondSet == SecondSetKind::None;
   o.Frame.Method = static_cast<CurvatureFrameOptions::Estimator>(self->GetEstimator());
+  o.Frame.AreaWeighted = self->GetAreaWeighted();
+  o.Frame.NeighborhoodRings = self->GetNeighborhoodRings();
+  o.Frame.TurbulenceThreshold = self->GetTurbulenceThreshold();
   o.Frame.FieldSmoothing = static_cast<CurvatureFrameOptions::Smoothing>(self->GetFieldSmoothing());
   o.Frame.CrossField.FieldAlignment = self->GetFieldAlignment();
   o.Frame.SmoothingIterations = self->GetSmoothingIterations();
@@ -96,6 +107,9 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Basis = BasisOptionsOf(combined ? vtkCurvatureCycles::SHORTEST : self->GetBasisMethod(),
     self->GetShortestBasisTolerance());
   o.CombinedSelection = combined;
+  o.Combined.AngleWeight = self->GetAngleWeight();
+  o.Combined.MaxLengthRatio = self->GetMaxLengthRatio();
+  o.Combined.RootsPerCycle = self->GetRootsPerCycle();
   return o;
 }
 
@@ -161,13 +175,19 @@ void vtkCurvatureCycles::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SecondSet: " << this->SecondSet << "\n";
   os << indent << "BasisMethod: " << this->BasisMethod << "\n";
   os << indent << "ShortestBasisTolerance: " << this->ShortestBasisTolerance << "\n";
+  os << indent << "AngleWeight: " << this->AngleWeight << "\n";
+  os << indent << "MaxLengthRatio: " << this->MaxLengthRatio << "\n";
+  os << indent << "RootsPerCycle: " << this->RootsPerCycle << "\n";
   os << indent << "Pair: " << this->Pair << "\n";
   os << indent << "Estimator: "
      << (this->Estimator == NORMAL_COVARIANCE ? "NormalCovariance" : "CurvatureTensor") << "\n";
+  os << indent << "AreaWeighted: " << (this->AreaWeighted ? "On" : "Off") << "\n";
+  os << indent << "NeighborhoodRings: " << this->NeighborhoodRings << "\n";
   os << indent << "FieldSmoothing: "
      << (this->FieldSmoothing == GLOBALLY_OPTIMAL ? "GloballyOptimal" : "Laplacian") << "\n";
   os << indent << "FieldAlignment: " << this->FieldAlignment << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "TurbulenceThreshold: " << this->TurbulenceThreshold << "\n";
   os << indent << "TreeType: " << this->TreeType << "\n";
   os << indent << "Tighten: " << this->Tighten << "\n";
   os << indent << "RootPointId: " << this->RootPointId << "\n";

@@ -100,6 +100,26 @@ public:
 
   ///@{
   /**
+   * BasisMethod COMBINED only (CombinedBasisOptions, issue 12; defaults from there).
+   * AngleWeight: strength of the route angle in the greedy's score length x (1 +
+   * AngleWeight x route angle / 22.5 deg); 0 ranks by length alone (the Euclidean shortest
+   * basis's order), larger values prefer better aligned candidates. Default 1.
+   * MaxLengthRatio: the guard's bound over the Euclidean shortest basis's total length (and
+   * the longest candidate searched, as a multiple of each basis's longest cycle), >= 1:
+   * a set longer than this is never returned. Default 1.25 (issue 12's 1.25x).
+   * RootsPerCycle: roots of the candidate searches, this many vertices evenly spaced along
+   * every cycle of both bases; more roots find more candidates for more searches. Default 16.
+   */
+  vtkSetClampMacro(AngleWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AngleWeight, double);
+  vtkSetClampMacro(MaxLengthRatio, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaxLengthRatio, double);
+  vtkSetClampMacro(RootsPerCycle, int, 1, VTK_INT_MAX);
+  vtkGetMacro(RootsPerCycle, int);
+  ///@}
+
+  ///@{
+  /**
    * A second cycle set merged with the first into one basis (Sec. 4.2): the other field's
    * (default: the paper's min + max merge), the Euclidean shortest-path tree's, or none.
    */
@@ -132,6 +152,17 @@ public:
   void SetEstimatorToCurvatureTensor() { this->SetEstimator(CURVATURE_TENSOR); }
   ///@}
 
+  ///@{
+  /** NORMAL_COVARIANCE only (vtkCurvatureFrame's, Sec. 5): weight each face normal by the
+   * face area (AreaWeighted, default on), and take the faces within 1 (default, the paper)
+   * or 2 vertex rings (NeighborhoodRings; 2 smooths the estimate on noisy meshes). */
+  vtkSetMacro(AreaWeighted, bool);
+  vtkGetMacro(AreaWeighted, bool);
+  vtkBooleanMacro(AreaWeighted, bool);
+  vtkSetClampMacro(NeighborhoodRings, int, 1, 2);
+  vtkGetMacro(NeighborhoodRings, int);
+  ///@}
+
   enum FieldSmoothings
   {
     LAPLACIAN = 0,
@@ -160,6 +191,16 @@ public:
    * GloballyOptimal does not use it. */
   vtkSetClampMacro(SmoothingIterations, int, 0, VTK_INT_MAX);
   vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /** Laplacian: FieldTurbulence (radians) above which a point is a twirl, marked Singular
+   * and made a hub of the tree by the MINIMUM_CURVATURE and MAXIMUM_CURVATURE weights
+   * (vtkCurvatureFrame's, Sec. 5); lower values make more hubs. Default 0.4 (about 23
+   * degrees). NEARER_ANGLE has no hubs and GloballyOptimal marks its singularities by index:
+   * neither uses it. */
+  vtkSetClampMacro(TurbulenceThreshold, double, 0.0, 1.5707963267948966);
+  vtkGetMacro(TurbulenceThreshold, double);
   ///@}
 
   ///@{
@@ -213,16 +254,23 @@ private:
   void operator=(const vtkCurvatureCycles&) = delete;
 
   // Defaults: the constructor copies them from the core's PipelineOptions, CurvatureFrame-,
-  // FundamentalCycle-, Prepare- and CycleMergeOptions, where they are written once.
+  // CrossField-, FundamentalCycle-, CycleBasis-, ShortestBasis-, CombinedBasis-, Prepare- and
+  // CycleMergeOptions, where they are written once.
   int Weighting;
   int SecondSet;
   int BasisMethod;
   double ShortestBasisTolerance;
+  double AngleWeight;
+  double MaxLengthRatio;
+  int RootsPerCycle;
   bool Pair;
   int Estimator;
+  bool AreaWeighted;
+  int NeighborhoodRings;
   int FieldSmoothing;
   double FieldAlignment;
   int SmoothingIterations;
+  double TurbulenceThreshold;
   int TreeType;
   bool Tighten;
   vtkIdType RootPointId;

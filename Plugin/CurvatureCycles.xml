@@ -95,6 +95,56 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="AngleWeight"
+                            command="SetAngleWeight"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BasisMethod" value="2"/>
+        </Hints>
+        <Documentation
+          long_help="Basis Method Combined: the greedy ranks the candidates by length x (1 + Angle Weight x route angle / 22.5 degrees), the route angle being how far a cycle's course is from the nearer principal direction. 0 ranks by length alone (the Euclidean shortest basis's order); larger values prefer better aligned cycles. The guard still keeps the set within Max Length Ratio of the Euclidean shortest basis. Default 1 (chosen on the tuning shapes of issue 12).">
+          Combined: how much the route angle counts against length in the ranking (0: length
+          alone; larger: better aligned cycles). Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxLengthRatio"
+                            command="SetMaxLengthRatio"
+                            number_of_elements="1"
+                            default_values="1.25"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BasisMethod" value="2"/>
+        </Hints>
+        <Documentation
+          long_help="Basis Method Combined: the guard returns, per component, the best routed of the greedy's set, the nearer-metric shortest basis and the Euclidean shortest basis among those at most this many times the Euclidean basis's total length (the candidates searched are bounded the same way). 1 returns a set no longer than the Euclidean shortest basis. Default 1.25 (issue 12's bound).">
+          Combined: the returned set is at most this many times as long as the Euclidean
+          shortest basis (1: never longer). Default 1.25.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="RootsPerCycle"
+                         command="SetRootsPerCycle"
+                         number_of_elements="1"
+                         default_values="16"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BasisMethod" value="2"/>
+        </Hints>
+        <Documentation
+          long_help="Basis Method Combined: the candidate cycles are searched from this many vertices of every cycle of both shortest bases, evenly spaced along it. More roots find more (and better aligned) candidates for proportionally more searches (tuning shapes of issue 12: 8 gave a mean route ratio of 0.81, 16 0.74, 32 0.73 for twice the time).">
+          Combined: candidate searches start from this many vertices of every cycle of both
+          bases; more find more candidates, for more time. Default 16.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Pair"
                          command="SetPair"
                          number_of_elements="1"
@@ -124,6 +174,36 @@
           long_help="Principal direction estimator of the frame, as Curvature Frame's. Normal Covariance (the paper, after Garland and Heckbert): the eigenvectors of the sum of N N^T over the incident faces. Curvature Tensor (default, Rusinkiewicz 2004): a least-squares second fundamental form per face, averaged at each vertex; markedly more accurate on smooth surfaces.">
           Principal direction estimator (as Curvature Frame's): Curvature Tensor (default,
           Rusinkiewicz 2004) or Normal Covariance (the paper's).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AreaWeighted"
+                         command="SetAreaWeighted"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Estimator" value="0"/>
+        </Hints>
+        <Documentation>
+          Normal Covariance: weight each face normal by the face area (as Curvature Frame's).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NeighborhoodRings"
+                         command="SetNeighborhoodRings"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="2"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Estimator" value="0"/>
+        </Hints>
+        <Documentation>
+          Normal Covariance: faces within 1 (the paper) or 2 vertex rings enter the covariance
+          (as Curvature Frame's); 2 steadies the directions on noisy meshes.
         </Documentation>
       </IntVectorProperty>
 
@@ -176,6 +256,23 @@
           0 keeps the raw estimate.
         </Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="TurbulenceThreshold"
+                            command="SetTurbulenceThreshold"
+                            number_of_elements="1"
+                            default_values="0.4"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1.5707963267948966"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="FieldSmoothing" value="0"/>
+        </Hints>
+        <Documentation
+          long_help="Laplacian: a point whose line field turns by more than this mean angle (radians) against its neighbours is a twirl, marked Singular, and the minimum and maximum curvature weights make it a hub of the spanning tree (Sec. 5, as Curvature Frame's). Lower values make more hubs. Nearer Angle has no hubs and Globally Optimal marks its singularities by index: neither uses it.">
+          Laplacian: field turbulence (radians) above which a point is a twirl and a hub of
+          the tree (Sec. 5). Default 0.4, about 23 degrees.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="TreeType"
                          command="SetTreeType"

@@ -19,6 +19,9 @@ parameter added to a filter cannot be forgotten in ParaView:
 - a proxy may name a ParaView-only subclass (Plugin/Display/vtkPV*.h) of a module class; it is
   checked as that class's proxy;
 - every enumeration entry and every boolean default is a value the setter accepts;
+- the all-in-one filter (Curvature Cycles (all steps)) has each stage option of
+  ALL_IN_ONE_STAGE_OPTIONS, its default copied from the named core field, with the default and
+  the domain of the stage filter's property of the same name;
 - array names (Filters/Core/ArrayNames.h): no C++ file of the filters, the command line,
   the tests or the benchmarks spells one as a literal (they use ArrayNames::X), and every
   array name the Python and ParaView scripts and the C++ examples read (GetArray("X"),
@@ -256,6 +259,67 @@ def check_array_names(source, check):
     return len(names), uses
 
 
+# The stage options the all-in-one filter (vtkCurvatureCycles) exposes: property -> (the
+# stage proxy that has the same property, or None, and the core option field its default is
+# copied from). Each must be a property of the all-in-one proxy whose constructor copies it
+# from that field, with the stage proxy's default and domain (so the GUI offers the same
+# choices in both places).
+ALL_IN_ONE_STAGE_OPTIONS = {
+    "Estimator": ("CurvatureFrame", "CurvatureFrameOptions::Method"),
+    "AreaWeighted": ("CurvatureFrame", "CurvatureFrameOptions::AreaWeighted"),
+    "NeighborhoodRings": ("CurvatureFrame", "CurvatureFrameOptions::NeighborhoodRings"),
+    "FieldSmoothing": ("CurvatureFrame", "CurvatureFrameOptions::FieldSmoothing"),
+    "FieldAlignment": ("CurvatureFrame", "CrossFieldOptions::FieldAlignment"),
+    "SmoothingIterations": ("CurvatureFrame", "CurvatureFrameOptions::SmoothingIterations"),
+    "TurbulenceThreshold": ("CurvatureFrame", "CurvatureFrameOptions::TurbulenceThreshold"),
+    "AngleWeight": (None, "CombinedBasisOptions::AngleWeight"),
+    "MaxLengthRatio": (None, "CombinedBasisOptions::MaxLengthRatio"),
+    "RootsPerCycle": (None, "CombinedBasisOptions::RootsPerCycle"),
+}
+
+
+def domain_of(prop):
+    """The domains of a property as comparable tuples (tag, attributes, entries)."""
+    found = []
+    for child in prop:
+        if child.tag.endswith("Domain"):
+            entries = tuple((e.get("value"), e.get("text")) for e in child.findall("Entry"))
+            found.append((child.tag, tuple(sorted(child.attrib.items())), entries))
+    return sorted(found)
+
+
+def check_all_in_one(source, xml, structs, check):
+    """The all-in-one filter offers its stages' options as the stages do (see
+    ALL_IN_ONE_STAGE_OPTIONS)."""
+    if not check("vtkCurvatureCycles" in xml, "no proxy of vtkCurvatureCycles"):
+        return 0
+    proxy = xml["vtkCurvatureCycles"][2]
+    stages = {p.get("name"): p for _, group, p in xml.values() if group == "filters"}
+    copied = constructor_defaults(
+        "vtkCurvatureCycles", os.path.join(source, "Filters", "vtkCurvatureCycles.cxx"), structs)
+    for name, (stage, field) in sorted(ALL_IN_ONE_STAGE_OPTIONS.items()):
+        mine = proxy.find("*[@name='%s']" % name)
+        if not check(mine is not None and mine.get("command") == "Set" + name,
+                     "Curvature Cycles (all steps) has no property %s (command Set%s)"
+                     % (name, name)):
+            continue
+        check(copied.get(name, ("",))[0] == field,
+              "vtkCurvatureCycles' constructor copies %s from %s, expected %s"
+              % (name, copied.get(name, ("nothing",))[0], field))
+        if stage is None:
+            continue
+        theirs = stages[stage].find("*[@name='%s']" % name) if stage in stages else None
+        if not check(theirs is not None, "%s has no property %s" % (stage, name)):
+            continue
+        check(mine.get("default_values") == theirs.get("default_values"),
+              "%s defaults to %s in Curvature Cycles (all steps), %s in %s"
+              % (name, mine.get("default_values"), theirs.get("default_values"), stage))
+        check(domain_of(mine) == domain_of(theirs),
+              "%s: domain %s in Curvature Cycles (all steps), %s in %s"
+              % (name, domain_of(mine), domain_of(theirs), stage))
+    return len(ALL_IN_ONE_STAGE_OPTIONS)
+
+
 def check_menu(source, xml, check):
     """The Filters menu of CurvatureCyclesMenu.xml against the filter proxies."""
     filters = {proxy.get("name"): proxy for _, group, proxy in xml.values() if group == "filters"}
@@ -339,8 +403,10 @@ def main(source):
             check(hints is not None and hints.find("ReaderFactory") is not None,
                   "%s: a reader without a ReaderFactory hint" % where)
     check_menu(source, xml, check)
-    print("%d classes, %d proxies, %d core defaults, %d array names, %d array reads in scripts "
-          "checked" % (len(classes), len(xml), checked, names, uses))
+    stage_options = check_all_in_one(source, xml, structs, check)
+    print("%d classes, %d proxies, %d core defaults, %d array names, %d array reads in scripts, "
+          "%d stage options of the all-in-one filter checked"
+          % (len(classes), len(xml), checked, names, uses, stage_options))
     return check.result()
 
 
