@@ -57,9 +57,11 @@ if (CURVATURECYCLES_XVFB_RUN)
     LABELS "paraview;gui")
   # The curvature-aware recipe of Plugin/README.md in the GUI (issue 12, item 4):
   # GuiRecipe.xml played by paraview (Open genus3.off, Curvature Cycles (all steps) with
-  # Weighting Nearer Angle, Second Set None, Basis Method Combined, Apply), GuiRecipeCheck.py
+  # Weighting Nearer Angle, Second Set None, Basis Method Combined, the panel's stage options
+  # shown and hidden as they should be, with and without the gear, Apply), GuiRecipeCheck.py
   # in its Python shell (the cycles as 4-pixel tubes coloured by PairId, the surface kept, the
-  # decomposition hidden, pair colours on screen), the cycles against those of the command
+  # decomposition hidden, pair colours on screen, the stage options at the core's defaults),
+  # the cycles against those of the command
   # line's `--curvature --json` on the same mesh (count, total length to 1e-9 relative, each
   # cycle's length and edge count), and the view against Testing/Data/Baseline/gui-recipe.png.
   # The command line is a program of the system-VTK build: CURVATURECYCLES_CLI names it

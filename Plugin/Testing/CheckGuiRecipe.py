@@ -6,6 +6,9 @@ command line on the same mesh:
 - GuiRecipeCheck.py ran in the GUI and found nothing wrong (gui-checks.json, step "recipe":
   the recipe's properties, the surface kept, the cycles as 4-pixel tubes coloured by PairId,
   the decomposition hidden, two pair colours on screen);
+- the all-in-one filter's stage options in the GUI (its proxy's values, which the panel
+  shows) are the core's defaults (ALL_IN_ONE_STAGE_OPTIONS of TestServerManagerXML.py); their
+  showing and hiding in the panel is checked by GuiRecipe.xml's pqcheck events;
 - the GUI's cycles are the command line's `curvature-cycles MESH --curvature --json`
   (cli.json): the same number of cycles, 2g of the mesh's genus, the same total length to
   1e-9 relative, and the same lengths and edge counts cycle by cycle (sorted; the JSON
@@ -19,7 +22,26 @@ import json
 import os
 import sys
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+# The core's defaults as the XML check reads them (plain Python).
+from TestServerManagerXML import ALL_IN_ONE_STAGE_OPTIONS, core_defaults  # noqa: E402
+
 RELATIVE = 1e-9
+
+
+def check_stage_options(step, failures):
+    """The stage options in the GUI's proxy (what its panel shows) are the core's defaults."""
+    structs = core_defaults(os.path.join(HERE, "..", ".."))
+    shown = step.get("stage_options", {})
+    for name, (_, field) in sorted(ALL_IN_ONE_STAGE_OPTIONS.items()):
+        struct, member = field.split("::")
+        want = structs.get(struct, {}).get(member)
+        got = shown.get(name)
+        if got is None or want is None or abs(got - want) > 1e-12 * max(1.0, abs(want)):
+            failures.append("the GUI shows %s = %s, the core default (%s) is %s"
+                            % (name, got, field, want))
+    print("stage options in the GUI: %s" % shown)
 
 
 def main(work, status):
@@ -47,6 +69,7 @@ def main(work, status):
         failures.append("GuiRecipeCheck.py did not run (or failed) in the GUI")
     else:
         failures += ["recipe: %s" % f for f in step["failures"]]
+        check_stage_options(step, failures)
         got = sorted((c["length"], c["edges"]) for c in step.get("cycles", []))
         total_got, total_want = sum(l for l, _ in got), sum(l for l, _ in want)
         print("GUI: %d cycles, total length %.12g; command line --curvature: %d cycles, total "

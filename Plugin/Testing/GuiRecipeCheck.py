@@ -4,6 +4,7 @@ Nearer Angle, Second Set None, Basis Method Combined; Apply). Checks, on the GUI
 proxies, representations and view:
 
 - the playback set the recipe's properties (else the combo boxes were not found or not set);
+- (recorded, compared by CheckGuiRecipe.py) the values of the stage options the panel shows;
 - the surface (the reader's output) is still visible; Decomposition (one line per mesh edge)
   has no representation;
 - the cycles are shown with CurvatureCyclesRepresentation, as 4-pixel lines drawn as tubes,
@@ -28,6 +29,12 @@ from GuiChecks import WORK, check_colours_on_screen, check_hidden  # noqa: E402
 from GuiChecks import check_thick_and_coloured, describe, report_and_grab, save_view  # noqa: E402
 
 RECIPE = {"Weighting": "Nearer Angle", "SecondSet": "None", "BasisMethod": "Combined"}
+# The stage options of the all-in-one filter that the recipe leaves at their defaults; their
+# values in the GUI's proxy (what the panel shows) are recorded for CheckGuiRecipe.py, which
+# compares them with the core's defaults (TestServerManagerXML.ALL_IN_ONE_STAGE_OPTIONS).
+STAGE_OPTIONS = ["Estimator", "AreaWeighted", "NeighborhoodRings", "FieldSmoothing",
+                 "FieldAlignment", "SmoothingIterations", "TurbulenceThreshold", "AngleWeight",
+                 "MaxLengthRatio", "RootsPerCycle"]
 # The GUI names a source after its label, "Curvature Cycles (all steps)", without the
 # characters a Python name cannot have.
 SOURCE = "CurvatureCyclesallsteps1"
@@ -43,6 +50,10 @@ def main():
         report_and_grab("recipe", {"representations": found, "failures": failures})
         return
     settings = {name: producer.GetProperty(name).GetData() for name in RECIPE}
+    stage_options = {}
+    for name in STAGE_OPTIONS:
+        prop = producer.SMProxy.GetProperty(name)
+        stage_options[name] = float(prop.GetElement(0)) if prop is not None else None
     if settings != RECIPE:
         failures.append("the recipe's properties are %s, expected %s" % (settings, RECIPE))
 
@@ -72,7 +83,8 @@ def main():
     # The view as the user sees it, legend included (compared with the baseline).
     save_view(view, os.path.join(WORK, "gui-recipe.png"))
     report_and_grab("recipe", {"representations": found, "colour_pixels": counts,
-                               "settings": settings, "cycles": recorded, "failures": failures})
+                               "settings": settings, "stage_options": stage_options,
+                               "cycles": recorded, "failures": failures})
 
 
 main()
