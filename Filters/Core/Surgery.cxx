@@ -326,8 +326,9 @@ namespace
 {
 
 /** Vertices within `radius` of v (edge lengths), by a plain Dijkstra on a closed component:
- * the size of the ball a sigma search from v to that radius settles. */
-size_t BallSize(const SurfaceMesh& mesh, Id v, double radius, std::vector<double>& distance)
+ * the size of the ball a sigma search from v to that radius settles; stops past `cap`. */
+size_t BallSize(
+  const SurfaceMesh& mesh, Id v, double radius, size_t cap, std::vector<double>& distance)
 {
   using Entry = std::pair<double, Id>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -335,7 +336,7 @@ size_t BallSize(const SurfaceMesh& mesh, Id v, double radius, std::vector<double
   distance[v] = 0.0;
   heap.push({ 0.0, v });
   size_t settled = 0;
-  while (!heap.empty())
+  while (!heap.empty() && settled <= cap)
   {
     const auto [d, u] = heap.top();
     heap.pop();
@@ -400,15 +401,15 @@ void ShortLoopCandidates::Collect(double maxLength)
     // The roots of one basis see balls of similar size: a few of them estimate the cost
     // of all the searches (a sigma of length <= L has both ends within L/2 of its root).
     const size_t samples = std::min<size_t>(4, p.Roots.size());
+    const size_t allowed = 8 * p.MaxCount * samples / p.Roots.size(); // settles of the samples
     std::vector<double> distance(mesh.NumberOfPoints, std::numeric_limits<double>::infinity());
-    double settled = 0.0;
-    for (size_t k = 0; k < samples; ++k)
+    size_t settled = 0;
+    for (size_t k = 0; k < samples && settled <= allowed; ++k)
     {
-      settled += static_cast<double>(
-        BallSize(mesh, p.Roots[k * p.Roots.size() / samples], 0.5 * maxLength, distance));
+      settled += BallSize(
+        mesh, p.Roots[k * p.Roots.size() / samples], 0.5 * maxLength, allowed - settled, distance);
     }
-    if (settled / static_cast<double>(samples) * static_cast<double>(p.Roots.size()) >
-      8.0 * static_cast<double>(p.MaxCount))
+    if (settled > allowed)
     {
       p.Exceeded = true;
       return;

@@ -57,7 +57,8 @@ Plain PlainLinking(const SurfaceMesh& m, const Cycle& c, const SpaceSurface& s)
 }
 
 /** GF(2) elimination: inserts `bits` and returns true when independent of the rows. */
-bool InsertIndependent(std::vector<std::vector<unsigned char>>& rows, std::vector<unsigned char> bits)
+bool InsertIndependent(
+  std::vector<std::vector<unsigned char>>& rows, std::vector<unsigned char> bits)
 {
   for (const std::vector<unsigned char>& r : rows)
   {
@@ -150,8 +151,9 @@ void Compare(Checker& check, const SpaceSurface& s, bool tunnelsBySigma = true)
   check(f.Handles == g && f.Tunnels == g && agree == mine,
     s.Name + ": g handle + g tunnel loops, each of the type plain linking numbers give");
   check(fast.FromStream[s.Component] == (tunnelsBySigma ? 1 : 0),
-    s.Name + (tunnelsBySigma ? ": the loops come from the classified stream"
-                             : ": the stream cannot complete, the cover search does"));
+    s.Name +
+      (tunnelsBySigma ? ": the loops come from the classified stream"
+                      : ": the stream cannot complete, the cover search does"));
   const TypedTotals o = OracleBasis(m, s, g);
   check(o.Handles == g && (o.Tunnels == g) == tunnelsBySigma,
     s.Name + ": the oracle's typed greedy " +
@@ -163,8 +165,8 @@ void Compare(Checker& check, const SpaceSurface& s, bool tunnelsBySigma = true)
     s.Name + ": total length equals the oracle's (ratio " + std::to_string(ratio) + ")", ratio);
   std::printf("  %-22s genus %lld  fast %.6f (handles %.6f, tunnels %.6f)  oracle %.6f "
               "(handles %.6f, tunnels %.6f, %zu loops read)  ratio %.9f%s\n",
-    s.Name.c_str(), static_cast<long long>(g), fastTotal, f.Handle, f.Tunnel, oracleTotal,
-    o.Handle, o.Tunnel, o.Read, ratio, tunnelsBySigma ? "" : " (handles only)");
+    s.Name.c_str(), static_cast<long long>(g), fastTotal, f.Handle, f.Tunnel, oracleTotal, o.Handle,
+    o.Tunnel, o.Read, ratio, tunnelsBySigma ? "" : " (handles only)");
 }
 
 } // namespace
