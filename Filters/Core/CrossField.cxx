@@ -610,10 +610,12 @@ void SolveAligned(Work& w, const Group& g, CrossFieldDiagnostics& diagnostics)
     guess[j] = w.Align.Target[v];
   }
   ComplexVector u;
+  StageClock clock;
   if (w.Options.Solver != CrossFieldOptions::SolverType::Cholesky)
   {
     const HermitianRows a =
       ToRows(AssembleFieldMatrix<FloatComplex>(w.Mesh, w.Ring, w.Edges, g, shift, false, w.For));
+    clock.Lap(CrossFieldStages::Assembly, diagnostics.Times);
     std::unique_ptr<ConnectionMultigrid> multigrid;
     if (w.Options.Solver == CrossFieldOptions::SolverType::Multigrid)
     {
@@ -622,6 +624,7 @@ void SolveAligned(Work& w, const Group& g, CrossFieldDiagnostics& diagnostics)
       multigrid = std::make_unique<ConnectionMultigrid>(a, mo);
       diagnostics.SolverLevels = multigrid->NumberOfLevels();
     }
+    clock.Lap(CrossFieldStages::Hierarchy, diagnostics.Times);
     std::vector<Complex> x(guess.data(), guess.data() + n), b(rhs.data(), rhs.data() + n);
     const int limit = static_cast<int>(std::max<Id>(1000, n));
     const KrylovReport report =
@@ -630,12 +633,14 @@ void SolveAligned(Work& w, const Group& g, CrossFieldDiagnostics& diagnostics)
     diagnostics.SolverResidual = report.RelativeResidual;
     diagnostics.SolverConverged = report.Converged;
     u = Eigen::Map<const ComplexVector>(x.data(), n);
+    clock.Lap(CrossFieldStages::Solve, diagnostics.Times);
   }
   else
   {
     Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt(
       AssembleFieldMatrix<Complex>(w.Mesh, w.Ring, w.Edges, g, shift, true, w.For));
     u = ldlt.info() == Eigen::Success ? ComplexVector(ldlt.solve(rhs)) : guess;
+    clock.Lap(CrossFieldStages::Solve, diagnostics.Times);
   }
   for (Id j = 0; j < n; ++j)
   {
@@ -1446,9 +1451,12 @@ CrossField ComputeCrossField(
   }
   Work w{ mesh, curvature, options, options.For ? options.For : ParallelFor(SerialFor), {}, {}, {},
     {}, {}, {}, {}, {} };
+  StageTimes& times = out.Diagnostics.Times;
+  StageClock clock;
   w.Ring = BuildRings(mesh, w.For);
   w.FaceArea = FaceAreas(mesh, w.For);
   w.Fr = BuildFrames(mesh, w.Ring, curvature.Normals, w.FaceArea, w.For);
+  clock.Lap(CrossFieldStages::Geometry, times);
   w.Edges = BuildEdges(mesh, w.Fr, w.FaceArea, w.For);
   w.Align = BuildAlignment(mesh, curvature, w.Fr, options, w.For);
   w.MeanMass = MeanMassPerComponent(mesh, w.Fr);
@@ -1463,8 +1471,15 @@ CrossField ComputeCrossField(
       ? 1
       : 0;
   }
-  SolveAligned(w, MakeGroup(mesh, aligned), out.Diagnostics);
-  SolveSmoothest(w, MakeGroup(mesh, smooth), out.Components, out.Diagnostics);
+  const Group alignedGroup = MakeGroup(mesh, aligned), smoothGroup = MakeGroup(mesh, smooth);
+  clock.Lap(CrossFieldStages::Connection, times);
+  SolveAligned(w, alignedGroup, out.Diagnostics);
+  clock.Restart();
+  SolveSmoothest(w, smoothGroup, out.Components, out.Diagnostics);
+  if (!smoothGroup.Points.empty())
+  {
+    clock.Lap(CrossFieldStages::Solve, times);
+  }
   w.Psi.assign(mesh.NumberOfPoints, 0.0);
   w.For(mesh.NumberOfPoints,
     [&](Id begin, Id end)
@@ -1478,11 +1493,13 @@ CrossField ComputeCrossField(
   CrossLines lines = DecideLines(w, jump);
   CombUndecided(w, lines);
   WriteDirections(w, lines, out);
+  clock.Lap(CrossFieldStages::Labels, times);
   FaceIndices(w, jump, out);
   Summarize(w, out);
   WriteStrength(w, out);
   Diagnose(w, out);
   EnforceFinite(out);
+  clock.Lap(CrossFieldStages::Indices, times);
   return out;
 }
 

@@ -69,6 +69,7 @@
 
 #include "CoreTypes.h"
 #include "CurvatureFrame.h" // CurvatureField, DiagnosticCount, ParallelFor
+#include "StageTimes.h"
 #include "SurfaceMesh.h"
 
 #include <cstdint>
@@ -77,6 +78,18 @@
 
 namespace curvaturecycles
 {
+
+/** The stages of ComputeCrossField (CrossFieldDiagnostics::Times). */
+namespace CrossFieldStages
+{
+constexpr const char* Geometry = "rings, areas, frames";      ///< per vertex and face
+constexpr const char* Connection = "edge weights, transport"; ///< per edge, and alignment
+constexpr const char* Assembly = "matrix assembly";           ///< the sparse matrix
+constexpr const char* Hierarchy = "multigrid hierarchy";      ///< aggregation, Galerkin
+constexpr const char* Solve = "solve";                        ///< CG, power iteration
+constexpr const char* Labels = "min / max labels";            ///< jumps, sweeps, combing
+constexpr const char* Indices = "indices, summary";           ///< face indices, sums
+} // namespace CrossFieldStages
 
 /** Quarter turns per full turn: the field is a 4-direction (cross) field. */
 constexpr int CrossFieldSymmetry = 4;
@@ -127,6 +140,9 @@ struct CrossFieldDiagnostics
   double SolverResidual = 0.0;
   bool SolverConverged = true;
   int SolverLevels = 0;
+  /** Where the time went, in order (CrossFieldStages names them), for benchmarks and
+   * --verbose style reports; process CPU, so parallel loops count every thread. */
+  StageTimes Times;
   /** Set when the input cannot be used at all (tensor arrays of the wrong size). */
   std::string Problem;
   /** One line per item above that occurred, for warnings. */

@@ -19,6 +19,10 @@
 //                                   one Cholesky factor and inverse power iteration)
 //   BenchCrossField --write MESH FILE.off  writes a timing MESH (as above) as an OFF file,
 //                                   e.g. genus4 for the command-line benchmark
+//   BenchCrossField --tolerances [MESH]  the field's quality and cost against SolverTolerance:
+//                                   CG iterations, CPU, singular faces, Poincare-Hopf sum,
+//                                   the anisotropy-weighted angle to the raw tensor, and the
+//                                   angle to the field solved to 1e-9
 //   BenchCrossField --smoke         CTest: a tiny mesh, Poincare-Hopf and identical results
 //                                   on 1 and 2 threads; no time asserted
 // The loops are partitioned by vtkSMPTools, as the VTK filters will do.
@@ -463,7 +467,74 @@ void TimingTable(const std::string& name, bool cholesky, double alignment, bool 
         SolverName(solver).c_str(), threads, cold.Wall, cold.Cpu, best.Wall, best.Cpu,
         alignment > 0 ? x.Diagnostics.SolverIterations : x.Components[0].PowerIterations,
         x.Components[0].SingularFaces, indexSum, Fingerprint(x));
+      std::printf("|   stages of the last run (CPU ms): ");
+      for (const StageTime& t : x.Diagnostics.Times)
+      {
+        std::printf("%s %.0f; ", t.Name.c_str(), 1e3 * t.CpuSeconds);
+      }
+      std::printf("|\n");
     }
+  }
+}
+
+/** Mean of the angle (degrees) between the lines of a and b at the points of the mesh,
+ * weighted by `weight` (all 1 when empty); and the largest. */
+void LineDeviation(const std::vector<double>& a, const std::vector<double>& b,
+  const std::vector<double>& weight, double& mean, double& worst)
+{
+  double sum = 0.0, total = 0.0;
+  worst = 0.0;
+  for (size_t p = 0; 3 * p < a.size(); ++p)
+  {
+    const double wp = weight.empty() ? 1.0 : weight[p];
+    const double angle = LineAngle(&a[3 * p], &b[3 * p]) * Deg;
+    sum += wp * angle;
+    total += wp;
+    worst = wp > 0 ? std::max(worst, angle) : worst;
+  }
+  mean = total > 0 ? sum / total : 0.0;
+}
+
+/** SolverTolerance against the field's quality: the default 1e-5 and looser ones. */
+void ToleranceTable(const std::string& name, double alignment)
+{
+  const bench::BenchMesh b = TimingMesh(name);
+  const SurfaceMesh mesh = BuildSurfaceMesh(b.Soup);
+  CurvatureFrameOptions raw;
+  raw.SmoothingIterations = 0;
+  raw.For = SMPFor;
+  const CurvatureField tensor = ComputeCurvatureFrame(b.Soup, raw);
+  CrossFieldOptions o;
+  o.For = SMPFor;
+  o.FieldAlignment = alignment;
+  o.SolverTolerance = 1e-9;
+  const CrossField reference = ComputeCrossField(mesh, tensor, o);
+  std::printf("\n%s: %d faces; SolverTolerance against quality (alignment %.2f): angle to the "
+              "raw tensor weighted by the alignment weight, angle to the field solved to 1e-9 "
+              "(mean and largest, degrees), best CPU of 3 (2 threads)\n\n"
+              "| tolerance | CG iterations | relative residual | CPU ms | singular | index sum | "
+              "to tensor, mean | to 1e-9, mean | to 1e-9, largest |\n"
+              "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    name.c_str(), b.Soup.NumberOfFaces(), alignment);
+  for (double tol : { 1e-9, 1e-6, 1e-5, 3e-5, 1e-4, 3e-4, 1e-3 })
+  {
+    o.SolverTolerance = tol;
+    CrossField x;
+    Timing cold, best;
+    TimeField(mesh, tensor, o, 3, x, cold, best);
+    int indexSum = 0, singular = 0;
+    for (const CrossFieldComponent& c : x.Components)
+    {
+      indexSum += c.IndexSum + c.BoundaryIndexSum;
+      singular += c.SingularFaces;
+    }
+    double toTensor = 0, worstTensor = 0, toReference = 0, worstReference = 0;
+    LineDeviation(x.MinDirection, tensor.MinDirection, x.AlignmentWeight, toTensor, worstTensor);
+    LineDeviation(x.MinDirection, reference.MinDirection, {}, toReference, worstReference);
+    std::printf("| %.0e%s | %d | %.2e | %.0f | %d | %d | %.3f | %.5f | %.3f |\n", tol,
+      tol == CrossFieldOptions().SolverTolerance ? " (default)" : "",
+      x.Diagnostics.SolverIterations, x.Diagnostics.SolverResidual, best.Cpu, singular, indexSum,
+      toTensor, toReference, worstReference);
   }
 }
 
@@ -493,7 +564,7 @@ int Smoke()
 
 int main(int argc, char* argv[])
 {
-  bool accuracy = true, timing = true, cholesky = false, jacobi = false;
+  bool accuracy = true, timing = true, cholesky = false, jacobi = false, tolerances = false;
   std::string mesh = "genus4";
   int shapes = -1; // -1: none, else the MeshSet
   double alignment = CrossFieldOptions().FieldAlignment;
@@ -531,6 +602,12 @@ int main(int argc, char* argv[])
     {
       cholesky = true;
     }
+    else if (!std::strcmp(argv[i], "--tolerances"))
+    {
+      accuracy = timing = false;
+      tolerances = true;
+      mesh = i + 1 < argc && argv[i + 1][0] != '-' ? argv[++i] : mesh;
+    }
     else if (!std::strcmp(argv[i], "--jacobi"))
     {
       jacobi = true;
@@ -543,6 +620,11 @@ int main(int argc, char* argv[])
   if (timing)
   {
     TimingTable(mesh, cholesky, alignment, jacobi);
+  }
+  if (tolerances)
+  {
+    vtkSMPTools::Initialize(2);
+    ToleranceTable(mesh, alignment);
   }
   if (shapes >= 0)
   {
