@@ -50,6 +50,21 @@ Grid MakeGrid(const ImplicitSurface& s, double h)
   for (int d = 0; d < 3; ++d)
   {
     g.N[d] = static_cast<int>(std::ceil((s.Upper[d] - s.Lower[d]) / h)) + 5;
+    // The outermost grid points must lie beyond Margin, else a bulge of the surface is cut
+    // open there (boundary loops). Whole cells keep the lattice: a grid that already covers
+    // the margin is unchanged.
+    const double below = s.Lower[d] - g.Origin[d];
+    if (s.Margin >= below)
+    {
+      const int extra = static_cast<int>(std::floor((s.Margin - below) / h)) + 1;
+      g.Origin[d] -= extra * h;
+      g.N[d] += extra;
+    }
+    const double above = g.Origin[d] + (g.N[d] - 1) * h - s.Upper[d];
+    if (s.Margin >= above)
+    {
+      g.N[d] += static_cast<int>(std::floor((s.Margin - above) / h)) + 1;
+    }
   }
   return g;
 }

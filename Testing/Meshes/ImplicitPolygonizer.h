@@ -50,6 +50,9 @@ struct ImplicitSurface
   /** Smallest feature (bar radius, hole radius, half gap) the grid must resolve; the grid
    * spacing is at most 0.7 of it, and the mesh is coarsened to the face target after. */
   double FeatureSize = 0.0;
+  /** How far the surface may reach beyond [Lower, Upper] (a smooth union bulges out by up
+   * to a quarter of its blend radius): the grid extends by whole cells to cover it. */
+  double Margin = 0.0;
 };
 
 struct PolygonizeOptions

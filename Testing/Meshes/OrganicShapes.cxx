@@ -102,6 +102,7 @@ ImplicitShape BlobUnion(
   }
   shape.Surface.Lower = lo;
   shape.Surface.Upper = hi;
+  shape.Surface.Margin = 0.25 * k; // SmoothMin lowers f by at most k / 4
   shape.Genus = std::move(genus);
   shape.Surface.FeatureSize = featureSize;
   return shape;

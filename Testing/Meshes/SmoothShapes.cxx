@@ -53,6 +53,8 @@ ImplicitShape Pretzel(const std::vector<TorusSpec>& tori, double blend)
     hi = hi.cwiseMax(t.C + e);
   }
   SetBounds(shape.Surface, lo, hi);
+  // SmoothMin lowers f by at most blend / 4: the union reaches that far beyond the tori.
+  shape.Surface.Margin = 0.25 * blend;
   shape.Genus = { static_cast<int>(tori.size()) };
   double thinnest = tori[0].r;
   for (const TorusSpec& t : tori)

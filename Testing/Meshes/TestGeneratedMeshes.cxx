@@ -7,8 +7,10 @@
 // itself (triangle pairs tested through a grid). Loop subdivision keeps
 // the topology and multiplies faces by 4.
 #include "GeneratedMeshes.h"
+#include "ImplicitPolygonizer.h"
 #include "LoopSubdivision.h"
 #include "MeshChecks.h"
+#include "ShapeLibrary.h"
 #include "SurfaceMesh.h"
 #include "TestChecker.h"
 
@@ -130,6 +132,37 @@ void CheckSubdivision()
   }
 }
 
+/** Boundary loops and genus of the one component of a soup. */
+void LoopsAndGenus(const PolygonSoup& soup, Id& loops, Id& genus)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(soup);
+  loops = m.Components.size() == 1 ? m.Components[0].BoundaryLoops : -1;
+  genus = m.Components.size() == 1 ? m.Components[0].Genus : -1;
+}
+
+/**
+ * The smooth union of the pretzels bulges up to blend / 4 beyond the tori's boxes (at the
+ * top and bottom where two rings meet). The grid of make-test-mesh pretzel3-50k --faces
+ * 500000 ended inside that bulge and cut 4 holes into the surface. The marching grid at a
+ * spacing as fine as that one's: without the margin (as before) the surface is cut open,
+ * which shows that this spacing exercises the bug; with the shape's Margin it is closed,
+ * genus 3. The marching alone, not the 64 s of coarsening a 500k-face mesh.
+ */
+void CheckPretzelBulgeCovered()
+{
+  ImplicitSurface surface = Pretzel3().Surface;
+  check(surface.Margin > 0, "pretzel3: the smooth union declares its margin");
+  const double h = 0.02;
+  Id loops = 0, genus = 0;
+  LoopsAndGenus(MarchTetrahedra(surface, h), loops, genus);
+  check(loops == 0 && genus == 3, "pretzel3 marched at h = 0.02: closed, genus 3",
+    static_cast<double>(loops));
+  surface.Margin = 0.0;
+  LoopsAndGenus(MarchTetrahedra(surface, h), loops, genus);
+  check(loops > 0, "pretzel3 at h = 0.02 without the margin: cut open (the former bug)",
+    static_cast<double>(loops));
+}
+
 } // namespace
 
 int main()
@@ -145,6 +178,7 @@ int main()
   }
   check(tested >= 10, "at least 10 cases tested");
   CheckSubdivision();
+  CheckPretzelBulgeCovered();
   std::printf("TestGeneratedMeshes: %d cases\n", tested);
   return check.Result("TestGeneratedMeshes");
 }
