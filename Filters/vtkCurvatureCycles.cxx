@@ -12,6 +12,9 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
+#include <utility>
+
 vtkStandardNewMacro(vtkCurvatureCycles);
 
 using namespace curvaturecycles;
@@ -142,6 +145,23 @@ int vtkCurvatureCycles::RequestData(
                      "shortest bases: set Weighting to NEARER_ANGLE and SecondSet to "
                      "NO_SECOND_SET, or choose another BasisMethod.");
     return 0;
+  }
+  // vtkSetClampMacro lets NaN through; a NaN weight or bound would make the rankings of the
+  // stages meaningless (and their sorts undefined), so it is refused by name.
+  const std::pair<const char*, double> numbers[] = { { "AngleWeight", this->AngleWeight },
+    { "MaxLengthRatio", this->MaxLengthRatio },
+    { "TurbulenceThreshold", this->TurbulenceThreshold },
+    { "FieldAlignment", this->FieldAlignment },
+    { "ShortestBasisTolerance", this->ShortestBasisTolerance } };
+  for (const auto& number : numbers)
+  {
+    if (std::isnan(number.second))
+    {
+      vtkErrorMacro(<< number.first
+                    << " is NaN: set it to a number (see the class documentation "
+                       "for its range and default).");
+      return 0;
+    }
   }
   // Under MPI the whole surface is gathered onto rank 0, as vtkFundamentalCycles does; the
   // other ranks give an empty output.

@@ -25,7 +25,9 @@
  *
  * Bad input is refused as the separate filters refuse it (no polygons, no usable face, no
  * valid component: an error and a failed request); skipped components and repairs give the
- * same errors and warnings. SecondSet OTHER_FIELD needs a Weighting field.
+ * same errors and warnings. SecondSet OTHER_FIELD needs a Weighting field. A NaN in a
+ * floating-point parameter (which vtkSetClampMacro lets through) fails the request with an
+ * error that names it.
  *
  * @sa vtkCurvatureFrame vtkCurvatureEdgeWeights vtkFundamentalCycles vtkCyclePairing
  */

@@ -350,6 +350,14 @@ void CheckFailures(Checker& check)
   check(contradictory->GetExecutive()->Update() == 0 && second.Errors == 1 &&
       second.LastError.find("OTHER_FIELD") != std::string::npos,
     "SecondSet OTHER_FIELD without a field: the request fails and says why");
+  vtkNew<vtkCurvatureCycles> nan;
+  EventCounter third;
+  third.Watch(nan);
+  nan->SetInputData(Read("torus.off"));
+  nan->SetAngleWeight(std::nan(""));
+  check(nan->GetExecutive()->Update() == 0 && third.Errors == 1 &&
+      third.LastError.find("AngleWeight is NaN") != std::string::npos,
+    "a NaN AngleWeight: the request fails and names it (" + third.LastError + ")");
 }
 
 } // namespace
