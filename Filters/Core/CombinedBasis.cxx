@@ -152,6 +152,174 @@ void AddPool(const SurfaceMesh& mesh, const CurvatureField& frame, const Homolog
   }
 }
 
+/** What a pool item adds to a set's route angle (Sum / Weight, degrees) and length. */
+struct SetTerms
+{
+  double Sum = 0.0;
+  double Weight = 0.0;
+  double Length = 0.0;
+};
+
+/**
+ * Basis exchange toward the least route angle of the whole set: from the basis `set`
+ * (indices of terms; classes: ClassWords(bits) words per index), the swap of one kept
+ * cycle for a candidate that keeps the set a basis (the candidate is not in the span of
+ * the others) and its length at most maxLength, and lowers the set's route angle most
+ * (ties: first position, then lowest index); repeated until no swap lowers it by more
+ * than 1e-9 degrees or maxSwaps were made. Returns the number of swaps made.
+ */
+int ExchangeForRoute(const std::vector<SetTerms>& terms, const std::vector<Word>& classes, int bits,
+  double maxLength, int maxSwaps, std::vector<size_t>& set)
+{
+  const size_t words = static_cast<size_t>(ClassWords(bits));
+  int swaps = 0;
+  std::vector<unsigned char> inSet(terms.size(), 0);
+  for (size_t i : set)
+  {
+    inSet[i] = 1;
+  }
+  while (swaps < maxSwaps)
+  {
+    double sum = 0.0, weight = 0.0, length = 0.0;
+    for (size_t i : set)
+    {
+      sum += terms[i].Sum;
+      weight += terms[i].Weight;
+      length += terms[i].Length;
+    }
+    double best = (weight > 0.0 ? sum / weight : std::numeric_limits<double>::infinity()) - 1e-9;
+    size_t bestPos = set.size(), bestItem = 0;
+    for (size_t p = 0; p < set.size(); ++p)
+    {
+      ClassElimination others(bits);
+      for (size_t q = 0; q < set.size(); ++q)
+      {
+        if (q != p)
+        {
+          others.Insert(classes.data() + set[q] * words);
+        }
+      }
+      const SetTerms& out = terms[set[p]];
+      for (size_t j = 0; j < terms.size(); ++j)
+      {
+        const double w = weight - out.Weight + terms[j].Weight;
+        if (inSet[j] || w <= 0.0 || length - out.Length + terms[j].Length > maxLength ||
+          !((sum - out.Sum + terms[j].Sum) / w < best) || others.InSpan(classes.data() + j * words))
+        {
+          continue;
+        }
+        best = (sum - out.Sum + terms[j].Sum) / w;
+        bestPos = p;
+        bestItem = j;
+      }
+    }
+    if (bestPos == set.size())
+    {
+      break;
+    }
+    inSet[set[bestPos]] = 0;
+    inSet[bestItem] = 1;
+    set[bestPos] = bestItem;
+    ++swaps;
+  }
+  return swaps;
+}
+
+/** Least sum of keys over the bases of the items (the matroid greedy, ties by index). */
+double LeastBasisKey(const std::vector<double>& keys, const std::vector<Word>& classes, int bits,
+  std::vector<size_t>& order)
+{
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(),
+    [&](size_t x, size_t y) { return keys[x] != keys[y] ? keys[x] < keys[y] : x < y; });
+  const size_t words = static_cast<size_t>(ClassWords(bits));
+  ClassElimination elimination(bits);
+  double total = 0.0;
+  for (size_t i : order)
+  {
+    if (elimination.Rank() >= bits)
+    {
+      break;
+    }
+    if (elimination.Insert(classes.data() + i * words))
+    {
+      total += keys[i];
+    }
+  }
+  return total;
+}
+
+/**
+ * Whether every basis of the items within maxLength has Sum / Weight >= lambda: true when
+ * some mu >= 0 gives min over bases of Sum(S - lambda W + mu L) >= mu maxLength (for a basis
+ * within the bound, Sum(S - lambda W) is at least that minimum minus mu maxLength). The
+ * left side minus the right is concave in mu: searched from 0 by doubling, then by golden
+ * section.
+ */
+bool RouteAtLeast(const std::vector<SetTerms>& terms, const std::vector<Word>& classes, int bits,
+  double maxLength, double lambda)
+{
+  std::vector<double> keys(terms.size());
+  std::vector<size_t> order(terms.size());
+  double scale = 0.0, longest = 0.0;
+  for (const SetTerms& t : terms)
+  {
+    scale = std::max(scale, std::abs(t.Sum - lambda * t.Weight));
+    longest = std::max(longest, t.Length);
+  }
+  auto gap = [&](double mu)
+  {
+    for (size_t i = 0; i < terms.size(); ++i)
+    {
+      keys[i] = terms[i].Sum - lambda * terms[i].Weight + mu * terms[i].Length;
+    }
+    return LeastBasisKey(keys, classes, bits, order) - mu * maxLength;
+  };
+  double a = 0.0, ga = gap(0.0);
+  if (ga >= 0.0)
+  {
+    return true;
+  }
+  // Doubling until the gap drops: the maximum lies in [a / 2, b].
+  double step = longest > 0.0 ? scale / longest * 1e-3 : 1.0, b = step, gb = gap(b);
+  for (int k = 0; k < 60 && gb > ga; ++k)
+  {
+    if (gb >= 0.0)
+    {
+      return true;
+    }
+    a = b;
+    ga = gb;
+    b *= 2.0;
+    gb = gap(b);
+  }
+  double lo = a / 2.0, hi = b;
+  for (int k = 0; k < 60; ++k)
+  {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    const double g1 = gap(m1), g2 = gap(m2);
+    if (std::max(g1, g2) >= 0.0)
+    {
+      return true;
+    }
+    (g1 < g2 ? lo : hi) = g1 < g2 ? m1 : m2;
+  }
+  return false;
+}
+
+/** The largest lambda RouteAtLeast proves, by bisection on [0, upper] (degrees). */
+double RouteLowerBound(const std::vector<SetTerms>& terms, const std::vector<Word>& classes,
+  int bits, double maxLength, double upper)
+{
+  double lo = 0.0, hi = upper;
+  for (int k = 0; k < 30 && hi - lo > 1e-4; ++k)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (RouteAtLeast(terms, classes, bits, maxLength, mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 } // namespace
 
 std::vector<size_t> SelectIndependent(
@@ -279,6 +447,81 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
 namespace
 {
 
+/**
+ * The exchange after the guard (CombinedBasisOptions::Exchange, when `exchange`): `chosen`
+ * (pool indices, a basis) moves toward the least route angle within maxLength; with
+ * `bound`, report.RouteLowerBound is set from the set returned; when a swap was made the
+ * set is sorted in the greedy's order and report's Choice, Route[0], Length[0],
+ * FromCurvature and Exchanges describe it.
+ */
+void ImproveByExchange(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<PoolItem>& pool, const std::vector<std::vector<Word>>& classes, int bits,
+  double maxLength, bool exchange, bool bound, std::vector<size_t>& chosen,
+  CombinedBasisComponent& report)
+{
+  std::vector<SetTerms> terms(pool.size());
+  std::vector<Word> packed;
+  for (size_t i = 0; i < pool.size(); ++i)
+  {
+    terms[i].Weight = pool[i].RouteWeight > 0.0 ? pool[i].RouteWeight : 0.0;
+    terms[i].Sum = terms[i].Weight > 0.0 ? pool[i].Route * pool[i].RouteWeight : 0.0;
+    terms[i].Length = WalkLength(mesh, pool[i].Walk);
+    packed.insert(packed.end(), classes[i].begin(), classes[i].end());
+  }
+  const int swaps =
+    exchange ? ExchangeForRoute(terms, packed, bits, maxLength, 16 * bits, chosen) : 0;
+  if (bound)
+  {
+    double sum = 0.0, weight = 0.0;
+    for (size_t i : chosen)
+    {
+      sum += terms[i].Sum;
+      weight += terms[i].Weight;
+    }
+    report.RouteLowerBound = weight > 0.0
+      ? RouteLowerBound(terms, packed, bits, maxLength, sum / weight)
+      : std::numeric_limits<double>::quiet_NaN();
+  }
+  if (swaps == 0)
+  {
+    return;
+  }
+  std::vector<ScoredCandidate> keys;
+  for (size_t i : chosen)
+  {
+    keys.push_back(pool[i].Key);
+  }
+  std::vector<size_t> order(chosen.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(),
+    [&](size_t x, size_t y)
+    {
+      const ScoredCandidate &a = keys[x], &b = keys[y];
+      if (a.Score != b.Score)
+      {
+        return a.Score < b.Score;
+      }
+      if (a.Source != b.Source)
+      {
+        return a.Source < b.Source;
+      }
+      return a.Root != b.Root ? a.Root < b.Root : chosen[x] < chosen[y];
+    });
+  std::vector<size_t> sorted;
+  std::vector<const Cycle*> walks;
+  report.FromCurvature = 0;
+  for (size_t k : order)
+  {
+    sorted.push_back(chosen[k]);
+    walks.push_back(&pool[chosen[k]].Walk);
+    report.FromCurvature += pool[chosen[k]].Key.Source != 0 ? 1 : 0;
+  }
+  chosen = sorted;
+  report.Choice = CombinedChoice::Combined;
+  report.Exchanges = swaps;
+  SetMeasures(mesh, frame, walks, report.Route[0], report.Length[0]);
+}
+
 /** The pools, the greedy and the guard on both finished shortest bases. */
 CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame,
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
@@ -320,6 +563,7 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
     AddPool(mesh, frame, seed.Annotation, euclidSearch, euclid, 0, c, roots,
       std::vector<double>(roots.size(), ratio * LongestIn(euclid, c)), options.Shortest.For,
       options.AngleWeight, pool, classes);
+    const size_t curvedFirst = pool.size(); // the curvature basis' own cycles come first
     AddPool(mesh, frame, seed.Annotation, curvedSearch, curved, 1, c, roots,
       std::vector<double>(roots.size(), ratio * LongestIn(curved, c)), options.Shortest.For,
       options.AngleWeight, pool, classes);
@@ -379,34 +623,35 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
       }
     }
     report.Choice = static_cast<CombinedChoice>(best);
+    // The set returned, as pool indices: the greedy's, or a basis' own cycles (first in
+    // their pool, in the basis' order).
+    std::vector<size_t> chosen;
     if (best == 0)
     {
       for (size_t k : kept)
       {
-        const PoolItem& item = pool[index[k]];
-        out.Cycles.push_back(item.Walk);
-        out.Source.push_back(item.Key.Source);
-        out.Score.push_back(item.Key.Score);
-        out.RouteAngle.push_back(item.Route);
+        chosen.push_back(index[k]);
       }
     }
     else
     {
-      const ShortestBasisResult& basis = best == 1 ? curved : euclid;
-      for (const Cycle& cy : basis.Cycles)
+      for (size_t k = 0; k < sets[best].size(); ++k)
       {
-        if (cy.Component != c)
-        {
-          continue;
-        }
-        PoolItem item;
-        item.Walk = cy;
-        Measure(mesh, frame, item);
-        out.Cycles.push_back(cy);
-        out.Source.push_back(best == 1 ? 1 : 0);
-        out.Score.push_back(ScoreOf(WalkLength(mesh, cy), item.Route, options.AngleWeight));
-        out.RouteAngle.push_back(item.Route);
+        chosen.push_back((best == 1 ? curvedFirst : 0) + k);
       }
+    }
+    if ((options.Exchange || options.RouteBound) && bits <= 64)
+    {
+      ImproveByExchange(mesh, frame, pool, classes, bits, ratio * report.Length[2],
+        options.Exchange, options.RouteBound, chosen, report);
+    }
+    for (size_t i : chosen)
+    {
+      const PoolItem& item = pool[i];
+      out.Cycles.push_back(item.Walk);
+      out.Source.push_back(item.Key.Source);
+      out.Score.push_back(item.Key.Score);
+      out.RouteAngle.push_back(item.Route);
     }
     out.Components.push_back(report);
     if (progress != nullptr &&

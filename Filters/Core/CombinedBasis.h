@@ -27,6 +27,14 @@
  * by construction the set is never longer than MaxLengthRatio x, nor routed worse than the
  * Euclidean shortest basis in the field it was given. Choice says which set won, so a
  * fall-back to the Euclidean basis is visible.
+ *
+ * Optionally (Exchange, off: no gain on the tuning shapes, Testing/Benchmarks/README.md) the
+ * guard's set then moves by basis exchange toward the least route angle of the whole set
+ * within the length bound. RouteBound proves a floor for the pool: the route angle (a ratio
+ * Sum / Weight over the set) is at least lambda for every basis within the bound when some
+ * length multiplier mu >= 0 makes the least Sum(S - lambda W + mu L) over the pool's bases,
+ * an exact matroid greedy, at least mu x the bound; the largest such lambda is found by
+ * bisection.
  */
 #ifndef curvaturecycles_CombinedBasis_h
 #define curvaturecycles_CombinedBasis_h
@@ -54,6 +62,14 @@ struct CombinedBasisOptions
    * evenly spaced along it (tuning shapes: 8 gave a mean route ratio of 0.81, 16 0.74,
    * 32 0.73 for twice the searches). */
   int RootsPerCycle = 16;
+  /** After the guard, basis exchange toward the least route angle of the whole set: swap
+   * a kept cycle for a pool candidate while the set stays a basis, within MaxLengthRatio,
+   * and its route angle (in the run's field) drops; to a local optimum (at most 16 x 2g
+   * swaps; components of more than 64 generators skip it). */
+  bool Exchange = false;
+  /** Also prove a floor: CombinedBasisComponent::RouteLowerBound (a diagnostic for the
+   * benchmark; about 2000 greedy runs over the pool per component). */
+  bool RouteBound = false;
   /** Both shortest bases (tolerance, epsilon of the weighted metric, threads). */
   ShortestBasisOptions Shortest;
 };
@@ -76,6 +92,14 @@ struct CombinedBasisComponent
   double Length[3] = { 0.0, 0.0, 0.0 }; ///< by CombinedChoice
   Id Candidates = 0;                    ///< size of the pool
   Id FromCurvature = 0;                 ///< cycles of the greedy's set from the curvature pool
+  /** Swaps of the exchange (Exchange): when > 0 the set returned is the exchanged one,
+   * Choice Combined, and Route[0], Length[0] and FromCurvature are that set's. */
+  int Exchanges = 0;
+  /** With RouteBound (components of at most 64 generators): no basis drawn from the pool
+   * within MaxLengthRatio x the Euclidean length routes below this (degrees, the run's
+   * field): the Lagrangian bound of the ratio Sum / Weight with a length multiplier, each
+   * inner minimum an exact matroid greedy (Dinkelbach's argument). 0 when not computed. */
+  double RouteLowerBound = 0.0;
 };
 
 struct CombinedBasisResult

@@ -19,9 +19,14 @@
  * its ratio to the exact Euclidean shortest basis. Poincare-Hopf of the optimal field is
  * checked on every mesh (exit 1 when it fails or a set lacks its 2g cycles).
  *
- *   BenchCurvatureBasis [--combined W1,W2,..] [--roots N] [--tolerance T] [--smoke] [FILE.off ...]
+ *   BenchCurvatureBasis [--combined W1,W2,..] [--roots N] [--tolerance T] [--exchange 0|1]
+ *       [--floor 0|1] [--quick 0|1] [--smoke] [FILE.off ...]
  * --smoke: the generated "animal" only (the CTest run). --combined: the AngleWeights of the
- * combined sets (CombinedBasis.h; default the core's); --roots: their RootsPerCycle; --tolerance:
+ * combined sets (CombinedBasis.h; default the core's); --roots: their RootsPerCycle; --exchange:
+ * their Exchange; --floor 1: a "floor" row, the combined selection run with the reference frame
+ * itself as its field (greedy, guard and exchange optimise the very measure the rows report:
+ * what the pool allows within the length bound); --quick 1: only the shortest, nearer,
+ * combined (and floor) sets on the Laplacian field; --tolerance:
  * the trees' weight tolerance of the tree-cotree sets (default FundamentalCycleOptions'). The note
  * column says whether a merge found a mixed basis and which set the combined guard returned; the
  * summary gives per set the route ratio to the Euclidean shortest basis (mean, worst, meshes within
@@ -54,6 +59,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -77,6 +83,13 @@ int RootsPerCycle = CombinedBasisOptions().RootsPerCycle;
 /** The trees' weight tolerance (--tolerance T; default: FundamentalCycleOptions'). */
 double TreeTolerance = FundamentalCycleOptions().WeightTolerance;
 double ShortestRoute = 0.0;
+/** --exchange 0|1: CombinedBasisOptions::Exchange of the combined sets (default the core's). */
+bool Exchange = CombinedBasisOptions().Exchange;
+/** --floor 1: also the "floor" set, the combined selection scored and exchanged against the
+ * reference frame itself (what the pool allows within the length bound, by the measure). */
+bool Floor = false;
+/** --quick 1: only the shortest, nearer and combined sets, Laplacian field. */
+bool Quick = false;
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
 /** The cycles of a chain output as walks of input point ids. */
@@ -207,6 +220,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.AngleWeight = weight;
     co.Shortest.Tolerance = 0.0;
     co.RootsPerCycle = RootsPerCycle;
+    co.Exchange = Exchange;
     const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
     Walks walks;
     for (const Cycle& c : combined.Cycles)
@@ -217,12 +231,40 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     for (const CombinedBasisComponent& c : combined.Components)
     {
       note += std::string(note.empty() ? "" : ", ") + choices[static_cast<int>(c.Choice)] + " (" +
-        std::to_string(c.FromCurvature) + " curv., " + std::to_string(c.Candidates) + " cand.)";
+        std::to_string(c.FromCurvature) + " curv., " + std::to_string(c.Candidates) + " cand., " +
+        std::to_string(c.Exchanges) + " swaps)";
     }
     char set[64];
     std::snprintf(set, sizeof(set), "combined-%g", weight);
     Row(name, fieldName, set, x, reference, walks, shortest, generators, note);
     Check(combined.Error.empty(), name + " " + fieldName + " " + set + ": " + combined.Error);
+  }
+  if (Floor)
+  {
+    CombinedBasisOptions co;
+    co.Shortest.Tolerance = 0.0;
+    co.RootsPerCycle = RootsPerCycle;
+    co.Exchange = true;
+    co.RouteBound = true;
+    const CombinedBasisResult floor = ComputeCombinedBasis(mesh, reference, w, co);
+    Walks walks;
+    for (const Cycle& c : floor.Cycles)
+    {
+      walks.push_back(c.Vertices);
+    }
+    // The set's angle is a ratio over all its components: at least the least bound.
+    double bound = std::numeric_limits<double>::infinity();
+    for (const CombinedBasisComponent& c : floor.Components)
+    {
+      bound = std::min(bound, c.RouteLowerBound);
+    }
+    char note[96];
+    std::snprintf(note, sizeof(note), "no pool basis within %.2fx below %.2f (%.2fx)",
+      co.MaxLengthRatio, bound, bound / ShortestRoute);
+    Row(name, fieldName, "floor", x, reference, walks, shortest, generators, note);
+    Ratios& r = Summary[std::string(fieldName) + " floor-bound"];
+    r.Route.push_back(bound / ShortestRoute);
+    r.Length.push_back(0.0);
   }
 }
 
@@ -258,16 +300,27 @@ void Measure(const std::string& name, vtkPolyData* input)
   const ShortestBasisResult euclid = ComputeShortestBasis(mesh, {}, exact);
   const double shortest = TotalLength(soup.Points, WalksOf(euclid));
   Row(name, "-", "shortest", soup.Points, reference, WalksOf(euclid), shortest, generators);
-  Row(name, "-", "default", soup.Points, reference,
-    WalksOf(RunSet(input, CurvatureFrameOptions::Smoothing::Laplacian, "default").Result), shortest,
-    generators);
+  if (!Quick)
+  {
+    Row(name, "-", "default", soup.Points, reference,
+      WalksOf(RunSet(input, CurvatureFrameOptions::Smoothing::Laplacian, "default").Result),
+      shortest, generators);
+  }
   for (const auto field : { CurvatureFrameOptions::Smoothing::Laplacian,
          CurvatureFrameOptions::Smoothing::GloballyOptimal })
   {
     const char* fieldName =
       field == CurvatureFrameOptions::Smoothing::Laplacian ? "laplacian" : "optimal";
+    if (Quick && field != CurvatureFrameOptions::Smoothing::Laplacian)
+    {
+      continue;
+    }
     for (const char* set : { "min", "merge", "min-shortest", "merge-shortest" })
     {
+      if (Quick)
+      {
+        break;
+      }
       const ChainResult run = RunSet(input, field, set);
       Row(name, fieldName, set, soup.Points, reference, WalksOf(run.Result), shortest, generators,
         MergeNote(run.Result));
@@ -283,6 +336,10 @@ void Measure(const std::string& name, vtkPolyData* input)
     const ShortestBasisResult nearer = ComputeShortestBasis(mesh, w, exact);
     Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer), shortest, generators);
     MeasureCombined(name, fieldName, mesh, frame, w, soup.Points, reference, shortest, generators);
+    if (Quick)
+    {
+      continue;
+    }
     // The same set as the command line makes it (--weights nearer --basis shortest): the
     // chain's weights are NearerSideWeights of its own frame, so the totals must agree.
     const Walks cli = WalksOf(RunSet(input, field, "nearer-cli").Result);
@@ -326,8 +383,19 @@ int main(int argc, char* argv[])
   int first = 1;
   while (argc > first + 1 &&
     (std::strcmp(argv[first], "--combined") == 0 || std::strcmp(argv[first], "--tolerance") == 0 ||
-      std::strcmp(argv[first], "--roots") == 0))
+      std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--exchange") == 0 ||
+      std::strcmp(argv[first], "--floor") == 0 || std::strcmp(argv[first], "--quick") == 0))
   {
+    bool* flag = std::strcmp(argv[first], "--exchange") == 0 ? &Exchange
+      : std::strcmp(argv[first], "--floor") == 0             ? &Floor
+      : std::strcmp(argv[first], "--quick") == 0             ? &Quick
+                                                             : nullptr;
+    if (flag != nullptr)
+    {
+      *flag = std::atoi(argv[first + 1]) != 0;
+      first += 2;
+      continue;
+    }
     if (std::strcmp(argv[first], "--roots") == 0)
     {
       RootsPerCycle = std::atoi(argv[first + 1]);

@@ -236,6 +236,34 @@ void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
   }
   check(same, name + ": a given curvature basis changes nothing");
 
+  // The exchange keeps a valid basis within the bound and never routes worse than the
+  // guard's set; the proven floor lies below every pool basis within the bound that the
+  // guard saw (the three sets) and the exchanged one.
+  CombinedBasisOptions ex = o;
+  ex.Exchange = true;
+  ex.RouteBound = true;
+  const CombinedBasisResult x = ComputeCombinedBasis(m, frame, w, ex);
+  CycleSet exchanged;
+  exchanged.Cycles = x.Cycles;
+  CheckCycleSet(check, m, exchanged, name + " exchanged");
+  for (size_t i = 0; i < x.Components.size() && i < r.Components.size(); ++i)
+  {
+    const CombinedBasisComponent &a = x.Components[i], &b = r.Components[i];
+    const std::string where = name + " component " + std::to_string(a.Component);
+    const int s = static_cast<int>(a.Choice), t = static_cast<int>(b.Choice);
+    check(a.Length[s] <= ex.MaxLengthRatio * a.Length[2] * (1 + 1e-12),
+      where + ": exchanged set within the length bound", a.Length[s] / a.Length[2]);
+    check(!std::isfinite(b.Route[t]) || a.Route[s] <= b.Route[t] + 1e-9,
+      where + ": exchange routes no worse than the guard's set", a.Route[s] - b.Route[t]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const bool within = a.Length[k] <= ex.MaxLengthRatio * a.Length[2] * (1 + 1e-12);
+      check(!within || !std::isfinite(a.Route[k]) || a.RouteLowerBound <= a.Route[k] + 1e-6,
+        where + ": floor below set " + std::to_string(k), a.RouteLowerBound - a.Route[k]);
+    }
+    check(a.RouteLowerBound >= 0.0, where + ": floor non-negative", a.RouteLowerBound);
+  }
+
   // AngleWeight 0 ranks by length alone: the Euclidean shortest basis's total (or the
   // guard's better-routed set within the bound).
   CombinedBasisOptions plain = o;
