@@ -948,14 +948,6 @@ void ApplyCrossField(Work& w, CurvatureField& out)
 
 } // namespace
 
-void SerialFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  if (n > 0)
-  {
-    body(0, n);
-  }
-}
-
 VertexFaces BuildVertexFaces(const PolygonSoup& soup)
 {
   const Id np = soup.NumberOfPoints();

@@ -37,24 +37,15 @@
 #define curvaturecycles_CurvatureFrame_h
 
 #include "CoreTypes.h"
+#include "ParallelFor.h" // ParallelFor, SerialFor
 #include "StageTimes.h"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace curvaturecycles
 {
-
-/**
- * Runs body(begin, end) over a partition of [0, n). The default runs it serially; the VTK
- * filters plug vtkSMPTools::For in here. The body only writes entries of its own range.
- */
-using ParallelFor = std::function<void(Id n, const std::function<void(Id, Id)>& body)>;
-
-/** Runs body(0, n) on the calling thread. */
-void SerialFor(Id n, const std::function<void(Id, Id)>& body);
 
 /**
  * Parameters of the globally optimal cross field (CrossField.h, after Knoppel et al. 2013),

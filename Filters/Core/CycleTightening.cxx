@@ -321,8 +321,7 @@ Cycle CycleOfWalk(
 
 } // namespace
 
-VertexStars BuildVertexStars(const SurfaceMesh& m,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& parallelFor)
+VertexStars BuildVertexStars(const SurfaceMesh& m, const ParallelFor& parallelFor)
 {
   VertexStars stars;
   const Id np = m.NumberOfPoints;

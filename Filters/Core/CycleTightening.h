@@ -14,9 +14,9 @@
 #define curvaturecycles_CycleTightening_h
 
 #include "FundamentalCycles.h"
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
-#include <functional>
 #include <vector>
 
 namespace curvaturecycles
@@ -42,8 +42,7 @@ struct VertexStars
 };
 
 /** The stars of the mesh; `parallelFor` (optional) partitions the vertices. */
-VertexStars BuildVertexStars(const SurfaceMesh& mesh,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& parallelFor = nullptr);
+VertexStars BuildVertexStars(const SurfaceMesh& mesh, const ParallelFor& parallelFor = nullptr);
 
 /** Tightens in place; returns the number of local moves applied. `stars`, if given, must be
  * BuildVertexStars(mesh). */

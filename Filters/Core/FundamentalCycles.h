@@ -10,11 +10,11 @@
 #ifndef curvaturecycles_FundamentalCycles_h
 #define curvaturecycles_FundamentalCycles_h
 
+#include "ParallelFor.h"
 #include "SpanningTree.h"
 #include "StageTimes.h"
 #include "SurfaceMesh.h"
 
-#include <functional>
 #include <vector>
 
 namespace curvaturecycles
@@ -95,7 +95,7 @@ struct FundamentalCycleOptions
   /** Runs body(begin, end) over a partition of [0, n), possibly in parallel (the filters
    * plug vtkSMPTools in; empty: serial). Used for the extraction and tightening of the
    * cycles, which are independent; the result does not depend on the partition. */
-  std::function<void(Id n, const std::function<void(Id, Id)>& body)> For;
+  ParallelFor For;
 };
 
 /** Everything a filter or a test may want to inspect. */

@@ -31,10 +31,10 @@
 #include "BitMatrix.h"
 #include "FundamentalCycles.h"
 #include "HomologyAnnotation.h"
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
 #include <atomic>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -42,9 +42,6 @@
 
 namespace curvaturecycles
 {
-
-/** The parallel-for hook of FundamentalCycleOptions::For: body(begin, end) over [0, n). */
-using ParallelFor = std::function<void(Id n, const std::function<void(Id, Id)>& body)>;
 
 /** Per-edge costs of a basis metric; Error (and BadEdge) name the first invalid edge. */
 struct BasisMetric
