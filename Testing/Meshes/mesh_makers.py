@@ -8,7 +8,11 @@ Debian's /usr/bin/python3 (VTK 9.1 and numpy); the tests find this folder on PYT
 - write_seam_torus(path, n, m): an OFF torus whose seam points are duplicated (bounded until
   --merge-points glues them);
 - write_bowtie(torus_off, path): two copies of an OFF torus touching at one point
-  (non-manifold until --split-non-manifold).
+  (non-manifold until --split-non-manifold);
+- write_moebius_band(path), write_band_and_torus(torus_off, path): a Moebius band of quads
+  (non-orientable), alone or after the points and faces of an OFF torus;
+- write_book(path): three pages of a book of quads, each with its own spine points
+  (coincident points whose gluing makes the surface non-manifold).
 """
 import math
 
@@ -137,3 +141,59 @@ def write_bowtie(torus_off, path):
     with open(path, "w") as f:
         f.write("OFF\n%d %d 0\n%s\n%s\n" % (2 * nv, 2 * nf, "\n".join(verts + verts2),
                                            "\n".join(faces + faces2)))
+
+
+def moebius_band(first, n=12):
+    """The OFF lines of a Moebius band of n quads (width 0.8 around a unit circle, moved to
+    x = 10): its 2 n point lines and its n face lines, the points numbered from `first`."""
+    verts, faces = [], []
+    for i in range(n):
+        u = 2 * math.pi * i / n
+        for t in (-0.4, 0.4):
+            verts.append("%g %g %g" % ((1 + t * math.cos(u / 2)) * math.cos(u) + 10,
+                                       (1 + t * math.cos(u / 2)) * math.sin(u),
+                                       t * math.sin(u / 2)))
+    for i in range(n):
+        a, b = first + 2 * i, first + 2 * i + 1
+        c, d = (first + 1, first) if i == n - 1 else (first + 2 * i + 2, first + 2 * i + 3)
+        faces.append("4 %d %d %d %d" % (a, c, d, b))
+    return verts, faces
+
+
+def write_off_lines(path, verts, faces):
+    """An OFF file of point and face lines as given."""
+    with open(path, "w") as f:
+        f.write("OFF\n%d %d 0\n%s\n%s\n" % (len(verts), len(faces), "\n".join(verts),
+                                             "\n".join(faces)))
+
+
+def write_moebius_band(path):
+    """A Moebius band alone: one non-orientable component with one boundary loop."""
+    write_off_lines(path, *moebius_band(0))
+
+
+def write_band_and_torus(torus_off, path):
+    """The OFF torus torus_off and a Moebius band next to it: two components, one of them
+    non-orientable."""
+    with open(torus_off) as f:
+        lines = [line for line in f.read().splitlines() if line and not line.startswith("#")]
+    nv, nf, _ = map(int, lines[1].split())
+    verts, faces = moebius_band(nv)
+    write_off_lines(path, lines[2:2 + nv] + verts, lines[2 + nv:2 + nv + nf] + faces)
+
+
+def write_book(path):
+    """Three pages of a book (2 x 6 quads each, meeting along the z axis at 120 degrees),
+    each with its own spine points: as read, coincident points; glued, a non-manifold
+    spine; glued and split, three pages again."""
+    pts, quads = [], []
+    for page in range(3):
+        angle, base = 2 * math.pi * page / 3, len(pts)
+        pts += [(0.5 * j * math.cos(angle), 0.5 * j * math.sin(angle), 0.5 * i)
+                for i in range(7) for j in range(3)]
+        quads += [(base + 3 * i + j, base + 3 * i + j + 1, base + 3 * i + j + 4,
+                   base + 3 * i + j + 3) for i in range(6) for j in range(2)]
+    with open(path, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(pts), len(quads)))
+        f.writelines("%r %r %r\n" % p for p in pts)
+        f.writelines("4 %d %d %d %d\n" % q for q in quads)

@@ -6,7 +6,8 @@ import subprocess
 import sys
 
 from checker import Checker
-from mesh_makers import write_bowtie, write_seam_torus
+from mesh_makers import (write_band_and_torus, write_book, write_bowtie, write_moebius_band,
+                         write_seam_torus)
 
 DATA = os.environ["CURVATURECYCLES_DATA"]
 CLI = os.environ["CURVATURECYCLES_CLI"]
@@ -69,22 +70,7 @@ for args, reason in (((os.path.join(TMP, "missing.off"),), "cannot open"),
 
 # A Moebius band next to a torus: the band is reported, the torus still processed, exit 3.
 band = os.path.join(TMP, "band_and_torus.off")
-with open(os.path.join(DATA, "torus.off")) as f:
-    lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
-nv, nf, _ = map(int, lines[1].split())
-verts, faces = lines[2:2 + nv], lines[2 + nv:2 + nv + nf]
-import math
-n = 12
-for i in range(n):
-    u = 2 * math.pi * i / n
-    for t in (-0.4, 0.4):
-        verts.append("%g %g %g" % ((1 + t * math.cos(u / 2)) * math.cos(u) + 10, (1 + t * math.cos(u / 2)) * math.sin(u), t * math.sin(u / 2)))
-for i in range(n):
-    a, b = nv + 2 * i, nv + 2 * i + 1
-    c, d = (nv + 1, nv) if i == n - 1 else (nv + 2 * i + 2, nv + 2 * i + 3)
-    faces.append("4 %d %d %d %d" % (a, c, d, b))
-with open(band, "w") as f:
-    f.write("OFF\n%d %d 0\n%s\n%s\n" % (len(verts), len(faces), "\n".join(verts), "\n".join(faces)))
+write_band_and_torus(os.path.join(DATA, "torus.off"), band)
 rc, stdout, stderr = run(band, "-o", os.path.join(TMP, "bt.vtp"), "--json")
 report = json.loads(stdout)
 check(rc == 3, "partial result exits 3 (got %d)" % rc)
@@ -231,17 +217,7 @@ check(rc == 1 and "--split-non-manifold may repair" in stderr and "SplitNonManif
 # unmerged seam with the --merge-points hint; merged, the error hinted --split-non-manifold;
 # split, the seam warning came back.
 book = os.path.join(TMP, "book.off")
-with open(book, "w") as f:
-    pts, quads = [], []
-    for page in range(3):
-        angle, base = 2 * math.pi * page / 3, len(pts)
-        pts += [(0.5 * j * math.cos(angle), 0.5 * j * math.sin(angle), 0.5 * i)
-                for i in range(7) for j in range(3)]
-        quads += [(base + 3 * i + j, base + 3 * i + j + 1, base + 3 * i + j + 4, base + 3 * i + j + 3)
-                  for i in range(6) for j in range(2)]
-    f.write("OFF\n%d %d 0\n" % (len(pts), len(quads)))
-    f.writelines("%r %r %r\n" % p for p in pts)
-    f.writelines("4 %d %d %d %d\n" % q for q in quads)
+write_book(book)
 rc, _, stderr = run(book, "-o", os.path.join(TMP, "book.vtp"))
 check(rc == 0 and "coincide" in stderr and "would not repair" in stderr and
       "glues them" not in stderr and "MergeDuplicatePoints" not in stderr,
@@ -258,14 +234,7 @@ rc, _, stderr = run(book, "-o", os.path.join(TMP, "book.vtp"), "--merge-points",
 check(rc == 0 and "coincide" not in stderr, "book merged and split: no seam warning again (%r)" % stderr)
 # A Moebius band alone: no split hint (splitting cannot orient it), no 'other components'.
 band_alone = os.path.join(TMP, "band.off")
-with open(band, "r") as f:
-    lines = f.read().splitlines()
-n, quad_lines = 12, [l for l in lines[2 + int(lines[1].split()[0]):] if l.startswith("4 ")]
-with open(band_alone, "w") as f:
-    first = nv  # the band's points follow the torus's in band_and_torus.off
-    band_points = lines[2 + first:2 + first + 2 * n]
-    f.write("OFF\n%d %d 0\n%s\n" % (2 * n, n, "\n".join(band_points)))
-    f.writelines("4 %s\n" % " ".join(str(int(k) - first) for k in q.split()[1:]) for q in quad_lines)
+write_moebius_band(band_alone)
 rc, _, stderr = run(band_alone, "-o", os.path.join(TMP, "band.vtp"))
 check(rc == 1 and "non-orientable" in stderr and "split" not in stderr.lower() and
       "other components" not in stderr,
