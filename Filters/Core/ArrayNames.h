@@ -8,8 +8,8 @@
  * those users read (PairId, Genus). VTK-free, so the filters, the command line and the
  * C++ tests all include it. The Python and ParaView scripts keep the literals a user
  * writes; Plugin/Testing/TestServerManagerXML.py checks that every array name they read is
- * one of these, and that no C++ file of the filters, the CLI or the tests spells one as a
- * literal.
+ * one of these, and that no C++ file of the filters, the CLI, the tests or the plugin's
+ * Display classes spells one as a literal.
  */
 #ifndef curvaturecycles_ArrayNames_h
 #define curvaturecycles_ArrayNames_h

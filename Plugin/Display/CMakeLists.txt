@@ -8,3 +8,7 @@
 vtk_module_add_module(CurvatureCycles::ParaViewDisplay
   CLASSES vtkPVCurvatureCycles vtkPVCurvatureEdgeWeights vtkPVCyclePairing vtkPVFundamentalCycles)
 vtk_module_compile_options(CurvatureCycles::ParaViewDisplay PRIVATE ${curvaturecycles_warning_flags})
+# The array names these classes activate are the module's constants (ArrayNames.h, a header
+# of constexpr names in Filters/Core): the core's include directories only, no link to it.
+vtk_module_include(CurvatureCycles::ParaViewDisplay
+  PRIVATE "$<TARGET_PROPERTY:CurvatureCyclesCore,INTERFACE_INCLUDE_DIRECTORIES>")

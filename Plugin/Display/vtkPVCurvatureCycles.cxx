@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVCurvatureCycles.h"
 
+#include "ArrayNames.h" // Filters/Core, header only: no link to the core
+
 #include <vtkCellData.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+
+namespace ArrayNames = curvaturecycles::ArrayNames;
 
 vtkStandardNewMacro(vtkPVCurvatureCycles);
 
@@ -24,7 +28,8 @@ int vtkPVCurvatureCycles::RequestData(
   // Pairing's and Fundamental Cycles' outputs). SetActiveScalars is a no-op when the array
   // is missing.
   vtkCellData* cycles = vtkPolyData::GetData(outputVector, 0)->GetCellData();
-  cycles->SetActiveScalars(cycles->HasArray("PairId") ? "PairId" : "CycleId");
-  vtkPolyData::GetData(outputVector, 1)->GetCellData()->SetActiveScalars("EdgeRole");
+  cycles->SetActiveScalars(
+    cycles->HasArray(ArrayNames::PairId) ? ArrayNames::PairId : ArrayNames::CycleId);
+  vtkPolyData::GetData(outputVector, 1)->GetCellData()->SetActiveScalars(ArrayNames::EdgeRole);
   return 1;
 }

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVCurvatureEdgeWeights.h"
 
+#include "ArrayNames.h" // Filters/Core, header only: no link to the core
+
 #include <vtkDataObject.h>
 #include <vtkObjectFactory.h>
+
+namespace ArrayNames = curvaturecycles::ArrayNames;
 
 vtkStandardNewMacro(vtkPVCurvatureEdgeWeights);
 
@@ -39,7 +43,8 @@ int vtkPVCurvatureEdgeWeights::RequestData(
   std::string field = this->FieldArray;
   if (this->GetDirection() == NEARER || field.empty())
   {
-    field = this->GetDirection() == MAXIMUM ? "MaxCurvatureDirection" : "MinCurvatureDirection";
+    field = this->GetDirection() == MAXIMUM ? ArrayNames::MaxCurvatureDirection
+                                            : ArrayNames::MinCurvatureDirection;
   }
   this->Superclass::SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, field.c_str());

@@ -20,9 +20,11 @@ parameter added to a filter cannot be forgotten in ParaView:
   checked as that class's proxy;
 - every enumeration entry and every boolean default is a value the setter accepts;
 - array names (Filters/Core/ArrayNames.h): no C++ file of the filters, the command line,
-  the tests or the benchmarks spells one as a literal (they use ArrayNames::X), and every
-  array name the Python and ParaView scripts and the C++ examples read (GetArray("X"),
-  CellData["X"], ("CELLS", "X")) is one the header defines or one of VTK's own.
+  the tests, the benchmarks or the plugin's Display classes spells one as a literal (they
+  use ArrayNames::X); every array name the Python and ParaView scripts and the C++ examples
+  read (GetArray("X"), CellData["X"], ("CELLS", "X")) is one the header defines or one of
+  VTK's own, and so is every array the plugin's settings (Plugin/*.cxx, the JSON of
+  "standard_presets") give a colour map.
 
     python3 Plugin/Testing/TestServerManagerXML.py <source dir>
 
@@ -218,7 +220,11 @@ SCRIPT_ARRAY_USES = [
 VTK_ARRAY_NAMES = {"vtkGhostType", "GlobalIds", "ProcessId", "No scale array"}
 # The C++ sources that must use the constants of ArrayNames.h instead of literals.
 CXX_USING_NAMES = ["Filters/*.cxx", "Filters/CLI/*.cxx", "Testing/Cxx/*.cxx", "Testing/Cxx/*.h",
-                   "Testing/Benchmarks/*.cxx"]
+                   "Testing/Benchmarks/*.cxx", "Plugin/Display/*.cxx"]
+# The plugin's settings (a JSON string in C++): the arrays its colour map presets are for.
+SETTINGS = ["Plugin/*.cxx"]
+PRESETS = re.compile(r'"standard_presets"\s*:\s*\{([^}]*)\}')
+PRESET_ARRAY = re.compile(r'"([^"]+)"\s*:')
 # The scripts (and C++ examples, which use the installed module without the header).
 SCRIPTS = ["Testing/Python/*.py", "Plugin/Testing/*.py", "Examples/Python/*.py",
            "Examples/ParaView/*.py", "Examples/Cxx/*.cxx"]
@@ -253,6 +259,16 @@ def check_array_names(source, check):
                           "%s:%d: reads the array \"%s\", which "
                           "Filters/Core/ArrayNames.h does not define"
                           % (os.path.relpath(path, source), number, name))
+    for pattern in SETTINGS:
+        for path in sorted(glob.glob(os.path.join(source, pattern))):
+            with open(path) as f:
+                text = f.read()
+            for presets in PRESETS.finditer(text):
+                for name in PRESET_ARRAY.findall(presets.group(1)):
+                    uses += 1
+                    check(name in names, "%s: the colour map preset of \"%s\", an array "
+                          "Filters/Core/ArrayNames.h does not define"
+                          % (os.path.relpath(path, source), name))
     return len(names), uses
 
 
