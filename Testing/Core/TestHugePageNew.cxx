@@ -5,6 +5,7 @@
 // standard says (std::bad_alloc, the new_handler called first, nullptr for nothrow). The
 // page-fault saving itself is a measurement (Testing/Benchmarks/README.md), printed here.
 #include "StageTimes.h"
+#include "TestChecker.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -23,16 +24,7 @@ using namespace curvaturecycles;
 namespace
 {
 
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "FAILED: %s\n", what.c_str());
-    ++failures;
-  }
-}
+testing::Checker Check;
 
 #if !defined(CURVATURECYCLES_ASAN)
 int handlerCalls = 0;
@@ -132,9 +124,5 @@ int main()
   Check(threw, "operator new throws std::bad_alloc");
 #endif
 
-  if (failures == 0)
-  {
-    std::printf("TestHugePageNew: all checks passed\n");
-  }
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Check.Result("TestHugePageNew");
 }

@@ -5,6 +5,7 @@
 // a minor fault, the peak resident size covers a buffer held); AppendStageTimes suffixes.
 // No timing thresholds: only orderings and sums.
 #include "StageTimes.h"
+#include "TestChecker.h"
 
 #include <chrono>
 #include <cstdio>
@@ -17,16 +18,7 @@ using namespace curvaturecycles;
 namespace
 {
 
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "FAILED: %s\n", what.c_str());
-    ++failures;
-  }
-}
+testing::Checker Check;
 
 /** Busy work the compiler cannot drop: about `ms` milliseconds of CPU. */
 double Spin(int ms)
@@ -118,6 +110,5 @@ int main()
   CheckLaps();
   CheckMemory();
   CheckAppend();
-  std::printf("TestStageTimes: %d failures\n", failures);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Check.Result("TestStageTimes");
 }
