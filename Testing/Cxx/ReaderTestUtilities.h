@@ -2,7 +2,8 @@
 /**
  * @file ReaderTestUtilities.h
  * @brief Helpers of the reader tests: write a text file, run a reader and capture its one
- * error, compare two surfaces point by point and polygon by polygon.
+ * error, compare two surfaces point by point and polygon by polygon, a mesh of mixed
+ * polygon sizes.
  */
 #ifndef ReaderTestUtilities_h
 #define ReaderTestUtilities_h
@@ -14,12 +15,14 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkExecutive.h>
 #include <vtkIdList.h>
+#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace curvaturecycles
 {
@@ -111,6 +114,56 @@ inline std::string CompareSurfaces(vtkPolyData* a, vtkPolyData* b, bool asFloat 
     }
   }
   return "";
+}
+
+/** A 12 x 12 grid of triangles and quads closed by a 12-gon (fan-free n-gons), its z
+ * `zScale` * i * j (tiny values try the number formats), and a pentagon over the first
+ * row when `pentagon`: every polygon size a reader must keep. */
+inline vtkSmartPointer<vtkPolyData> MixedPolygons(double zScale, bool pentagon)
+{
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  const int n = 12;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      points->InsertNextPoint(i * 0.1 + 1e-7 * j, j * 0.3 - 1.5e-9 * i, zScale * i * j);
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const vtkIdType a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d }, q[4] = { a, b, c, d };
+      if ((i + j) % 3 == 0)
+      {
+        polys->InsertNextCell(3, t0);
+        polys->InsertNextCell(3, t1);
+      }
+      else
+      {
+        polys->InsertNextCell(4, q);
+      }
+    }
+  }
+  std::vector<vtkIdType> ring;
+  for (int i = 0; i < n; ++i)
+  {
+    ring.push_back(i);
+  }
+  polys->InsertNextCell(static_cast<vtkIdType>(ring.size()), ring.data());
+  if (pentagon)
+  {
+    const vtkIdType five[5] = { 0, 1, 2, n + 2, n };
+    polys->InsertNextCell(5, five);
+  }
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  return data;
 }
 
 } // namespace vtktesting

@@ -144,52 +144,6 @@ std::string WriteOff(vtkPolyData* data, const Style& s)
   return out.str();
 }
 
-/** A mesh of triangles, quads, pentagons and a 12-gon (fan-free n-gons). */
-vtkSmartPointer<vtkPolyData> MixedPolygons()
-{
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  const int n = 12;
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      points->InsertNextPoint(i * 0.1 + 1e-7 * j, j * 0.3 - 1.5e-9 * i, 1e-30 * i * j);
-    }
-  }
-  for (int j = 0; j + 1 < n; ++j)
-  {
-    for (int i = 0; i + 1 < n; ++i)
-    {
-      const vtkIdType a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      if ((i + j) % 3 == 0)
-      {
-        const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
-        polys->InsertNextCell(3, t0);
-        polys->InsertNextCell(3, t1);
-      }
-      else
-      {
-        const vtkIdType q[4] = { a, b, c, d };
-        polys->InsertNextCell(4, q);
-      }
-    }
-  }
-  std::vector<vtkIdType> ring;
-  for (int i = 0; i < n; ++i)
-  {
-    ring.push_back(i);
-  }
-  polys->InsertNextCell(static_cast<vtkIdType>(ring.size()), ring.data());
-  const vtkIdType pentagon[5] = { 0, 1, 2, n + 2, n };
-  polys->InsertNextCell(5, pentagon);
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  return data;
-}
-
 void CheckAgainstLegacy(Checker& check, const std::string& path, const std::string& what)
 {
   const ReadResult fast = Read(path);
@@ -215,7 +169,7 @@ void CheckVariants(Checker& check)
       m.emplace_back(name, data);
       CheckAgainstLegacy(check, DataFile(name), name);
     }
-    m.emplace_back("mixed", MixedPolygons());
+    m.emplace_back("mixed", MixedPolygons(1e-30, true));
     return m;
   }();
   for (const auto& [name, data] : meshes)

@@ -183,54 +183,11 @@ void CheckObjAgainstVtk(
   }
 }
 
-/** A mesh of triangles, quads, pentagons and a 12-gon (as in TestOFFReader). */
-vtkSmartPointer<vtkPolyData> MixedPolygons()
-{
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  const int n = 12;
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      points->InsertNextPoint(i * 0.1 + 1e-7 * j, j * 0.3 - 1.5e-9 * i, 1e-3 * i * j);
-    }
-  }
-  for (int j = 0; j + 1 < n; ++j)
-  {
-    for (int i = 0; i + 1 < n; ++i)
-    {
-      const vtkIdType a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d }, q[4] = { a, b, c, d };
-      if ((i + j) % 3 == 0)
-      {
-        polys->InsertNextCell(3, t0);
-        polys->InsertNextCell(3, t1);
-      }
-      else
-      {
-        polys->InsertNextCell(4, q);
-      }
-    }
-  }
-  std::vector<vtkIdType> ring;
-  for (int i = 0; i < n; ++i)
-  {
-    ring.push_back(i);
-  }
-  polys->InsertNextCell(static_cast<vtkIdType>(ring.size()), ring.data());
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  return data;
-}
-
 void CheckObj(Checker& check)
 {
   CheckObjAgainstVtk(check, DataFile("eight.obj"), nullptr, "eight.obj");
   const std::pair<const char*, vtkSmartPointer<vtkPolyData>> meshes[] = {
-    { "torus", ReadOff("torus.off") }, { "mixed", MixedPolygons() }
+    { "torus", ReadOff("torus.off") }, { "mixed", MixedPolygons(1e-3, false) }
   };
   for (const auto& [name, data] : meshes)
   {
@@ -351,7 +308,7 @@ void CheckPly(Checker& check)
 {
   CheckPlyAgainstVtk(check, DataFile("bounded.ply"), false, "bounded.ply");
   const std::pair<const char*, vtkSmartPointer<vtkPolyData>> meshes[] = {
-    { "genus3", ReadOff("genus3.off") }, { "mixed", MixedPolygons() }
+    { "genus3", ReadOff("genus3.off") }, { "mixed", MixedPolygons(1e-3, false) }
   };
   for (const auto& [name, data] : meshes)
   {
