@@ -9,16 +9,11 @@ import os
 import subprocess
 import sys
 
-from curvaturecycles import (vtkCurvatureCycles, vtkCurvatureEdgeWeights, vtkCurvatureFrame,
-                             vtkCyclePairing, vtkFundamentalCycles, vtkOFFReader)
+from checker import Checker
+from curvaturecycles import vtkCurvatureCycles, vtkCurvatureFrame, vtkOFFReader
+from cycle_pipelines import merged, min_max_sets, nearer_shortest
 
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED: " + what)
+check = Checker("TestCurvatureCyclesFilter.py")
 
 
 def cycles_of(polydata):
@@ -41,19 +36,7 @@ allsteps.Update()
 
 frame = vtkCurvatureFrame()
 frame.SetInputConnection(reader.GetOutputPort())
-sets = []
-for direction in ("Minimum", "Maximum"):
-    weights = vtkCurvatureEdgeWeights()
-    weights.SetInputConnection(frame.GetOutputPort())
-    getattr(weights, "SetDirectionTo" + direction)()
-    cycles = vtkFundamentalCycles()
-    cycles.SetInputConnection(weights.GetOutputPort())
-    sets.append(cycles)
-pairing = vtkCyclePairing()
-pairing.SetInputConnection(0, reader.GetOutputPort())
-pairing.SetCyclesConnection(sets[0].GetOutputPort(0))
-pairing.SetSecondCyclesConnection(sets[1].GetOutputPort(0))
-pairing.Update()
+pairing = merged(reader.GetOutputPort(), min_max_sets(frame.GetOutputPort()))
 
 mine, theirs = allsteps.GetOutput(0), pairing.GetOutput()
 check(mine.GetNumberOfCells() == 6, "genus 3: 6 cycles (%d)" % mine.GetNumberOfCells())
@@ -80,14 +63,7 @@ aware.SetSecondSetToNone()
 aware.PairOff()
 aware.SetBasisMethodToShortest()
 aware.Update()
-nearer = vtkCurvatureEdgeWeights()
-nearer.SetInputConnection(frame.GetOutputPort())
-nearer.SetDirectionToNearer()
-shortest = vtkFundamentalCycles()
-shortest.SetInputConnection(nearer.GetOutputPort())
-shortest.SetBasisMethodToShortest()
-shortest.Update()
-got, want = aware.GetOutput(), shortest.GetOutput()
+got, want = aware.GetOutput(), nearer_shortest(frame.GetOutputPort()).GetOutput()
 check(got.GetNumberOfCells() == 6 and cycles_of(got) == cycles_of(want),
       "Nearer Angle + Shortest: the separate filters' cycles (%d vs %d cycles)" %
       (got.GetNumberOfCells(), want.GetNumberOfCells()))
@@ -117,36 +93,16 @@ def close(a, b):
         len(x) == len(y) and all(abs(u - v) <= 1e-12 for u, v in zip(x, y)) for x, y in zip(a, b))
 
 
-def separate(estimator, smoothing, alignment, nearer_shortest):
+def separate(estimator, smoothing, alignment, aware_basis):
     """vtkCurvatureFrame with these settings -> weights -> cycles (-> pairing)."""
     f = vtkCurvatureFrame()
     f.SetInputConnection(reader.GetOutputPort())
     f.SetEstimator(estimator)
     f.SetFieldSmoothing(smoothing)
     f.SetFieldAlignment(alignment)
-    if nearer_shortest:
-        w = vtkCurvatureEdgeWeights()
-        w.SetInputConnection(f.GetOutputPort())
-        w.SetDirectionToNearer()
-        c = vtkFundamentalCycles()
-        c.SetInputConnection(w.GetOutputPort())
-        c.SetBasisMethodToShortest()
-        c.Update()
-        return c.GetOutput()
-    both = []
-    for direction in ("Minimum", "Maximum"):
-        w = vtkCurvatureEdgeWeights()
-        w.SetInputConnection(f.GetOutputPort())
-        getattr(w, "SetDirectionTo" + direction)()
-        c = vtkFundamentalCycles()
-        c.SetInputConnection(w.GetOutputPort())
-        both.append(c)
-    p = vtkCyclePairing()
-    p.SetInputConnection(0, reader.GetOutputPort())
-    p.SetCyclesConnection(both[0].GetOutputPort(0))
-    p.SetSecondCyclesConnection(both[1].GetOutputPort(0))
-    p.Update()
-    return p.GetOutput()
+    if aware_basis:
+        return nearer_shortest(f.GetOutputPort()).GetOutput()
+    return merged(reader.GetOutputPort(), min_max_sets(f.GetOutputPort())).GetOutput()
 
 
 check(allsteps.GetEstimator() == vtkCurvatureFrame().GetEstimator() and
@@ -161,28 +117,28 @@ for estimator, smoothing, alignment in (
         (vtkCurvatureCycles.NORMAL_COVARIANCE, vtkCurvatureCycles.LAPLACIAN, 0.3),
         (vtkCurvatureCycles.CURVATURE_TENSOR, vtkCurvatureCycles.GLOBALLY_OPTIMAL, 0.3),
         (vtkCurvatureCycles.NORMAL_COVARIANCE, vtkCurvatureCycles.GLOBALLY_OPTIMAL, 0.7)):
-    for nearer_shortest in (False, True):
+    for aware_basis in (False, True):
         one = vtkCurvatureCycles()
         one.SetInputConnection(reader.GetOutputPort())
         one.SetEstimator(estimator)
         one.SetFieldSmoothing(smoothing)
         one.SetFieldAlignment(alignment)
-        if nearer_shortest:
+        if aware_basis:
             one.SetWeightingToNearerAngle()
             one.SetSecondSetToNone()
             one.PairOff()
             one.SetBasisMethodToShortest()
         one.Update()
-        got, want = one.GetOutput(), separate(estimator, smoothing, alignment, nearer_shortest)
+        got, want = one.GetOutput(), separate(estimator, smoothing, alignment, aware_basis)
         what = "Estimator %d, FieldSmoothing %d, FieldAlignment %g, %s" % (
             estimator, smoothing, alignment,
-            "Nearer + Shortest" if nearer_shortest else "min + max merge")
+            "Nearer + Shortest" if aware_basis else "min + max merge")
         check(got.GetNumberOfCells() == 6 and cycles_of(got) == cycles_of(want),
               "%s: the separate filters' cycles (%d vs %d cycles)"
               % (what, got.GetNumberOfCells(), want.GetNumberOfCells()))
         check(close(frame_values(got), frame_values(want)),
               "%s: the separate frame's directions at the cycles' points" % what)
-        if not nearer_shortest:
+        if not aware_basis:
             # The settings reach the frame: its directions differ from the default frame's.
             check(not close(frame_values(got), defaults_frame), "%s: a frame other than the "
                   "default one (the setting is not ignored)" % what)
@@ -223,5 +179,4 @@ printed = str(allsteps)
 for line in ("Estimator: CurvatureTensor", "FieldSmoothing: Laplacian", "FieldAlignment: 0.3"):
     check(line in printed, "PrintSelf prints '%s'" % line)
 
-print("TestCurvatureCyclesFilter.py: %d failures" % len(failures))
-sys.exit(1 if failures else 0)
+sys.exit(check.result())

@@ -29,11 +29,10 @@ from checker import Checker
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkSMPTools
-from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-from curvaturecycles import (vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkCyclePairing,
-                             vtkFundamentalCycles, vtkOFFReader)
+from curvaturecycles import vtkCurvatureFrame, vtkFundamentalCycles, vtkOFFReader
+from cycle_pipelines import merged, min_max_sets
 
 DATA = os.environ["CURVATURECYCLES_DATA"]
 CLI = os.environ["CURVATURECYCLES_CLI"]
@@ -105,20 +104,9 @@ def pipeline(surface):
     """Fingerprints of every output of the Sec. 3-5 pipeline on one surface."""
     frame = vtkCurvatureFrame()
     frame.SetInputData(surface)
-    sets, weight_ports = [], []
-    for direction in ("Minimum", "Maximum"):
-        weights = vtkCurvatureEdgeWeights()
-        weights.SetInputConnection(frame.GetOutputPort())
-        getattr(weights, "SetDirectionTo" + direction)()
-        cycles = vtkFundamentalCycles()
-        cycles.SetInputConnection(weights.GetOutputPort())
-        sets.append(cycles)
-        weight_ports.append(weights.GetOutputPort())
-    merge = vtkCyclePairing()
-    merge.SetInputData(0, surface)
-    merge.SetInputConnection(1, sets[0].GetOutputPort(0))
-    merge.SetInputConnection(2, sets[1].GetOutputPort(0))
-    merge.Update()
+    sets = min_max_sets(frame.GetOutputPort())
+    weight_ports = [s.GetInputConnection(0, 0) for s in sets]
+    merge = merged(surface, sets)
     outputs = [frame.GetOutput()] + [s.GetOutput(p) for s in sets for p in (0, 1)]
     outputs += [merge.GetOutput(p) for p in range(merge.GetNumberOfOutputPorts())]
     check(sets[0].GetOutput(0).GetNumberOfCells() > 0, "pipeline produced cycles")
