@@ -86,7 +86,9 @@ private:
     {
       CurvatureFrameOptions frame = this->Options.Frame;
       frame.For = SMPFor;
-      this->Frame = ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame);
+      // The prepared half-edge mesh serves the cross field too (no second BuildSurfaceMesh).
+      this->Frame =
+        ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame, &this->Prepared.Surface.Mesh);
       AppendStageTimes(this->Times, this->Frame.Times);
       const size_t stage = this->Times.size() - this->Frame.Times.size(); // StageNames::Frame
       StageClock clock;
@@ -311,16 +313,17 @@ CycleSet SecondSet(const PreparedInput& prepared, const ChainOptions& o,
 /**
  * The first set as --curvature makes it (CombinedBasis.h): the nearer-metric shortest basis
  * as ComputeCycleBasis gives it (its tree and roles for the decomposition, its report),
- * with the cycles replaced by the combined selection's; `choices` gets the guard's choice
+ * with the cycles replaced by the combined selection's, which reuses that basis instead of
+ * computing it again; `choices` gets the guard's choice
  * per component, `sources` each cycle's pool.
  */
 CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
-  const std::vector<double>& treeWeights, const std::vector<double>& metric,
-  const FundamentalCycleOptions& cycles, FieldWeights& fields, CycleBasisReport& report,
-  std::vector<int>& choices, std::vector<int>& sources)
+  const std::vector<double>& metric, const FundamentalCycleOptions& cycles, FieldWeights& fields,
+  CycleBasisReport& report, std::vector<int>& choices, std::vector<int>& sources)
 {
   const SurfaceMesh& mesh = prepared.Surface.Mesh;
-  CycleSet set = ComputeCycleBasis(mesh, treeWeights, metric, cycles, o.Basis, report);
+  ShortestBasisResult curved; // the nearer-metric basis, computed once for both
+  CycleSet set = ComputeShortestCycleBasis(mesh, metric, cycles, o.Basis, report, curved);
   if (!report.Error.empty() || report.Aborted)
   {
     return set;
@@ -331,7 +334,7 @@ CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
   co.Shortest.Tighten = cycles.Tighten;
   co.Shortest.WiderTightening = cycles.WiderTightening;
   co.Shortest.For = cycles.For;
-  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co);
+  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co, curved);
   if (!combined.Error.empty() || combined.Aborted)
   {
     report.Error = combined.Error;
@@ -483,9 +486,8 @@ CycleSet FirstSet(const PreparedInput& prepared, const ChainOptions& o,
 {
   StageClock basisClock;
   const CycleSet first = UsesCombinedSelection(o)
-    ? CombinedFirstSet(prepared, o, weights.Tree,
-        MetricWeights(prepared, o.Weighting, weights.Sides), cycles, fields, report,
-        combined.Choices, combined.Sources)
+    ? CombinedFirstSet(prepared, o, MetricWeights(prepared, o.Weighting, weights.Sides), cycles,
+        fields, report, combined.Choices, combined.Sources)
     : ComputeCycleBasis(prepared.Surface.Mesh, weights.Tree,
         MetricWeights(prepared, o.Weighting, weights.Sides), cycles, o.Basis, report);
   if (first.Times.empty())
