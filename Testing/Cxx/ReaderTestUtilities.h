@@ -2,8 +2,8 @@
 /**
  * @file ReaderTestUtilities.h
  * @brief Helpers of the reader tests: write a text file, run a reader and capture its one
- * error, compare two surfaces point by point and polygon by polygon, a mesh of mixed
- * polygon sizes.
+ * error and the text after its file name, compare two surfaces point by point and polygon
+ * by polygon, a mesh of mixed polygon sizes.
  */
 #ifndef ReaderTestUtilities_h
 #define ReaderTestUtilities_h
@@ -114,6 +114,18 @@ inline std::string CompareSurfaces(vtkPolyData* a, vtkPolyData* b, bool asFloat 
     }
   }
   return "";
+}
+
+/** The text after "file:" of a reader's error ("LINE: message"), trailing blanks cut. */
+inline std::string AfterFileName(const std::string& message, const std::string& path)
+{
+  const auto at = message.find(path + ":");
+  std::string rest = at == std::string::npos ? message : message.substr(at + path.size() + 1);
+  while (!rest.empty() && (rest.back() == '\n' || rest.back() == ' '))
+  {
+    rest.pop_back();
+  }
+  return rest;
 }
 
 /** A 12 x 12 grid of triangles and quads closed by a 12-gon (fan-free n-gons), its z

@@ -54,18 +54,6 @@ ReadResult Read(const std::string& path)
     maxSize, out };
 }
 
-/** The text after "file:" of the reader's error ("LINE: message"). */
-std::string AfterFileName(const std::string& message, const std::string& path)
-{
-  const auto at = message.find(path + ":");
-  std::string rest = at == std::string::npos ? message : message.substr(at + path.size() + 1);
-  while (!rest.empty() && (rest.back() == '\n' || rest.back() == ' '))
-  {
-    rest.pop_back();
-  }
-  return rest;
-}
-
 const char* Cube = "8 6 12\n"
                    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";

@@ -53,18 +53,6 @@ std::string ReadBytes(const std::string& path)
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-/** The text after "file:" of a reader's error. */
-std::string AfterFileName(const std::string& message, const std::string& path)
-{
-  const auto at = message.find(path + ":");
-  std::string rest = at == std::string::npos ? message : message.substr(at + path.size() + 1);
-  while (!rest.empty() && (rest.back() == '\n' || rest.back() == ' '))
-  {
-    rest.pop_back();
-  }
-  return rest;
-}
-
 vtkSmartPointer<vtkPolyData> ReadOff(const char* name)
 {
   vtkNew<vtkOFFReader> reader;
