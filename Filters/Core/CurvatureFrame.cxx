@@ -981,14 +981,6 @@ void ApplyCrossField(Work& w, CurvatureField& out, const SurfaceMesh* given)
 
 } // namespace
 
-void SerialFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  if (n > 0)
-  {
-    body(0, n);
-  }
-}
-
 VertexFaces BuildVertexFaces(const PolygonSoup& soup)
 {
   const Id np = soup.NumberOfPoints();
