@@ -409,6 +409,26 @@ bench::BenchMesh TimingMesh(const std::string& name)
   return bench::MakeBenchMesh(name);
 }
 
+/** ComputeCrossField's inputs for a timing mesh: its half-edge mesh and raw (unsmoothed) tensor. */
+struct FieldInputs
+{
+  bench::BenchMesh Bench;
+  SurfaceMesh Mesh;
+  CurvatureField Tensor;
+};
+
+FieldInputs PrepareFieldInputs(const std::string& name)
+{
+  FieldInputs in;
+  in.Bench = TimingMesh(name);
+  in.Mesh = BuildSurfaceMesh(in.Bench.Soup);
+  CurvatureFrameOptions raw;
+  raw.SmoothingIterations = 0;
+  raw.For = SMPFor;
+  in.Tensor = ComputeCurvatureFrame(in.Bench.Soup, raw);
+  return in;
+}
+
 std::string SolverName(CrossFieldOptions::SolverType s)
 {
   switch (s)
@@ -424,12 +444,10 @@ std::string SolverName(CrossFieldOptions::SolverType s)
 
 void TimingTable(const std::string& name, bool cholesky, double alignment, bool jacobi)
 {
-  const bench::BenchMesh b = TimingMesh(name);
-  const SurfaceMesh mesh = BuildSurfaceMesh(b.Soup);
-  CurvatureFrameOptions raw;
-  raw.SmoothingIterations = 0;
-  raw.For = SMPFor;
-  const CurvatureField tensor = ComputeCurvatureFrame(b.Soup, raw);
+  const FieldInputs in = PrepareFieldInputs(name);
+  const bench::BenchMesh& b = in.Bench;
+  const SurfaceMesh& mesh = in.Mesh;
+  const CurvatureField& tensor = in.Tensor;
   std::printf("\n%s: %d faces, %d points, genus %d; ComputeCrossField at FieldAlignment %.2f "
               "(after BuildSurfaceMesh and the raw CurvatureFrame), first run and best of 3:\n\n"
               "| solver | threads | first wall ms | first CPU ms | best wall ms | best CPU ms | "
@@ -498,12 +516,10 @@ void LineDeviation(const std::vector<double>& a, const std::vector<double>& b,
 /** SolverTolerance against the field's quality: the default 1e-5 and looser ones. */
 void ToleranceTable(const std::string& name, double alignment)
 {
-  const bench::BenchMesh b = TimingMesh(name);
-  const SurfaceMesh mesh = BuildSurfaceMesh(b.Soup);
-  CurvatureFrameOptions raw;
-  raw.SmoothingIterations = 0;
-  raw.For = SMPFor;
-  const CurvatureField tensor = ComputeCurvatureFrame(b.Soup, raw);
+  const FieldInputs in = PrepareFieldInputs(name);
+  const bench::BenchMesh& b = in.Bench;
+  const SurfaceMesh& mesh = in.Mesh;
+  const CurvatureField& tensor = in.Tensor;
   CrossFieldOptions o;
   o.For = SMPFor;
   o.FieldAlignment = alignment;
