@@ -112,10 +112,10 @@ Walks WalksOf(vtkPolyData* cycles)
   return walks;
 }
 
-Walks WalksOf(const ShortestBasisResult& basis)
+Walks WalksOf(const std::vector<Cycle>& cycles)
 {
   Walks walks;
-  for (const Cycle& c : basis.Cycles)
+  for (const Cycle& c : cycles)
   {
     walks.push_back(c.Vertices);
   }
@@ -222,11 +222,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.RootsPerCycle = RootsPerCycle;
     co.Exchange = Exchange;
     const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
-    Walks walks;
-    for (const Cycle& c : combined.Cycles)
-    {
-      walks.push_back(c.Vertices);
-    }
+    const Walks walks = WalksOf(combined.Cycles);
     std::string note;
     for (const CombinedBasisComponent& c : combined.Components)
     {
@@ -247,11 +243,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.Exchange = true;
     co.RouteBound = true;
     const CombinedBasisResult floor = ComputeCombinedBasis(mesh, reference, w, co);
-    Walks walks;
-    for (const Cycle& c : floor.Cycles)
-    {
-      walks.push_back(c.Vertices);
-    }
+    const Walks walks = WalksOf(floor.Cycles);
     // The set's angle is a ratio over all its components: at least the least bound.
     double bound = std::numeric_limits<double>::infinity();
     for (const CombinedBasisComponent& c : floor.Components)
@@ -298,8 +290,8 @@ void Measure(const std::string& name, vtkPolyData* input)
   ShortestBasisOptions exact;
   exact.Tolerance = 0.0;
   const ShortestBasisResult euclid = ComputeShortestBasis(mesh, {}, exact);
-  const double shortest = TotalLength(soup.Points, WalksOf(euclid));
-  Row(name, "-", "shortest", soup.Points, reference, WalksOf(euclid), shortest, generators);
+  const double shortest = TotalLength(soup.Points, WalksOf(euclid.Cycles));
+  Row(name, "-", "shortest", soup.Points, reference, WalksOf(euclid.Cycles), shortest, generators);
   if (!Quick)
   {
     Row(name, "-", "default", soup.Points, reference,
@@ -334,7 +326,8 @@ void Measure(const std::string& name, vtkPolyData* input)
       w[e] = NearerEdgeWeight(soup.Points, frame, mesh.EdgeVertices[e][0], mesh.EdgeVertices[e][1]);
     }
     const ShortestBasisResult nearer = ComputeShortestBasis(mesh, w, exact);
-    Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer), shortest, generators);
+    Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer.Cycles), shortest,
+      generators);
     MeasureCombined(name, fieldName, mesh, frame, w, soup.Points, reference, shortest, generators);
     if (Quick)
     {
@@ -343,7 +336,8 @@ void Measure(const std::string& name, vtkPolyData* input)
     // The same set as the command line makes it (--weights nearer --basis shortest): the
     // chain's weights are NearerSideWeights of its own frame, so the totals must agree.
     const Walks cli = WalksOf(RunSet(input, field, "nearer-cli").Result);
-    const double a = TotalLength(soup.Points, WalksOf(nearer)), b = TotalLength(soup.Points, cli);
+    const double a = TotalLength(soup.Points, WalksOf(nearer.Cycles)),
+                 b = TotalLength(soup.Points, cli);
     Check(std::abs(a - b) <= 1e-9 * a,
       name + " " + fieldName + ": --weights nearer --basis shortest length against the core's",
       b - a);
