@@ -19,7 +19,6 @@ bit 2), so its direction weights are all hubs.
 """
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -33,16 +32,9 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 from curvaturecycles import vtkCurvatureEdgeWeights, vtkCurvatureFrame, vtkOFFReader
 
 from checker import Checker  # noqa: E402
+from cli_run import DATA, TMP, run  # noqa: E402
 
-CLI = os.environ["CURVATURECYCLES_CLI"]
-DATA = os.environ["CURVATURECYCLES_DATA"]
-TMP = os.environ.get("CURVATURECYCLES_TMP", ".")
 check = Checker("TestCrossFieldCommandLine.py")  # the tests' one checker (checker.py)
-
-
-def run(*args):
-    p = subprocess.run([CLI] + list(args), capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
 
 
 def read(path):

@@ -14,7 +14,6 @@ data); bad values of the new flags are refused with exit status 1.
 import json
 import math
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -22,16 +21,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from checker import Checker  # noqa: E402
+from cli_run import DATA, TMP, run  # noqa: E402
 
-CLI = os.environ["CURVATURECYCLES_CLI"]
-DATA = os.environ["CURVATURECYCLES_DATA"]
-TMP = os.environ.get("CURVATURECYCLES_TMP", ".")
 check = Checker("TestCurvatureCommandLine.py")  # the tests' one checker (checker.py)
-
-
-def run(*args):
-    p = subprocess.run([CLI] + list(args), capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
 
 
 def angles_from_file(path):

@@ -5,10 +5,10 @@ GenusAfter, RemovedLoops) and computes the cycles on it; --cut FILE writes one d
 component; bad values are refused with exit status 1."""
 import json
 import os
-import subprocess
 import sys
 
 from checker import Checker
+from cli_run import DATA, TMP, run
 from surface_topology import topology
 
 from curvaturecycles import vtkOFFReader, vtkSurfacePLYReader
@@ -18,14 +18,6 @@ from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
-CLI = os.environ["CURVATURECYCLES_CLI"]
-DATA = os.environ["CURVATURECYCLES_DATA"]
-TMP = os.environ.get("CURVATURECYCLES_TMP", "/tmp")
-
-
-def run(*args):
-    p = subprocess.run([CLI] + list(args), capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
 
 
 def read(path):
