@@ -31,7 +31,7 @@
 #define curvaturecycles_ConnectionMultigrid_h
 
 #include "CoreTypes.h"
-#include "CurvatureFrame.h" // ParallelFor
+#include "ParallelFor.h"
 
 #include <complex>
 #include <memory>
