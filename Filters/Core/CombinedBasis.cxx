@@ -535,19 +535,22 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
   const BasisMetric euclidCost = ComputeBasisMetric(mesh, {}, options.Shortest.WeightEpsilon);
   const BasisMetric curvedCost =
     ComputeBasisMetric(mesh, curvatureWeights, options.Shortest.WeightEpsilon);
-  const ShortestBasisSeed seed = BuildShortestBasisSeed(mesh, euclidCost.Cost);
-  if (!seed.Annotation.Error.empty())
+  // The annotation of the Euclidean basis' own seed (its tree and generators, what
+  // BuildShortestBasisSeed(mesh, euclidCost.Cost) gives), not a second seed.
+  const HomologyAnnotation annotation =
+    BuildHomologyAnnotation(mesh, euclid.Tree, euclid.Generators);
+  if (!annotation.Error.empty())
   {
-    out.Error = seed.Annotation.Error;
+    out.Error = annotation.Error;
     return out;
   }
-  const SigmaSearch euclidSearch(mesh, euclidCost.Cost, seed.Annotation);
-  const SigmaSearch curvedSearch(mesh, curvedCost.Cost, seed.Annotation);
+  const SigmaSearch euclidSearch(mesh, euclidCost.Cost, annotation, options.Shortest.For);
+  const SigmaSearch curvedSearch(mesh, curvedCost.Cost, annotation, options.Shortest.For);
 
   for (const ShortestBasisComponent& sc : euclid.Components)
   {
     const Id c = sc.Component;
-    const int bits = seed.Annotation.Generators[c];
+    const int bits = annotation.Generators[c];
     if (bits == 0)
     {
       continue;
@@ -560,11 +563,11 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
     const double ratio = std::max(1.0, options.MaxLengthRatio);
     std::vector<PoolItem> pool;
     std::vector<std::vector<Word>> classes;
-    AddPool(mesh, frame, seed.Annotation, euclidSearch, euclid, 0, c, roots,
+    AddPool(mesh, frame, annotation, euclidSearch, euclid, 0, c, roots,
       std::vector<double>(roots.size(), ratio * LongestIn(euclid, c)), options.Shortest.For,
       options.AngleWeight, pool, classes);
     const size_t curvedFirst = pool.size(); // the curvature basis' own cycles come first
-    AddPool(mesh, frame, seed.Annotation, curvedSearch, curved, 1, c, roots,
+    AddPool(mesh, frame, annotation, curvedSearch, curved, 1, c, roots,
       std::vector<double>(roots.size(), ratio * LongestIn(curved, c)), options.Shortest.For,
       options.AngleWeight, pool, classes);
     std::vector<ScoredCandidate> keys;

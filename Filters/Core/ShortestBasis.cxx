@@ -906,7 +906,7 @@ ShortestBasisResult ComputeShortestBasisWithCosts(const SurfaceMesh& mesh,
     result.BasisOptimal = false;
     return result;
   }
-  const SigmaSearch search(mesh, costs, seed.Annotation);
+  const SigmaSearch search(mesh, costs, seed.Annotation, options.For);
   std::vector<BitMatrix> forms;
   CutGraphDecomposition cut;
   if (options.Roots == ShortestBasisRoots::BasisCycles)

@@ -251,31 +251,95 @@ struct SigmaSearch::Scratch
   }
 };
 
-SigmaSearch::SigmaSearch(
-  const SurfaceMesh& mesh, const std::vector<double>& cost, const HomologyAnnotation& annotation)
+SigmaSearch::SigmaSearch(const SurfaceMesh& mesh, const std::vector<double>& cost,
+  const HomologyAnnotation& annotation, const ParallelFor& pfor)
   : MeshRef(mesh)
   , CostRef(cost)
   , AnnotationRef(annotation)
 {
-  // Arcs in the rotation of each vertex of a valid component, contiguous per vertex.
+  // Arcs in the rotation of each vertex of a valid component, contiguous per vertex. A
+  // vertex's rotation visits its outgoing half-edges (boundaries have virtual faces), so
+  // their count, one pass over the half-edges, places each vertex's arcs; the rotations
+  // then fill their slices through pfor (and fault the fresh pages in on both cores).
   const Id nv = mesh.NumberOfPoints;
-  this->ArcStart.assign(static_cast<size_t>(nv) + 1, 0);
-  this->Arcs.reserve(mesh.NumberOfHalfEdges());
-  for (Id v = 0; v < nv; ++v)
+  auto valid = [&](Id v)
   {
     const Id c = mesh.VertexComponent[v];
-    if (c != NoId && mesh.Components[c].Valid())
+    return c != NoId && mesh.Components[c].Valid();
+  };
+  this->ArcStart.assign(static_cast<size_t>(nv) + 1, 0);
+  for (Id h = 0; h < mesh.NumberOfHalfEdges(); ++h)
+  {
+    const Id v = mesh.Origin(h);
+    if (valid(v))
     {
+      ++this->ArcStart[v + 1];
+    }
+  }
+  for (Id v = 0; v < nv; ++v)
+  {
+    this->ArcStart[v + 1] += this->ArcStart[v];
+  }
+  this->Arcs.reset(new Arc[static_cast<size_t>(this->ArcStart[nv])]);
+  std::atomic<bool> mismatch{ false };
+  auto fill = [&](Id begin, Id end)
+  {
+    for (Id v = begin; v < end; ++v)
+    {
+      if (!valid(v))
+      {
+        continue;
+      }
       const Id h0 = mesh.VertexHalfEdge[v];
-      Id h = h0;
+      Id h = h0, i = this->ArcStart[v];
       do
       {
+        if (i == this->ArcStart[v + 1])
+        {
+          mismatch = true; // a rotation longer than the vertex's half-edges: not manifold
+          return;
+        }
         const Id e = mesh.HalfEdgeEdge[h];
-        this->Arcs.push_back({ mesh.Target(h), e, cost[e], annotation.First[e] });
+        this->Arcs[i++] = { mesh.Target(h), e, cost[e], annotation.First[e] };
         h = mesh.RotateCcw(h);
       } while (h != h0);
+      if (i != this->ArcStart[v + 1])
+      {
+        mismatch = true;
+      }
     }
-    this->ArcStart[v + 1] = static_cast<Id>(this->Arcs.size());
+  };
+  if (pfor)
+  {
+    pfor(nv, fill);
+  }
+  else
+  {
+    fill(0, nv);
+  }
+  if (mismatch)
+  {
+    // Not reached on valid components (manifold, closed by virtual faces); kept so that the
+    // arcs are the rotations whatever the half-edge counts say.
+    std::vector<Arc> arcs;
+    for (Id v = 0; v < nv; ++v)
+    {
+      this->ArcStart[v] = static_cast<Id>(arcs.size());
+      if (valid(v))
+      {
+        const Id h0 = mesh.VertexHalfEdge[v];
+        Id h = h0;
+        do
+        {
+          const Id e = mesh.HalfEdgeEdge[h];
+          arcs.push_back({ mesh.Target(h), e, cost[e], annotation.First[e] });
+          h = mesh.RotateCcw(h);
+        } while (h != h0);
+      }
+    }
+    this->ArcStart[nv] = static_cast<Id>(arcs.size());
+    this->Arcs.reset(new Arc[arcs.size()]);
+    std::copy(arcs.begin(), arcs.end(), this->Arcs.get());
   }
 }
 

@@ -108,8 +108,9 @@ struct SigmaCandidates
 class SigmaSearch
 {
 public:
-  SigmaSearch(
-    const SurfaceMesh& mesh, const std::vector<double>& cost, const HomologyAnnotation& annotation);
+  /** pfor (serial when empty) builds the adjacency; the searches are the same either way. */
+  SigmaSearch(const SurfaceMesh& mesh, const std::vector<double>& cost,
+    const HomologyAnnotation& annotation, const ParallelFor& pfor = ParallelFor());
   ~SigmaSearch();
   SigmaSearch(const SigmaSearch&) = delete;
   SigmaSearch& operator=(const SigmaSearch&) = delete;
@@ -172,7 +173,7 @@ private:
   const std::vector<double>& CostRef;
   const HomologyAnnotation& AnnotationRef;
   std::vector<Id> ArcStart;
-  std::vector<Arc> Arcs;
+  std::unique_ptr<Arc[]> Arcs; ///< ArcStart[nv] of them, not value-initialized
   mutable std::mutex PoolMutex;
   mutable std::vector<std::unique_ptr<Scratch>> Pool;
   mutable std::atomic<long long> Settled{ 0 };

@@ -452,6 +452,57 @@ void CheckCandidateStream(Checker& check)
   }
 }
 
+/** The same searches, sample by sample, whether the adjacency was built serially or through
+ * a ParallelFor with other partitions (the arcs of each vertex are its rotation either way):
+ * the candidate streams from every vertex, walks and nets of every test mesh (bounded and
+ * multi-component ones among them). */
+void CheckParallelAdjacency(Checker& check)
+{
+  for (const TestMesh& t : ValidTestMeshes())
+  {
+    const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
+    const std::vector<double> cost = ComputeBasisMetric(m, {}, 0.1).Cost;
+    const ShortestBasisSeed seed = BuildShortestBasisSeed(m, cost);
+    const SigmaSearch serial(m, cost, seed.Annotation);
+    bool same = true;
+    for (const ParallelFor& pfor : { ParallelFor(ReverseSingles), ParallelFor(TwoThreads) })
+    {
+      const SigmaSearch built(m, cost, seed.Annotation, pfor);
+      for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
+      {
+        std::vector<Id> roots;
+        for (Id v = 0; v < m.NumberOfPoints; ++v)
+        {
+          if (m.VertexComponent[v] == c)
+          {
+            roots.push_back(v);
+          }
+        }
+        if (roots.empty() || !m.Components[c].Valid())
+        {
+          continue;
+        }
+        const SigmaCandidates a = serial.Collect(roots, 1e30, false, nullptr);
+        const SigmaCandidates b = built.Collect(roots, 1e30, false, nullptr);
+        same = same && a.Classes == b.Classes && a.Items.size() == b.Items.size();
+        for (size_t i = 0; same && i < a.Items.size(); ++i)
+        {
+          same = !(a.Items[i] < b.Items[i]) && !(b.Items[i] < a.Items[i]);
+        }
+        for (size_t i = 0; same && i < a.Items.size(); i += 1 + a.Items.size() / 16)
+        {
+          const Cycle x = serial.Walk(a.Items[i].Root, a.Items[i].Edge);
+          const Cycle y = built.Walk(a.Items[i].Root, a.Items[i].Edge);
+          same = x.Vertices == y.Vertices && x.Edges == y.Edges;
+        }
+        same = same && serial.Net(c, 0.5) == built.Net(c, 0.5);
+      }
+    }
+    check(
+      same, t.Name + ": searches are the same with the adjacency built serially or in parallel");
+  }
+}
+
 void CheckBadInput(Checker& check)
 {
   const SurfaceMesh m = BuildSurfaceMesh(Torus(8, 6, true));
@@ -537,6 +588,7 @@ int main()
     CheckMesh(check, name, g.Soup, seed++);
   }
   CheckCandidateStream(check);
+  CheckParallelAdjacency(check);
   CheckBadInput(check);
   CheckProgress(check);
   return check.Result("TestShortestBasis");
