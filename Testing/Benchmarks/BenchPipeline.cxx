@@ -18,6 +18,7 @@
 //            above that K of its 2g+1 iterations are timed and scaled; default 100),
 //            --cli PATH (default: the build's curvature-cycles; "none" skips it),
 //            --workdir DIR (default /tmp/curvaturecycles-bench, for the mesh file)
+#include "BenchCommon.h"
 #include "BenchMeshes.h"
 #include "MeshFiles.h"
 
@@ -64,14 +65,6 @@ using namespace curvaturecycles::bench;
 namespace
 {
 
-/** CPU time of the whole process (all threads), in ms. */
-double ProcessCpuMs()
-{
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 /** CPU ms of the last Ms() call on this thread: on a shared machine the wall time of a serial
  * stage is its CPU time plus the time other processes held the core. */
 thread_local double LastCpuMs = 0.0;
@@ -86,13 +79,6 @@ double Ms(F&& f)
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   LastCpuMs = ProcessCpuMs() - c0;
   return wall;
-}
-
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType begin, vtkIdType end)
-    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
 }
 
 /** Peak resident memory of this process in MiB (VmHWM). */
@@ -656,41 +642,17 @@ int main(int argc, char* argv[])
   int repeat = 0, paperLimit = 100;
   bool smoke = false;
   std::string cli = CURVATURECYCLES_CLI_PATH, workdir = "/tmp/curvaturecycles-bench";
-  for (int i = 1; i < argc; ++i)
+  CommandLine args("BenchPipeline [--smoke] [--mesh NAME]... [--repeat N] "
+                   "[--paper-iterations K] [--cli PATH|none] [--workdir DIR]");
+  args.Flag("--smoke", smoke);
+  args.Texts("--mesh", meshes);
+  args.Int("--repeat", repeat);
+  args.Int("--paper-iterations", paperLimit);
+  args.Text("--cli", cli);
+  args.Text("--workdir", workdir);
+  if (!args.Parse(argc, argv))
   {
-    const std::string a = argv[i];
-    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--smoke")
-    {
-      smoke = true;
-    }
-    else if (a == "--mesh")
-    {
-      meshes.push_back(next());
-    }
-    else if (a == "--repeat")
-    {
-      repeat = std::atoi(next().c_str());
-    }
-    else if (a == "--paper-iterations")
-    {
-      paperLimit = std::atoi(next().c_str());
-    }
-    else if (a == "--cli")
-    {
-      cli = next();
-    }
-    else if (a == "--workdir")
-    {
-      workdir = next();
-    }
-    else
-    {
-      std::fprintf(stderr,
-        "usage: BenchPipeline [--smoke] [--mesh NAME]... [--repeat N] "
-        "[--paper-iterations K] [--cli PATH|none] [--workdir DIR]\n");
-      return 2;
-    }
+    return 2;
   }
   if (smoke)
   {

@@ -27,6 +27,7 @@
 //                          searches (tree-cotree, loop, central loop), no search
 //            --one-thread  skip the 2-thread runs (and their determinism check): "-" in
 //                          the 2-thread columns; for the largest meshes on a loaded machine
+#include "BenchCommon.h"
 #include "BenchMeshes.h"
 
 #include "CurvatureFrame.h"
@@ -53,7 +54,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -67,20 +67,6 @@ using namespace curvaturecycles::bench;
 
 namespace
 {
-
-double CpuMs()
-{
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType begin, vtkIdType end)
-    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
-}
 
 bool EndsWith(const std::string& s, const std::string& tail)
 {
@@ -158,12 +144,12 @@ Run Solve(const SurfaceMesh& mesh, ShortestBasisOptions o, int threads, int repe
   for (int r = 0; r < std::max(1, repeat); ++r)
   {
     Run run;
-    const double c0 = CpuMs();
+    const double c0 = ProcessCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     run.Result = ComputeShortestBasis(mesh, weights, o);
     run.Ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    run.CpuMs = CpuMs() - c0;
+    run.CpuMs = ProcessCpuMs() - c0;
     if (r == 0 || run.Ms < best.Ms)
     {
       best = std::move(run);
@@ -540,29 +526,16 @@ int main(int argc, char* argv[])
   int repeat = 1;
   bool smoke = false, strategies = true, weighted = true, allStrategies = false, rootSets = false;
   int threads = 2;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--smoke")
+  CommandLine args("BenchShortestBasis [--smoke] [--mesh NAME]... [--set tuning|held-out] "
+                   "[--data DIR] [--tolerance EPS]... [--no-strategies] [--all-strategies] "
+                   "[--no-weights] [--repeat N] [--one-thread] [--root-sets]");
+  args.Flag("--smoke", smoke);
+  args.Texts("--mesh", meshes);
+  args.Text("--data", data);
+  args.Numbers("--tolerance", tolerances);
+  args.With("--set",
+    [&meshes](const std::string& set)
     {
-      smoke = true;
-    }
-    else if (a == "--mesh")
-    {
-      meshes.push_back(next());
-    }
-    else if (a == "--data")
-    {
-      data = next();
-    }
-    else if (a == "--tolerance")
-    {
-      tolerances.push_back(std::atof(next().c_str()));
-    }
-    else if (a == "--set")
-    {
-      const std::string set = next();
       for (const testing::MeshCase& c : testing::MeshCatalog())
       {
         if ((set == "tuning") == (c.Set == testing::MeshSet::Tuning))
@@ -570,39 +543,16 @@ int main(int argc, char* argv[])
           meshes.push_back(c.Name);
         }
       }
-    }
-    else if (a == "--no-strategies")
-    {
-      strategies = false;
-    }
-    else if (a == "--root-sets")
-    {
-      rootSets = true;
-    }
-    else if (a == "--one-thread")
-    {
-      threads = 1;
-    }
-    else if (a == "--all-strategies")
-    {
-      allStrategies = true;
-    }
-    else if (a == "--no-weights")
-    {
-      weighted = false;
-    }
-    else if (a == "--repeat")
-    {
-      repeat = std::atoi(next().c_str());
-    }
-    else
-    {
-      std::fprintf(stderr,
-        "usage: BenchShortestBasis [--smoke] [--mesh NAME]... [--set tuning|held-out] [--data DIR] "
-        "[--tolerance EPS]... [--no-strategies] [--all-strategies] [--no-weights] [--repeat N] "
-        "[--one-thread] [--root-sets]\n");
-      return 2;
-    }
+    });
+  args.Flag("--no-strategies", strategies, false);
+  args.Flag("--root-sets", rootSets);
+  args.On("--one-thread", [&threads]() { threads = 1; });
+  args.Flag("--all-strategies", allStrategies);
+  args.Flag("--no-weights", weighted, false);
+  args.Int("--repeat", repeat);
+  if (!args.Parse(argc, argv))
+  {
+    return 2;
   }
   if (smoke)
   {

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file BenchCommon.h
+ * @brief What the benchmark programs share: process CPU time, vtkSMPTools as the core's
+ * ParallelFor, and a table-driven command line.
+ *
+ * Header-only, for the programs of Testing/Benchmarks that link VTK::CommonCore (the
+ * module's own SMPFor, vtkCurvatureCyclesConversion.h, is not installed with it). The
+ * figures of README.md report CPU seconds beside wall times, as the shared machine needs.
+ */
+#ifndef curvaturecycles_BenchCommon_h
+#define curvaturecycles_BenchCommon_h
+
+#include "CoreTypes.h"
+
+#include <vtkSMPTools.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace curvaturecycles
+{
+namespace bench
+{
+
+/** CPU time of the whole process (all threads), in ms. */
+inline double ProcessCpuMs()
+{
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/** vtkSMPTools::For as a core ParallelFor (ParallelFor.h). */
+inline void SMPFor(Id n, const std::function<void(Id, Id)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&body](vtkIdType begin, vtkIdType end)
+    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
+}
+
+/**
+ * A benchmark's command line as a table: each option bound to what it sets. An option that
+ * takes a value reads the next argument (the empty string when there is none, so a number
+ * reads as 0); anything not in the table prints the usage line and fails Parse.
+ */
+class CommandLine
+{
+public:
+  explicit CommandLine(std::string usage)
+    : Usage(std::move(usage))
+  {
+  }
+
+  /** `name` runs `action`. */
+  void On(const char* name, std::function<void()> action)
+  {
+    this->Entries.push_back({ name, false, [action](const std::string&) { action(); } });
+  }
+  /** `name VALUE` runs `action(VALUE)`. */
+  void With(const char* name, std::function<void(const std::string&)> action)
+  {
+    this->Entries.push_back({ name, true, std::move(action) });
+  }
+  /** `name` sets `target` to `value`. */
+  void Flag(const char* name, bool& target, bool value = true)
+  {
+    this->On(name, [&target, value]() { target = value; });
+  }
+  void Text(const char* name, std::string& target)
+  {
+    this->With(name, [&target](const std::string& v) { target = v; });
+  }
+  /** Repeatable: each `name VALUE` appends VALUE. */
+  void Texts(const char* name, std::vector<std::string>& target)
+  {
+    this->With(name, [&target](const std::string& v) { target.push_back(v); });
+  }
+  void Int(const char* name, int& target)
+  {
+    this->With(name, [&target](const std::string& v) { target = std::atoi(v.c_str()); });
+  }
+  /** Repeatable: each `name NUMBER` appends NUMBER. */
+  void Numbers(const char* name, std::vector<double>& target)
+  {
+    this->With(name, [&target](const std::string& v) { target.push_back(std::atof(v.c_str())); });
+  }
+
+  /** Applies argv[1..] in order; false, with the usage on stderr, at an unknown argument. */
+  bool Parse(int argc, char* argv[]) const
+  {
+    for (int i = 1; i < argc; ++i)
+    {
+      const Entry* entry = this->Find(argv[i]);
+      if (entry == nullptr)
+      {
+        std::fprintf(stderr, "usage: %s\n", this->Usage.c_str());
+        return false;
+      }
+      const std::string value = entry->TakesValue && i + 1 < argc ? argv[++i] : "";
+      entry->Apply(value);
+    }
+    return true;
+  }
+
+private:
+  struct Entry
+  {
+    std::string Name;
+    bool TakesValue;
+    std::function<void(const std::string&)> Apply;
+  };
+
+  const Entry* Find(const std::string& name) const
+  {
+    for (const Entry& e : this->Entries)
+    {
+      if (e.Name == name)
+      {
+        return &e;
+      }
+    }
+    return nullptr;
+  }
+
+  std::string Usage;
+  std::vector<Entry> Entries;
+};
+
+} // namespace bench
+} // namespace curvaturecycles
+
+#endif
