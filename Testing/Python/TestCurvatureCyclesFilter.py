@@ -30,8 +30,26 @@ def cycles_of(polydata):
 
 reader = vtkOFFReader()
 reader.SetFileName(os.path.join(os.environ["CURVATURECYCLES_DATA"], "genus3.off"))
-allsteps = vtkCurvatureCycles()
-allsteps.SetInputConnection(reader.GetOutputPort())
+
+# The curvature-aware settings: Nearer Angle weights, no second set, no pairing, the
+# shortest basis.
+NEARER_SHORTEST = ("SetWeightingToNearerAngle", "SetSecondSetToNone", "PairOff",
+                   "SetBasisMethodToShortest")
+
+
+def all_in_one(calls=(), **values):
+    """vtkCurvatureCycles on the reader's surface, with each of calls made (no argument) and
+    Set<name>(value) for each of values; not yet updated."""
+    f = vtkCurvatureCycles()
+    f.SetInputConnection(reader.GetOutputPort())
+    for name, value in values.items():
+        getattr(f, "Set" + name)(value)
+    for call in calls:
+        getattr(f, call)()
+    return f
+
+
+allsteps = all_in_one()
 allsteps.Update()
 
 frame = vtkCurvatureFrame()
@@ -56,12 +74,7 @@ check(allsteps.GetWeighting() == vtkCurvatureCycles.MINIMUM_CURVATURE and
 check(allsteps.GetBasisMethod() == vtkCurvatureCycles.TREE_COTREE and
       abs(allsteps.GetShortestBasisTolerance() - 0.05) < 1e-12,
       "defaults: the paper's tree-cotree basis, tolerance 0.05")
-aware = vtkCurvatureCycles()
-aware.SetInputConnection(reader.GetOutputPort())
-aware.SetWeightingToNearerAngle()
-aware.SetSecondSetToNone()
-aware.PairOff()
-aware.SetBasisMethodToShortest()
+aware = all_in_one(NEARER_SHORTEST)
 aware.Update()
 got, want = aware.GetOutput(), nearer_shortest(frame.GetOutputPort()).GetOutput()
 check(got.GetNumberOfCells() == 6 and cycles_of(got) == cycles_of(want),
@@ -69,9 +82,7 @@ check(got.GetNumberOfCells() == 6 and cycles_of(got) == cycles_of(want),
       (got.GetNumberOfCells(), want.GetNumberOfCells()))
 check(got.GetFieldData().GetArray("BasisBound") is not None and
       got.GetFieldData().GetArray("BasisOptimal") is not None, "BasisOptimal and BasisBound")
-merge_nearer = vtkCurvatureCycles()
-merge_nearer.SetInputConnection(reader.GetOutputPort())
-merge_nearer.SetWeightingToNearerAngle()
+merge_nearer = all_in_one(("SetWeightingToNearerAngle",))
 merge_nearer.GetExecutive().Update()
 check(merge_nearer.GetOutput().GetNumberOfCells() == 0,
       "Nearer Angle with Second Set Other Field is refused (no output)")
@@ -118,16 +129,8 @@ for estimator, smoothing, alignment in (
         (vtkCurvatureCycles.CURVATURE_TENSOR, vtkCurvatureCycles.GLOBALLY_OPTIMAL, 0.3),
         (vtkCurvatureCycles.NORMAL_COVARIANCE, vtkCurvatureCycles.GLOBALLY_OPTIMAL, 0.7)):
     for aware_basis in (False, True):
-        one = vtkCurvatureCycles()
-        one.SetInputConnection(reader.GetOutputPort())
-        one.SetEstimator(estimator)
-        one.SetFieldSmoothing(smoothing)
-        one.SetFieldAlignment(alignment)
-        if aware_basis:
-            one.SetWeightingToNearerAngle()
-            one.SetSecondSetToNone()
-            one.PairOff()
-            one.SetBasisMethodToShortest()
+        one = all_in_one(NEARER_SHORTEST if aware_basis else (), Estimator=estimator,
+                         FieldSmoothing=smoothing, FieldAlignment=alignment)
         one.Update()
         got, want = one.GetOutput(), separate(estimator, smoothing, alignment, aware_basis)
         what = "Estimator %d, FieldSmoothing %d, FieldAlignment %g, %s" % (
@@ -145,11 +148,8 @@ for estimator, smoothing, alignment in (
 # Basis Method COMBINED: what the command line's --curvature runs (the combined selection),
 # the same cycles as `curvature-cycles genus3.off --curvature --json` (count, each cycle's
 # length and edge count, sorted); refused without Nearer Angle and no second set.
-combined = vtkCurvatureCycles()
-combined.SetInputConnection(reader.GetOutputPort())
-combined.SetWeightingToNearerAngle()
-combined.SetSecondSetToNone()
-combined.SetBasisMethodToCombined()
+combined = all_in_one(("SetWeightingToNearerAngle", "SetSecondSetToNone",
+                       "SetBasisMethodToCombined"))
 combined.Update()
 cli = json.loads(subprocess.run(
     [os.environ["CURVATURECYCLES_CLI"], os.path.join(os.environ["CURVATURECYCLES_DATA"],
@@ -168,9 +168,7 @@ check(len(mine_combined) == 6 and len(mine_combined) == len(theirs_combined) and
       % (mine_combined, theirs_combined))
 check(out.GetFieldData().GetAbstractArray("CurvatureSelection") is not None,
       "Basis Method Combined: field data CurvatureSelection")
-refused = vtkCurvatureCycles()
-refused.SetInputConnection(reader.GetOutputPort())
-refused.SetBasisMethodToCombined()
+refused = all_in_one(("SetBasisMethodToCombined",))
 refused.GetExecutive().Update()
 check(refused.GetOutput().GetNumberOfCells() == 0,
       "Basis Method Combined with the min + max merge is refused (no output)")
