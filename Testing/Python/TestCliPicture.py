@@ -14,13 +14,11 @@ import subprocess
 import sys
 
 from checker import Checker
+from cli_run import CLI, DATA, TMP, read_output
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
-CLI = os.environ["CURVATURECYCLES_CLI"]
-DATA = os.environ["CURVATURECYCLES_DATA"]
-TMP = os.environ["CURVATURECYCLES_TMP"]
 # Hues (degrees) of pairs 0, 1, 2 in CategoryColor (Filters/CLI/CliRender.cxx).
 PAIR_HUES = {"blue": 205, "orange": 28, "green": 120}
 MIN_PIXELS = 100
@@ -46,10 +44,7 @@ def without_display():
 
 
 def hue_counts(png):
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    image = reader.GetOutput()
+    image = read_output(vtkPNGReader(), png)
     dims = image.GetDimensions()
     check((dims[0], dims[1]) == (800, 600), "%s is %dx%d, expected 800x600" % (png, dims[0], dims[1]))
     counts = dict.fromkeys(PAIR_HUES, 0)

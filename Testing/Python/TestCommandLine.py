@@ -2,22 +2,19 @@
 and bad input (missing file, malformed OFF, unknown option, a non-orientable component)."""
 import json
 import os
-import subprocess
 import sys
 
 from checker import Checker
+from cli_run import DATA, TMP
+from cli_run import run as cli_run
 from mesh_makers import (write_band_and_torus, write_book, write_bowtie, write_moebius_band,
                          write_seam_torus)
 
-DATA = os.environ["CURVATURECYCLES_DATA"]
-CLI = os.environ["CURVATURECYCLES_CLI"]
-TMP = os.environ["CURVATURECYCLES_TMP"]
 check = Checker("TestCommandLine.py")
 
 
 def run(*args):
-    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
-    return p.returncode, p.stdout, p.stderr
+    return cli_run(*args, timeout=120)
 
 
 EXPECTED = {"torus.off": [1], "genus3.off": [3], "eight.obj": [2], "bounded.ply": [1],
@@ -167,8 +164,7 @@ for mesh, args, pairs in ((seam, ["--merge-points", "--pair"], 1),
 
 # Issue 14, CLI honesty. Each block failed before the fix.
 def run_in(cwd, *args):
-    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120, cwd=cwd)
-    return p.returncode, p.stdout, p.stderr
+    return cli_run(*args, timeout=120, cwd=cwd)
 
 
 torus = os.path.join(DATA, "torus.off")

@@ -21,17 +21,14 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from checker import Checker  # noqa: E402
-from cli_run import DATA, TMP, run  # noqa: E402
+from cli_run import DATA, TMP, read_output, run  # noqa: E402
 
 check = Checker("TestCurvatureCommandLine.py")  # the tests' one checker (checker.py)
 
 
 def angles_from_file(path):
     """Route and edge angle of the cycles in path, from scratch."""
-    r = vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    out = r.GetOutput()
+    out = read_output(vtkXMLPolyDataReader(), path)
     pd = out.GetPointData()
     x = vtk_to_numpy(out.GetPoints().GetData())
     mn = vtk_to_numpy(pd.GetArray("MinCurvatureDirection"))
@@ -132,10 +129,7 @@ def main():
         route, _ = angles_from_file(out)
         check(abs(mine["route_angle"] - route) < 1e-6,
               "%s --curvature: route angle = re-computed" % mesh)
-        r = vtkXMLPolyDataReader()
-        r.SetFileName(out)
-        r.Update()
-        cycles = r.GetOutput()
+        cycles = read_output(vtkXMLPolyDataReader(), out)
         sel = cycles.GetFieldData().GetArray("CurvatureSelection")
         pools = cycles.GetCellData().GetArray("CandidateMetric")
         check(sel is not None and sel.GetNumberOfTuples() == 1 and

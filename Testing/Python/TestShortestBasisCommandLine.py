@@ -10,20 +10,19 @@ import subprocess
 import sys
 
 from checker import Checker
+from cli_run import TMP
+from cli_run import run as cli_run
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-CLI = os.environ["CURVATURECYCLES_CLI"]
 MAKE_MESH = os.environ["CURVATURECYCLES_MAKE_TEST_MESH"]
-TMP = os.environ["CURVATURECYCLES_TMP"]
 check = Checker("TestShortestBasisCommandLine.py")
 
 
 def run(*args):
-    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
+    return cli_run(*args, timeout=300)
 
 
 def read_off(path):
