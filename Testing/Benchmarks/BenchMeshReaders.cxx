@@ -27,6 +27,7 @@
 #include "MappedFile.h"
 #include "MeshFileParsing.h"
 #include "MeshFiles.h"
+#include "SurfaceComparison.h"
 #include "vtkCurvatureCyclesConversion.h"
 #include "vtkOFFReader.h"
 #include "vtkSurfaceOBJReader.h"
@@ -34,7 +35,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkExecutive.h>
-#include <vtkIdList.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
@@ -257,40 +257,6 @@ std::vector<ReaderCase> ReadersFor(Format format)
     { "vtkPLYReader (VTK 9.1)", &RunVtkReader<vtkPLYReader> } };
 }
 
-/** Same polygons, points equal after rounding to float. */
-bool SameSurface(vtkPolyData* a, vtkPolyData* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
-    a->GetNumberOfPolys() != b->GetNumberOfPolys())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    for (int k = 0; k < 3; ++k)
-    {
-      if (static_cast<float>(p[k]) != static_cast<float>(q[k]))
-      {
-        return false;
-      }
-    }
-  }
-  vtkNew<vtkIdList> x, y;
-  for (vtkIdType c = 0; c < a->GetNumberOfPolys(); ++c)
-  {
-    a->GetPolys()->GetCellAtId(c, x);
-    b->GetPolys()->GetCellAtId(c, y);
-    if (x->GetNumberOfIds() != y->GetNumberOfIds() || !std::equal(x->begin(), x->end(), y->begin()))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 void PrintRow(const char* file, std::size_t bytes, const char* reader, const std::vector<Sample>& s)
 {
   std::vector<double> wall, cpu, faults;
@@ -343,7 +309,7 @@ bool BenchFile(const std::string& name, const std::string& path, Format format, 
     out = reader.Read(path); // for the comparison, in this process
     PrintRow(name.c_str(), bytes, reader.Name, samples);
     ok = ok && out && out->GetNumberOfPolys() == soup.NumberOfFaces();
-    ok = ok && (!first || SameSurface(first, out));
+    ok = ok && (!first || vtktesting::CompareSurfaces(first, out, true).empty());
     first = first ? first : out;
   }
   if (format == Format::Off)
