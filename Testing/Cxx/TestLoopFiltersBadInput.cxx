@@ -24,9 +24,7 @@
 
 using namespace curvaturecycles;
 using namespace curvaturecycles::testing;
-using looptesting::FieldValue;
-using looptesting::MeshOf;
-using looptesting::ToPolyData;
+using namespace curvaturecycles::looptesting;
 
 namespace
 {
