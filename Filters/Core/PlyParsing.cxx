@@ -395,6 +395,15 @@ struct AsciiBody
 
 // --- binary body -----------------------------------------------------------------------
 
+/** The value of type T in the first sizeof(T) bytes of b (host order). */
+template<typename T>
+double Load(const unsigned char* b)
+{
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
 /** A binary value of type t at p, its bytes reversed if swap (file and host differ). */
 double BinaryValue(const char* p, PlyType t, bool swap)
 {
@@ -411,42 +420,18 @@ double BinaryValue(const char* p, PlyType t, bool swap)
     case PlyType::UInt8:
       return b[0];
     case PlyType::Int16:
-    {
-      std::int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::int16_t>(b);
     case PlyType::UInt16:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::uint16_t>(b);
     case PlyType::Int32:
-    {
-      std::int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::int32_t>(b);
     case PlyType::UInt32:
-    {
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::uint32_t>(b);
     case PlyType::Float32:
-    {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<float>(b);
     case PlyType::Float64:
     default:
-    {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+      return Load<double>(b);
   }
 }
 

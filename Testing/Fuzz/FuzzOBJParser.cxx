@@ -146,10 +146,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   ParseError error;
   if (!ParseObj(text, soup, error))
   {
-    Require(soup.Points.empty() && soup.NumberOfFaces() == 0, Target, "nothing half-read");
-    const long long lines = text::LineCount(text.data(), text.data() + text.size());
-    Require(error.Line >= 1 && error.Line <= std::max(1LL, lines), Target, "error names a line");
-    Require(!error.Message.empty(), Target, "error has a message");
+    RequireCleanRefusal(text, soup, error, Target, false);
     return 0;
   }
   Require(WellFormed(soup), Target, "accepted soup well formed");

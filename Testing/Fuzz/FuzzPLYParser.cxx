@@ -97,11 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   PlyHeader header;
   if (!ParsePly(text, soup, error, &header))
   {
-    Require(soup.Points.empty() && soup.NumberOfFaces() == 0, Target, "nothing half-read");
-    const long long lines = text::LineCount(text.data(), text.data() + text.size());
-    Require(error.Line == -1 || (error.Line >= 1 && error.Line <= std::max(1LL, lines)), Target,
-      "error names a line of the input, or none (binary)");
-    Require(!error.Message.empty(), Target, "error has a message");
+    RequireCleanRefusal(text, soup, error, Target, true);
     return 0;
   }
   Require(WellFormed(soup), Target, "accepted soup well formed");

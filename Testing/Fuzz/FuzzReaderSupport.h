@@ -2,12 +2,15 @@
 /**
  * @file FuzzReaderSupport.h
  * @brief What the reader fuzz targets share: abort on a violated invariant, an in-memory
- * file for the VTK readers (which take a file name), VTK messages counted but not printed.
+ * file for the VTK readers (which take a file name), VTK messages counted but not printed,
+ * the checks of a parser's refusal and of an accepted soup.
  */
 #ifndef FuzzReaderSupport_h
 #define FuzzReaderSupport_h
 
 #include "CoreTypes.h"
+#include "MeshFileParsing.h"
+#include "TextScanner.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -19,10 +22,12 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 
 namespace curvaturecycles
 {
@@ -111,6 +116,21 @@ inline bool WellFormed(const PolygonSoup& soup)
     }
   }
   return true;
+}
+
+/**
+ * A parser's refusal of text is clean: nothing half-read, a message, and an error line of
+ * the input (or -1, no line, where lineless: a binary body has none).
+ */
+inline void RequireCleanRefusal(std::string_view text, const PolygonSoup& soup,
+  const ParseError& error, const char* target, bool lineless)
+{
+  Require(soup.Points.empty() && soup.NumberOfFaces() == 0, target, "nothing half-read");
+  const long long lines = text::LineCount(text.data(), text.data() + text.size());
+  const bool inInput = error.Line >= 1 && error.Line <= std::max(1LL, lines);
+  Require(inInput || (lineless && error.Line == -1), target,
+    lineless ? "error names a line of the input, or none (binary)" : "error names a line");
+  Require(!error.Message.empty(), target, "error has a message");
 }
 
 } // namespace fuzzing
