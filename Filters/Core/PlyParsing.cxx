@@ -21,6 +21,18 @@ namespace
 
 constexpr char NoComment = '\n'; // PLY bodies have no comments
 constexpr long long MaxId = std::numeric_limits<Id>::max();
+constexpr const char* TooManyCorners = "more than 2^31 - 1 face corners";
+
+/** Ends the face just read; false, the soup unchanged, when its corners overflow an Id. */
+bool CloseFace(PolygonSoup& soup)
+{
+  if (static_cast<long long>(soup.Connectivity.size()) > MaxId)
+  {
+    return false;
+  }
+  soup.Offsets.push_back(static_cast<Id>(soup.Connectivity.size()));
+  return true;
+}
 
 struct TypeName
 {
@@ -355,13 +367,9 @@ struct AsciiBody
       this->Soup.Points.push_back(xyz[1]);
       this->Soup.Points.push_back(xyz[2]);
     }
-    if (isFace && static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (isFace && !CloseFace(this->Soup))
     {
-      return this->Fail(p, "more than 2^31 - 1 face corners");
-    }
-    if (isFace)
-    {
-      this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
+      return this->Fail(p, TooManyCorners);
     }
     return true;
   }
@@ -590,13 +598,12 @@ struct BinaryBody
 
   bool EndFace()
   {
-    if (static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (!CloseFace(this->Soup))
     {
       this->Error.Line = -1;
-      this->Error.Message = "more than 2^31 - 1 face corners";
+      this->Error.Message = TooManyCorners;
       return false;
     }
-    this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
     return true;
   }
 
