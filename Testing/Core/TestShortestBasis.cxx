@@ -12,13 +12,13 @@
 #include "CycleInvariants.h"
 #include "CycleTightening.h"
 #include "GeneratedMeshes.h"
+#include "OracleDijkstra.h"
 #include "ShortestBasis.h"
 #include "TestChecker.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <random>
 #include <thread>
 
@@ -109,32 +109,21 @@ Oracle BruteForce(const SurfaceMesh& m, const std::vector<double>& cost)
       }
       std::vector<double> dist(m.NumberOfPoints, -1.0);
       std::vector<Id> via(m.NumberOfPoints, NoId), order;
-      std::priority_queue<std::pair<double, Id>, std::vector<std::pair<double, Id>>,
-        std::greater<std::pair<double, Id>>>
-        heap;
-      std::vector<unsigned char> done(m.NumberOfPoints, 0);
       dist[x] = 0.0;
-      heap.push({ 0.0, x });
-      while (!heap.empty())
-      {
-        const auto [d, v] = heap.top();
-        heap.pop();
-        if (done[v])
+      SettleByDistance(m.NumberOfPoints, x,
+        [&](double d, Id v, const std::vector<unsigned char>& done, const auto& push)
         {
-          continue;
-        }
-        done[v] = 1;
-        order.push_back(v);
-        for (const auto& [u, e] : adj[v])
-        {
-          if (!done[u] && (dist[u] < 0.0 || d + cost[e] < dist[u]))
+          order.push_back(v);
+          for (const auto& [u, e] : adj[v])
           {
-            dist[u] = d + cost[e];
-            via[u] = e;
-            heap.push({ dist[u], u });
+            if (!done[u] && (dist[u] < 0.0 || d + cost[e] < dist[u]))
+            {
+              dist[u] = d + cost[e];
+              via[u] = e;
+              push(dist[u], u);
+            }
           }
-        }
-      }
+        });
       // Parities of the tree path x -> v with every cochain, parents first.
       std::vector<std::vector<unsigned char>> prefix(m.NumberOfPoints);
       for (Id v : order)

@@ -17,6 +17,7 @@
 #include "Embedding.h"
 #include "FundamentalCycles.h"
 #include "HandleTunnel.h"
+#include "OracleDijkstra.h"
 #include "SurfaceMesh.h"
 #include "TestMeshes.h"
 
@@ -26,7 +27,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <random>
 #include <vector>
 
@@ -431,38 +431,28 @@ private:
     const Id nv = this->Mesh.NumberOfPoints;
     const size_t o = s * nv;
     const Id x = this->Sources[s];
-    using Entry = std::pair<double, Id>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     this->Dist[o + x] = 0.0;
-    heap.push({ 0.0, x });
-    std::vector<unsigned char> done(nv, 0);
-    while (!heap.empty())
-    {
-      const auto [d, v] = heap.top();
-      heap.pop();
-      if (done[v])
+    SettleByDistance(nv, x,
+      [&](double d, Id v, const std::vector<unsigned char>& done, const auto& push)
       {
-        continue;
-      }
-      done[v] = 1;
-      const Id h0 = this->Mesh.VertexHalfEdge[v];
-      Id h = h0;
-      do
-      {
-        const Id w = this->Mesh.Target(h), e = this->Mesh.HalfEdgeEdge[h];
-        const double nd = d + this->Mesh.EdgeLength(e);
-        if (nd < this->Dist[o + w] ||
-          (nd == this->Dist[o + w] && !done[w] && v < this->Parent[o + w]))
+        const Id h0 = this->Mesh.VertexHalfEdge[v];
+        Id h = h0;
+        do
         {
-          this->Dist[o + w] = nd;
-          this->Parent[o + w] = v;
-          this->ParentEdge[o + w] = e;
-          this->Branch[o + w] = v == x ? w : this->Branch[o + v];
-          heap.push({ nd, w });
-        }
-        h = this->Mesh.RotateCcw(h);
-      } while (h != h0);
-    }
+          const Id w = this->Mesh.Target(h), e = this->Mesh.HalfEdgeEdge[h];
+          const double nd = d + this->Mesh.EdgeLength(e);
+          if (nd < this->Dist[o + w] ||
+            (nd == this->Dist[o + w] && !done[w] && v < this->Parent[o + w]))
+          {
+            this->Dist[o + w] = nd;
+            this->Parent[o + w] = v;
+            this->ParentEdge[o + w] = e;
+            this->Branch[o + w] = v == x ? w : this->Branch[o + v];
+            push(nd, w);
+          }
+          h = this->Mesh.RotateCcw(h);
+        } while (h != h0);
+      });
   }
 
   const SurfaceMesh& Mesh;
