@@ -238,15 +238,20 @@ int AxisOf(const PlyHeader& header, int k)
   return k == header.X ? 0 : k == header.Y ? 1 : k == header.Z ? 2 : 3;
 }
 
-// --- ASCII body ------------------------------------------------------------------------
-
-struct AsciiBody
+/** What both body parsers read from and write to. */
+struct Body
 {
   const char* Begin;
   const char* End;
   const PlyHeader& Header;
   PolygonSoup& Soup;
   ParseError& Error;
+};
+
+// --- ASCII body ------------------------------------------------------------------------
+
+struct AsciiBody : Body
+{
 
   /** Fails on the line of at; at the end of the text, on its last line. */
   bool Fail(const char* at, const std::string& what)
@@ -443,13 +448,8 @@ double BinaryValue(const char* p, PlyType t, bool swap)
   }
 }
 
-struct BinaryBody
+struct BinaryBody : Body
 {
-  const char* Begin;
-  const char* End;
-  const PlyHeader& Header;
-  PolygonSoup& Soup;
-  ParseError& Error;
   bool Swap;
 
   bool Ends(const char* p, const PlyElement& e, long long i)
@@ -702,14 +702,14 @@ bool ParsePlyBody(
   const char* end = begin + text.size();
   if (header.Format == PlyFormat::Ascii)
   {
-    return AsciiBody{ begin, end, header, soup, error }.Parse();
+    return AsciiBody{ { begin, end, header, soup, error } }.Parse();
   }
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
   const bool swap = header.Format == PlyFormat::BinaryLittleEndian;
 #else
   const bool swap = header.Format == PlyFormat::BinaryBigEndian;
 #endif
-  return BinaryBody{ begin, end, header, soup, error, swap }.Parse();
+  return BinaryBody{ { begin, end, header, soup, error }, swap }.Parse();
 }
 
 bool ParsePly(std::string_view text, PolygonSoup& soup, ParseError& error, PlyHeader* header)
