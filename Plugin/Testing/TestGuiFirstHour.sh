@@ -8,25 +8,12 @@
 #
 #   TestGuiFirstHour.sh <plugins folder> <data folder> <baseline folder> <work folder>
 set -euo pipefail
-plugins="$1"
-data="$2"
-baselines="$3"
-work="$4"
+plugins="$1" data="$2" baselines="$3" work="$4"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "${here}/gui-test.sh"
 
-rm -rf "${work}"
-mkdir -p "${work}"
-chmod 700 "${work}" # XDG_RUNTIME_DIR must be private, or Qt warns
-cp "${here}/GuiChecks.py" "${here}/GuiFirstHourCheck.py" "${here}/GuiWaitForGrab.py" "${here}/GrabScreen.py" "${work}/"
-
-status=0
-PV_PLUGIN_PATH="${plugins}" CURVATURECYCLES_GUI_WORK="${work}" XDG_RUNTIME_DIR="${work}" \
-  bash "${here}/run-under-xvfb.sh" \
-  bash "${here}/../pvpython.sh" --exe paraview --dr \
-  --data-directory="${data}" --test-directory="${work}" \
-  --test-script="${here}/GuiFirstHour.xml" --exit > "${work}/paraview.log" 2>&1 || status=$?
-cat "${work}/paraview.log"
-echo "TestGuiFirstHour: paraview exited with ${status}"
+gui_work_folder "${work}" GuiChecks.py GuiFirstHourCheck.py GuiWaitForGrab.py GrabScreen.py
+play_gui_script TestGuiFirstHour "${plugins}" "${data}" "${work}" GuiFirstHour.xml
 
 /usr/bin/python3 "${here}/CheckGuiFirstHour.py" "${work}" "${status}"
 bash "${here}/../pvpython.sh" "${here}/CompareBaselineImages.py" "${work}" "${baselines}" \

@@ -10,31 +10,17 @@
 #
 #   TestGuiRecipe.sh <curvature-cycles> <plugins folder> <data folder> <baseline folder> <work folder>
 set -euo pipefail
-cli="$1"
-plugins="$2"
-data="$3"
-baselines="$4"
-work="$5"
+cli="$1" plugins="$2" data="$3" baselines="$4" work="$5"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "${here}/gui-test.sh"
 
-rm -rf "${work}"
-mkdir -p "${work}"
-chmod 700 "${work}" # XDG_RUNTIME_DIR must be private, or Qt warns
-cp "${here}/GuiChecks.py" "${here}/GuiRecipeCheck.py" "${here}/GuiWaitForGrab.py" \
-  "${here}/GrabScreen.py" "${work}/"
+gui_work_folder "${work}" GuiChecks.py GuiRecipeCheck.py GuiWaitForGrab.py GrabScreen.py
 
 # The command line runs on the system VTK: keep ParaView's libraries out of its way.
 env -u LD_LIBRARY_PATH -u PYTHONPATH "${cli}" "${data}/genus3.off" --curvature --json \
   > "${work}/cli.json"
 
-status=0
-PV_PLUGIN_PATH="${plugins}" CURVATURECYCLES_GUI_WORK="${work}" XDG_RUNTIME_DIR="${work}" \
-  bash "${here}/run-under-xvfb.sh" \
-  bash "${here}/../pvpython.sh" --exe paraview --dr \
-  --data-directory="${data}" --test-directory="${work}" \
-  --test-script="${here}/GuiRecipe.xml" --exit > "${work}/paraview.log" 2>&1 || status=$?
-cat "${work}/paraview.log"
-echo "TestGuiRecipe: paraview exited with ${status}"
+play_gui_script TestGuiRecipe "${plugins}" "${data}" "${work}" GuiRecipe.xml
 
 /usr/bin/python3 "${here}/CheckGuiRecipe.py" "${work}" "${status}"
 bash "${here}/../pvpython.sh" "${here}/CompareBaselineImages.py" "${work}" "${baselines}" \

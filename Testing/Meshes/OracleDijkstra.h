@@ -26,7 +26,7 @@ namespace testing
  * done marks the vertices settled so far (v included) and push(d', u) offers u at
  * distance d'. The caller keeps its own distances and decides which offers to push.
  */
-template <typename Settle>
+template<typename Settle>
 void SettleByDistance(Id n, Id source, Settle&& settle)
 {
   using Entry = std::pair<double, Id>;
