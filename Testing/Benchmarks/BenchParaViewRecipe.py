@@ -46,6 +46,25 @@ def timed(update, repeat):
     return statistics.median(walls), statistics.median(cpus)
 
 
+def rerun_timed(first, last, proxies, repeat):
+    """Updates last once, then the median wall and CPU seconds of `repeat` reruns of every
+    stage from first to last, and last's cycles summary; the proxies are deleted after."""
+    last.UpdatePipeline()
+
+    def update():
+        # Every stage reruns: the first stage's VTK object is modified (builtin session), and
+        # its proxy and those downstream marked out of date.
+        first.GetClientSideObject().Modified()
+        first.SMProxy.MarkModified(first.SMProxy)
+        last.UpdatePipeline()
+
+    figures = timed(update, repeat)
+    summary = cycles_summary(last)
+    for proxy in proxies:
+        pvs.Delete(proxy)
+    return figures, summary
+
+
 def separate(reader, repeat):
     frame = pvs.CurvatureFrame(Input=reader)
     frame.UpdatePipeline()
@@ -54,20 +73,7 @@ def separate(reader, repeat):
     weights.UpdatePipeline()
     cycles = pvs.FundamentalCycles(Input=weights)
     cycles.BasisMethod = "Shortest"
-    cycles.UpdatePipeline()
-
-    def update():
-        # Every stage reruns: the frame's VTK object is modified (builtin session), and its
-        # proxy and those downstream marked out of date.
-        frame.GetClientSideObject().Modified()
-        frame.SMProxy.MarkModified(frame.SMProxy)
-        cycles.UpdatePipeline()
-
-    figures = timed(update, repeat)
-    summary = cycles_summary(cycles)
-    for proxy in (cycles, weights, frame):
-        pvs.Delete(proxy)
-    return figures, summary
+    return rerun_timed(frame, cycles, (cycles, weights, frame), repeat)
 
 
 def all_steps(reader, repeat, smoothing):
@@ -77,17 +83,7 @@ def all_steps(reader, repeat, smoothing):
     cycles.BasisMethod = "Shortest"
     cycles.Pair = 0
     cycles.FieldSmoothing = smoothing
-    cycles.UpdatePipeline()
-
-    def update():
-        cycles.GetClientSideObject().Modified()
-        cycles.SMProxy.MarkModified(cycles.SMProxy)
-        cycles.UpdatePipeline()
-
-    figures = timed(update, repeat)
-    summary = cycles_summary(cycles)
-    pvs.Delete(cycles)
-    return figures, summary
+    return rerun_timed(cycles, cycles, (cycles,), repeat)
 
 
 def main():
