@@ -255,6 +255,14 @@ int OrientationSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   return o * o <= bound ? 0 : (o > 0.0 ? 1 : -1);
 }
 
+OrientedPlane::OrientedPlane(const Vec3& a, const Vec3& b, const Vec3& c)
+  : Origin(a)
+{
+  const Vec3 u = b - a, v = c - a;
+  this->Normal = u.cross(v);
+  this->Scale = OrientationTolerance * OrientationTolerance * u.squaredNorm() * v.squaredNorm();
+}
+
 bool SegmentMeetsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
 {
   const int sp = OrientationSign(a, b, c, p), sq = OrientationSign(a, b, c, q);
@@ -380,42 +388,93 @@ struct VolumeBlock
   double Longest = 0.0; ///< squared
 };
 
+/** The box of three corners and the longest squared edge of the triangle they make. */
+inline void AddCorners(const Vec3& a, const Vec3& b, const Vec3& d, VolumeBlock& block)
+{
+  block.Lo = block.Lo.cwiseMin(a).cwiseMin(b).cwiseMin(d);
+  block.Hi = block.Hi.cwiseMax(a).cwiseMax(b).cwiseMax(d);
+  block.Longest = std::max(
+    { block.Longest, (a - d).squaredNorm(), (b - a).squaredNorm(), (d - b).squaredNorm() });
+}
+
+/**
+ * Faces [begin, end) into block: per component the sums of the fan triangles' signed
+ * volumes a . (b x d) / 6 and areas (relative to the component's origin), in face order;
+ * the box of the corners and the longest boundary edge when extent. The running sums of
+ * the current component stay in registers (consecutive faces are nearly always of one
+ * component): the same additions in the same order as one sum per component in memory.
+ * Triangles, nearly every face, read their corners once.
+ */
 void SumVolumes(const SurfaceMesh& mesh, const std::vector<Vec3>& origin, Id begin, Id end,
   bool extent, VolumeBlock& block)
 {
+  const Id* offsets = mesh.FaceOffsets.data();
+  const Id* corners = mesh.FaceVertices.data();
+  Id current = NoId;
+  double volume = 0.0, area = 0.0;
+  Vec3 o = Vec3::Zero();
   for (Id f = begin; f < end; ++f)
   {
     const Id c = mesh.FaceComponent[f];
-    const Id first = mesh.FaceOffsets[f], last = mesh.FaceOffsets[f + 1];
-    const Vec3 a = PointOf(mesh, mesh.FaceVertices[first]) - origin[c];
-    Vec3 b = PointOf(mesh, mesh.FaceVertices[first + 1]) - origin[c];
+    if (c != current)
+    {
+      if (current != NoId)
+      {
+        block.Volumes[current].SignedVolume = volume;
+        block.Volumes[current].Area = area;
+      }
+      current = c;
+      volume = block.Volumes[c].SignedVolume;
+      area = block.Volumes[c].Area;
+      o = origin[c];
+    }
+    const Id first = offsets[f], last = offsets[f + 1];
+    const Vec3 p0 = PointOf(mesh, corners[first]), p1 = PointOf(mesh, corners[first + 1]);
+    if (last - first == 3)
+    {
+      const Vec3 p2 = PointOf(mesh, corners[first + 2]);
+      if (extent)
+      {
+        AddCorners(p0, p1, p2, block);
+      }
+      const Vec3 a = p0 - o, b = p1 - o, d = p2 - o;
+      volume += a.dot(b.cross(d)) / 6.0;
+      area += 0.5 * (b - a).cross(d - a).norm();
+      continue;
+    }
     if (extent)
     {
-      Vec3 prev = PointOf(mesh, mesh.FaceVertices[last - 1]);
+      Vec3 prev = PointOf(mesh, corners[last - 1]);
       for (Id h = first; h < last; ++h)
       {
-        const Vec3 p = PointOf(mesh, mesh.FaceVertices[h]);
+        const Vec3 p = PointOf(mesh, corners[h]);
         block.Lo = block.Lo.cwiseMin(p);
         block.Hi = block.Hi.cwiseMax(p);
         block.Longest = std::max(block.Longest, (p - prev).squaredNorm());
         prev = p;
       }
     }
+    const Vec3 a = p0 - o;
+    Vec3 b = p1 - o;
     for (Id h = first + 2; h < last; ++h)
     {
-      const Vec3 d = PointOf(mesh, mesh.FaceVertices[h]) - origin[c];
-      const Vec3 n = (b - a).cross(d - a);
-      block.Volumes[c].SignedVolume += a.dot(b.cross(d)) / 6.0;
-      block.Volumes[c].Area += 0.5 * n.norm();
+      const Vec3 d = PointOf(mesh, corners[h]) - o;
+      volume += a.dot(b.cross(d)) / 6.0;
+      area += 0.5 * (b - a).cross(d - a).norm();
       b = d;
     }
+  }
+  if (current != NoId)
+  {
+    block.Volumes[current].SignedVolume = volume;
+    block.Volumes[current].Area = area;
   }
 }
 
 } // namespace
 
-std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor)
+std::vector<ComponentVolume> ComponentVolumes(
+  const SurfaceMesh& mesh, MeshExtent* extent, const ParallelFor& pfor)
 {
   const size_t nc = mesh.Components.size();
   std::vector<Vec3> origin(nc, Vec3::Zero());
@@ -601,8 +660,7 @@ void TriangleGrid::ForEachOverlappingPair(
 
 std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
   const FaceTriangles& triangles, const TriangleGrid& grid, const std::vector<unsigned char>& check,
-  bool findIntersections,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& For)
+  bool findIntersections, const ParallelFor& For)
 {
   const size_t nc = mesh.Components.size();
   std::vector<ComponentEmbedding> result(nc);

@@ -19,6 +19,7 @@
 #ifndef curvaturecycles_Embedding_h
 #define curvaturecycles_Embedding_h
 
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
@@ -72,8 +73,8 @@ struct MeshExtent
 /** Signed volume and area per component, in one pass over the faces (which also gives the
  * extent, when asked for). pfor: a parallel loop over fixed blocks of faces, summed in block
  * order, so the sums are the same for any number of threads (empty: serial). */
-std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent = nullptr,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor = {});
+std::vector<ComponentVolume> ComponentVolumes(
+  const SurfaceMesh& mesh, MeshExtent* extent = nullptr, const ParallelFor& pfor = {});
 
 /**
  * Uniform grid over the bounding boxes of triangles. Each triangle is listed in every cell
@@ -145,6 +146,27 @@ private:
 /** Sign of the orientation of d with respect to the plane abc (0 within the tolerance). */
 int OrientationSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/**
+ * The plane of a triangle abc for many OrientationSign(a, b, c, d) tests: Sign(d) does the
+ * same arithmetic in the same order, so it gives the same sign, with the triangle's part
+ * (its normal and the tolerance's scale) computed once.
+ */
+struct OrientedPlane
+{
+  Vec3 Origin = Vec3::Zero(), Normal = Vec3::Zero();
+  double Scale = 0.0; ///< tolerance^2 |b - a|^2 |c - a|^2
+
+  OrientedPlane() = default;
+  OrientedPlane(const Vec3& a, const Vec3& b, const Vec3& c);
+  int Sign(const Vec3& d) const
+  {
+    const Vec3 w = d - this->Origin;
+    const double o = this->Normal.dot(w);
+    const double bound = this->Scale * w.squaredNorm();
+    return o * o <= bound ? 0 : (o > 0.0 ? 1 : -1);
+  }
+};
+
 /** Does the closed segment pq meet the closed triangle abc (touching counts)? */
 bool SegmentMeetsTriangle(
   const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c);
@@ -183,8 +205,7 @@ struct ComponentEmbedding
  */
 std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
   const FaceTriangles& triangles, const TriangleGrid& grid, const std::vector<unsigned char>& check,
-  bool findIntersections,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& For = {});
+  bool findIntersections, const ParallelFor& For = {});
 
 } // namespace curvaturecycles
 

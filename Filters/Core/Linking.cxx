@@ -46,6 +46,8 @@ public:
       {
         this->P.push_back(c[i]);
         this->Q.push_back(c[(i + 1) % n]);
+        this->SegmentLo.push_back(c[i].cwiseMin(c[(i + 1) % n]));
+        this->SegmentHi.push_back(c[i].cwiseMax(c[(i + 1) % n]));
       }
     }
     const size_t leaves = (this->P.size() + LeafSize - 1) / LeafSize;
@@ -99,13 +101,13 @@ public:
     {
       normal /= area2;
     }
-    thread_local std::vector<std::pair<int, size_t>> stack;
-    stack.clear();
-    stack.emplace_back(static_cast<int>(this->Lo.size()) - 1, 0);
-    while (!stack.empty())
+    // Depth-first: at most one pending sibling per level, so the stack stays shallow.
+    std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
+    size_t top = 0;
+    stack[top++] = { static_cast<int>(this->Lo.size()) - 1, 0 };
+    while (top > 0)
     {
-      const auto [level, i] = stack.back();
-      stack.pop_back();
+      const auto [level, i] = stack[--top];
       if ((this->Lo[level][i].array() > hi.array()).any() ||
         (this->Hi[level][i].array() < lo.array()).any())
       {
@@ -113,17 +115,17 @@ public:
       }
       if (level > 0)
       {
-        stack.emplace_back(level - 1, 2 * i);
+        stack[top++] = { level - 1, 2 * i };
         if (2 * i + 1 < this->Lo[level - 1].size())
         {
-          stack.emplace_back(level - 1, 2 * i + 1);
+          stack[top++] = { level - 1, 2 * i + 1 };
         }
         continue;
       }
       for (size_t s = i * LeafSize; s < std::min(this->P.size(), (i + 1) * LeafSize); ++s)
       {
-        const Vec3 slo = this->P[s].cwiseMin(this->Q[s]), shi = this->P[s].cwiseMax(this->Q[s]);
-        if ((slo.array() > hi.array()).any() || (shi.array() < lo.array()).any())
+        if ((this->SegmentLo[s].array() > hi.array()).any() ||
+          (this->SegmentHi[s].array() < lo.array()).any())
         {
           continue;
         }
@@ -146,8 +148,11 @@ public:
 
 private:
   static constexpr size_t LeafSize = 4;
+  /** Levels of a tree over 2^62 segments: more than memory holds. */
+  static constexpr size_t MaximumLevels = 64;
   std::vector<Vec3> P, Q;
-  std::vector<std::vector<Vec3>> Lo, Hi; ///< per level, level 0 = leaves
+  std::vector<Vec3> SegmentLo, SegmentHi; ///< box of each segment
+  std::vector<std::vector<Vec3>> Lo, Hi;  ///< per level, level 0 = leaves
 };
 
 /**
@@ -223,8 +228,7 @@ double PolygonLinking(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
 }
 
 std::vector<std::vector<Vec3>> ShortenAgainst(const std::vector<std::vector<Vec3>>& curves,
-  const std::vector<std::vector<Vec3>>& obstacles, double margin,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor)
+  const std::vector<std::vector<Vec3>>& obstacles, double margin, const ParallelFor& pfor)
 {
   const SegmentTree tree(obstacles);
   std::vector<std::vector<Vec3>> out(curves.size());
@@ -301,14 +305,63 @@ struct Star
 {
   std::vector<std::array<Id, 3>> Ids;
   std::vector<std::array<Vec3, 3>> Points;
-  std::vector<Vec3> Normal; ///< unit, outward
-  std::vector<Vec3> Area;   ///< outward, twice the area
+  std::vector<Vec3> Normal;         ///< unit, outward
+  std::vector<Vec3> Area;           ///< outward, twice the area
+  std::vector<OrientedPlane> Plane; ///< of Points, in their order (the ribbon tests)
   std::vector<Id> Face;
 };
 
-/** The star of v; returns the squared length of the shortest edge at v (each edge at v is
- * the edge of one outgoing half-edge), computed as SurfaceMesh::EdgeLength does. */
-double GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
+/**
+ * The outgoing half-edges of each of `vertices`, ccw from VertexHalfEdge, as CSR (start,
+ * halfEdges). The rotations of Lanes vertices advance in turn: on a large mesh every step
+ * is a cache miss, and independent chains let the misses overlap.
+ */
+void StarHalfEdges(const SurfaceMesh& m, const std::vector<Id>& vertices, std::vector<Id>& start,
+  std::vector<Id>& halfEdges)
+{
+  constexpr size_t Lanes = 8;
+  thread_local std::array<std::vector<Id>, Lanes> lane;
+  const size_t n = vertices.size();
+  start.assign(n + 1, 0);
+  halfEdges.clear();
+  for (size_t base = 0; base < n; base += Lanes)
+  {
+    const size_t k = std::min(Lanes, n - base);
+    std::array<Id, Lanes> first, h;
+    size_t live = 0;
+    for (size_t i = 0; i < k; ++i)
+    {
+      first[i] = h[i] = m.VertexHalfEdge[vertices[base + i]];
+      lane[i].clear();
+      live += h[i] != NoId;
+    }
+    while (live > 0)
+    {
+      for (size_t i = 0; i < k; ++i)
+      {
+        if (h[i] == NoId)
+        {
+          continue;
+        }
+        lane[i].push_back(h[i]);
+        const Id next = m.RotateCcw(h[i]);
+        h[i] = next == first[i] ? NoId : next;
+        live -= h[i] == NoId;
+      }
+    }
+    for (size_t i = 0; i < k; ++i)
+    {
+      halfEdges.insert(halfEdges.end(), lane[i].begin(), lane[i].end());
+      start[base + i + 1] = static_cast<Id>(halfEdges.size());
+    }
+  }
+}
+
+/** The star of v from its outgoing half-edges (StarHalfEdges); returns the squared length of the
+ * shortest edge at v (each edge at v is the edge of one outgoing half-edge), computed as
+ * SurfaceMesh::EdgeLength does. */
+double GatherStar(
+  const SurfaceMesh& m, Id v, const Id* halfEdges, const Id* halfEdgesEnd, int outward, Star& star)
 {
   // Cleared, not freed: the frames of PushOff are reused (thread_local), so after the
   // first cycles no allocation happens here.
@@ -316,12 +369,12 @@ double GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
   star.Points.clear();
   star.Normal.clear();
   star.Area.clear();
+  star.Plane.clear();
   star.Face.clear();
-  const Id h0 = m.VertexHalfEdge[v];
-  Id h = h0;
   double shortest = std::numeric_limits<double>::infinity();
-  do
+  for (const Id* it = halfEdges; it != halfEdgesEnd; ++it)
   {
+    const Id h = *it;
     const Id f = m.HalfEdgeFace[h];
     const Id begin = m.FaceOffsets[f], end = m.FaceOffsets[f + 1];
     {
@@ -345,11 +398,11 @@ double GatherStar(const SurfaceMesh& m, Id v, int outward, Star& star)
         star.Points.push_back(p);
         star.Area.push_back(area);
         star.Normal.push_back(len > 0.0 ? Vec3(area / len) : Vec3::Zero());
+        star.Plane.emplace_back(p[0], p[1], p[2]);
         star.Face.push_back(f);
       }
     }
-    h = m.RotateCcw(h);
-  } while (h != h0 && h != NoId);
+  }
   return shortest;
 }
 
@@ -455,36 +508,87 @@ bool RibbonIsClear(
   const Vec3 a2 = fa.Point + side * da * fa.Direction, b2 = fb.Point + side * db * fb.Direction;
   const std::array<Vec3, 3> r1{ fa.Point, fb.Point, b2 }, r2{ fa.Point, b2, a2 };
   const std::array<Id, 3> i1{ a, b, -2 }, i2{ a, -2, -1 };
+  const OrientedPlane p1(r1[0], r1[1], r1[2]), p2(r2[0], r2[1], r2[2]);
   const double tolerance = 1e-12 * (fb.Point - fa.Point).norm();
-  const auto clear = [&](const Star& star, size_t t, Id at, const Vec3& toOther, const Vec3& other)
+  // The first, quick tests of TrianglesMeetImproperly with every plane computed once (the
+  // same signs): a triangle sharing one vertex with a ribbon triangle meets it only there
+  // when the other two vertices of one lie strictly on one side of the other's plane;
+  // disjoint ones never meet when one lies strictly on one side of the other's plane.
+  const auto sharedOne = [](const OrientedPlane& tp, const Vec3& r1o, const Vec3& r2o,
+                           const OrientedPlane& rp, const Vec3& t1, const Vec3& t2)
   {
-    const auto& ids = star.Ids[t];
-    if (Contains(ids, at))
+    const int s1 = tp.Sign(r1o), s2 = tp.Sign(r2o);
+    if (s1 == s2 && s1 != 0)
     {
-      const Vec3& n = star.Normal[t];
-      if (Contains(ids, at == a ? b : a) ||
-        (side * n.dot(toOther) > tolerance && n.dot(other) >= 0.0))
-      {
-        return true;
-      }
+      return true;
     }
-    return !TrianglesMeetImproperly(r1, i1, star.Points[t], ids) &&
-      !TrianglesMeetImproperly(r2, i2, star.Points[t], ids);
+    const int s3 = rp.Sign(t1), s4 = rp.Sign(t2);
+    return s3 == s4 && s3 != 0;
   };
+  const auto oneSide = [](int s0, int s1, int s2)
+  { return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0); };
+  const auto at = [](const std::array<Id, 3>& ids, Id v)
+  { return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2); };
   for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
   {
-    if (!clear(fa.Around, t, a, fb.Point - fa.Point, fb.Direction))
+    const Star& star = fa.Around;
+    const auto& ids = star.Ids[t];
+    const auto& pt = star.Points[t];
+    if (!Contains(ids, a))
+    {
+      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
+      {
+        return false;
+      }
+      continue;
+    }
+    const Vec3& n = star.Normal[t];
+    if (Contains(ids, b) ||
+      (side * n.dot(fb.Point - fa.Point) > tolerance && n.dot(fb.Direction) >= 0.0))
+    {
+      continue;
+    }
+    // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
+    const int j = at(ids, a);
+    const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
+    if (!(sharedOne(star.Plane[t], fb.Point, b2, p1, t1, t2) ||
+          !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
+      !(sharedOne(star.Plane[t], b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
     {
       return false;
     }
   }
   for (size_t t = 0; t < fb.Around.Ids.size(); ++t)
   {
-    if (Contains(fb.Around.Ids[t], a))
+    const Star& star = fb.Around;
+    const auto& ids = star.Ids[t];
+    const auto& pt = star.Points[t];
+    if (Contains(ids, a))
     {
       continue; // seen from a
     }
-    if (!clear(fb.Around, t, b, fa.Point - fb.Point, fa.Direction))
+    if (!Contains(ids, b))
+    {
+      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
+      {
+        return false;
+      }
+      continue;
+    }
+    const Vec3& n = star.Normal[t];
+    if (side * n.dot(fa.Point - fb.Point) > tolerance && n.dot(fa.Direction) >= 0.0)
+    {
+      continue;
+    }
+    // T shares b alone with r1 (a, b, b2) and nothing with r2.
+    const int j = at(ids, b);
+    const OrientedPlane& tp = star.Plane[t];
+    const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
+      !TrianglesMeetImproperly(r1, i1, pt, ids);
+    if (!clear1 ||
+      !(oneSide(p2.Sign(pt[0]), p2.Sign(pt[1]), p2.Sign(pt[2])) ||
+        oneSide(tp.Sign(r2[0]), tp.Sign(r2[1]), tp.Sign(r2[2])) ||
+        !TrianglesMeetImproperly(r2, i2, pt, ids)))
     {
       return false;
     }
@@ -634,6 +738,8 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
   { bits[k / 64] |= std::uint64_t(1) << (k % 64); };
   const auto get = [](const std::vector<std::uint64_t>& bits, size_t k)
   { return ((bits[k / 64] >> (k % 64)) & 1) != 0; };
+  // Mark first, then dilate each marked cell once (many edges share a cell).
+  std::vector<std::array<std::int64_t, 3>> cellsMarked;
   for (const Cycle* c : cycles)
   {
     const size_t n = c->Vertices.size();
@@ -647,16 +753,21 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
         for (auto y = cell(blo, 1); y <= cell(bhi, 1); ++y)
           for (auto x = cell(blo, 0); x <= cell(bhi, 0); ++x)
           {
-            set(marked, index(x, y, z));
-            for (auto dz = std::max<std::int64_t>(z - 1, 0); dz <= std::min(z + 1, dims[2] - 1);
-                 ++dz)
-              for (auto dy = std::max<std::int64_t>(y - 1, 0); dy <= std::min(y + 1, dims[1] - 1);
-                   ++dy)
-                for (auto dx = std::max<std::int64_t>(x - 1, 0); dx <= std::min(x + 1, dims[0] - 1);
-                     ++dx)
-                  set(dilated, index(dx, dy, dz));
+            const size_t k = index(x, y, z);
+            if (!get(marked, k))
+            {
+              set(marked, k);
+              cellsMarked.push_back({ x, y, z });
+            }
           }
     }
+  }
+  for (const auto& [x, y, z] : cellsMarked)
+  {
+    for (auto dz = std::max<std::int64_t>(z - 1, 0); dz <= std::min(z + 1, dims[2] - 1); ++dz)
+      for (auto dy = std::max<std::int64_t>(y - 1, 0); dy <= std::min(y + 1, dims[1] - 1); ++dy)
+        for (auto dx = std::max<std::int64_t>(x - 1, 0); dx <= std::min(x + 1, dims[0] - 1); ++dx)
+          set(dilated, index(dx, dy, dz));
   }
   std::vector<unsigned char> flagged(this->M.NumberOfPoints, 0);
   const auto flag = [&](Id begin, Id end)
@@ -681,10 +792,12 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
     for (Id f = begin; f < end; ++f)
     {
       const Id first = this->M.FaceOffsets[f], last = this->M.FaceOffsets[f + 1];
-      bool candidate = false;
-      for (Id h = first; h < last && !candidate; ++h)
+      const Id* corner = &this->M.FaceVertices[first];
+      // Triangles (nearly all faces) without a branch per corner.
+      unsigned char candidate = flagged[corner[0]] | flagged[corner[1]] | flagged[corner[2]];
+      for (Id h = first + 3; h < last; ++h)
       {
-        candidate = flagged[this->M.FaceVertices[h]] != 0;
+        candidate |= flagged[this->M.FaceVertices[h]];
       }
       if (!candidate)
       {
@@ -744,12 +857,15 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
   {
     frame.resize(n);
   }
+  thread_local std::vector<Id> starStart, starHalfEdges;
+  StarHalfEdges(this->M, cycle.Vertices, starStart, starHalfEdges);
   for (Id i = 0; i < n; ++i)
   {
     const Id v = cycle.Vertices[i];
     PushFrame& f = frame[i];
     f.Point = PointOf(this->M, v);
-    const double shortest = std::sqrt(GatherStar(this->M, v, this->Outward[c], f.Around));
+    const double shortest = std::sqrt(GatherStar(this->M, v, starHalfEdges.data() + starStart[i],
+      starHalfEdges.data() + starStart[i + 1], this->Outward[c], f.Around));
     if (!PushDirection(f.Around, f.Direction, f.Kappa))
     {
       why << "no direction at vertex " << v << " points out of all its faces (a fold)";

@@ -31,9 +31,9 @@
 
 #include "Embedding.h"
 #include "FundamentalCycles.h"
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -55,7 +55,7 @@ struct LinkingOptions
   /** Halvings of delta at a vertex before a cycle is refused as not pushable. */
   int MaximumOffsetHalvings = 8;
   /** Parallel loop hook (the filters plug vtkSMPTools in; empty: serial). */
-  std::function<void(Id n, const std::function<void(Id, Id)>& body)> For;
+  ParallelFor For;
 };
 
 /** A cycle pushed into the inside (Inner) and the outside (Outer), vertex by vertex. */
@@ -87,8 +87,7 @@ double PolygonLinking(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
  * their complement: linking numbers with them are unchanged). At least 3 vertices are kept.
  */
 std::vector<std::vector<Vec3>> ShortenAgainst(const std::vector<std::vector<Vec3>>& curves,
-  const std::vector<std::vector<Vec3>>& obstacles, double margin,
-  const std::function<void(Id n, const std::function<void(Id, Id)>& body)>& pfor = {});
+  const std::vector<std::vector<Vec3>>& obstacles, double margin, const ParallelFor& pfor = {});
 
 /** lk(inner[i], outer[j]) for all pairs: shortening both ways, Gauss sums, rounding. */
 LinkingNumbers ComputeLinkingNumbers(const std::vector<std::vector<Vec3>>& inner,
