@@ -21,6 +21,18 @@ namespace
 
 constexpr char NoComment = '\n'; // PLY bodies have no comments
 constexpr long long MaxId = std::numeric_limits<Id>::max();
+constexpr const char* TooManyCorners = "more than 2^31 - 1 face corners";
+
+/** Ends the face just read; false, the soup unchanged, when its corners overflow an Id. */
+bool CloseFace(PolygonSoup& soup)
+{
+  if (static_cast<long long>(soup.Connectivity.size()) > MaxId)
+  {
+    return false;
+  }
+  soup.Offsets.push_back(static_cast<Id>(soup.Connectivity.size()));
+  return true;
+}
 
 struct TypeName
 {
@@ -226,15 +238,20 @@ int AxisOf(const PlyHeader& header, int k)
   return k == header.X ? 0 : k == header.Y ? 1 : k == header.Z ? 2 : 3;
 }
 
-// --- ASCII body ------------------------------------------------------------------------
-
-struct AsciiBody
+/** What both body parsers read from and write to. */
+struct Body
 {
   const char* Begin;
   const char* End;
   const PlyHeader& Header;
   PolygonSoup& Soup;
   ParseError& Error;
+};
+
+// --- ASCII body ------------------------------------------------------------------------
+
+struct AsciiBody : Body
+{
 
   /** Fails on the line of at; at the end of the text, on its last line. */
   bool Fail(const char* at, const std::string& what)
@@ -355,13 +372,9 @@ struct AsciiBody
       this->Soup.Points.push_back(xyz[1]);
       this->Soup.Points.push_back(xyz[2]);
     }
-    if (isFace && static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (isFace && !CloseFace(this->Soup))
     {
-      return this->Fail(p, "more than 2^31 - 1 face corners");
-    }
-    if (isFace)
-    {
-      this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
+      return this->Fail(p, TooManyCorners);
     }
     return true;
   }
@@ -395,6 +408,15 @@ struct AsciiBody
 
 // --- binary body -----------------------------------------------------------------------
 
+/** The value of type T in the first sizeof(T) bytes of b (host order). */
+template<typename T>
+double Load(const unsigned char* b)
+{
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
 /** A binary value of type t at p, its bytes reversed if swap (file and host differ). */
 double BinaryValue(const char* p, PlyType t, bool swap)
 {
@@ -411,52 +433,23 @@ double BinaryValue(const char* p, PlyType t, bool swap)
     case PlyType::UInt8:
       return b[0];
     case PlyType::Int16:
-    {
-      std::int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::int16_t>(b);
     case PlyType::UInt16:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::uint16_t>(b);
     case PlyType::Int32:
-    {
-      std::int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::int32_t>(b);
     case PlyType::UInt32:
-    {
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::uint32_t>(b);
     case PlyType::Float32:
-    {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<float>(b);
     case PlyType::Float64:
     default:
-    {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+      return Load<double>(b);
   }
 }
 
-struct BinaryBody
+struct BinaryBody : Body
 {
-  const char* Begin;
-  const char* End;
-  const PlyHeader& Header;
-  PolygonSoup& Soup;
-  ParseError& Error;
   bool Swap;
 
   bool Ends(const char* p, const PlyElement& e, long long i)
@@ -605,13 +598,12 @@ struct BinaryBody
 
   bool EndFace()
   {
-    if (static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (!CloseFace(this->Soup))
     {
       this->Error.Line = -1;
-      this->Error.Message = "more than 2^31 - 1 face corners";
+      this->Error.Message = TooManyCorners;
       return false;
     }
-    this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
     return true;
   }
 
@@ -710,14 +702,14 @@ bool ParsePlyBody(
   const char* end = begin + text.size();
   if (header.Format == PlyFormat::Ascii)
   {
-    return AsciiBody{ begin, end, header, soup, error }.Parse();
+    return AsciiBody{ { begin, end, header, soup, error } }.Parse();
   }
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
   const bool swap = header.Format == PlyFormat::BinaryLittleEndian;
 #else
   const bool swap = header.Format == PlyFormat::BinaryBigEndian;
 #endif
-  return BinaryBody{ begin, end, header, soup, error, swap }.Parse();
+  return BinaryBody{ { begin, end, header, soup, error }, swap }.Parse();
 }
 
 bool ParsePly(std::string_view text, PolygonSoup& soup, ParseError& error, PlyHeader* header)
