@@ -495,6 +495,39 @@ struct PushFrame
   Star Around;
 };
 
+/** d > 0 on the side sign of the plane through the origin with this normal, by a relative
+ * margin far above rounding. */
+bool StrictlyOnSide(const Vec3& x, const Vec3& normal, double sign)
+{
+  const double d = sign * normal.dot(x);
+  return d > 0.0 && d * d > 1e-18 * x.squaredNorm() * normal.squaredNorm();
+}
+
+/**
+ * Is there a plane through the line o + t d (d a unit vector) with x1 and x2 strictly on
+ * one side and y1 and y2 strictly on the other? Tried: the normal towards x1 made
+ * orthogonal to d, then the difference of the unit directions of the x's and the y's
+ * (both orthogonal to d). false says only that neither plane separates them.
+ */
+bool SeparatedAcrossLine(
+  const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2, const Vec3& y1, const Vec3& y2)
+{
+  const Vec3 rx1 = x1 - o, rx2 = x2 - o, ry1 = y1 - o, ry2 = y2 - o;
+  const auto flat = [&](const Vec3& r)
+  {
+    const Vec3 f = r - r.dot(d) * d;
+    const double n = f.norm();
+    return n > 0.0 ? Vec3(f / n) : Vec3::Zero();
+  };
+  const auto separates = [&](const Vec3& m)
+  {
+    return StrictlyOnSide(rx1, m, 1.0) && StrictlyOnSide(rx2, m, 1.0) &&
+      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
+  };
+  const Vec3 fx1 = flat(rx1);
+  return separates(fx1) || separates(Vec3(fx1 + flat(rx2) - flat(ry1) - flat(ry2)));
+}
+
 /**
  * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
  * triangles around a and b? A triangle T at a is certified without a test when the ribbon
@@ -529,6 +562,10 @@ bool RibbonIsClear(
   { return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0); };
   const auto at = [](const std::array<Id, 3>& ids, Id v)
   { return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2); };
+  // Across the push line of an end: a plane through a and a2 (the line a + t d_a) with b
+  // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
+  // at a whose other two corners lie strictly on the other side meets the ribbon in a
+  // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
   for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
   {
     const Star& star = fa.Around;
@@ -551,6 +588,10 @@ bool RibbonIsClear(
     // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
     const int j = at(ids, a);
     const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
+    if (SeparatedAcrossLine(fa.Point, fa.Direction, fb.Point, b2, t1, t2))
+    {
+      continue;
+    }
     if (!(sharedOne(star.Plane[t], fb.Point, b2, p1, t1, t2) ||
           !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
       !(sharedOne(star.Plane[t], b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
@@ -582,6 +623,10 @@ bool RibbonIsClear(
     }
     // T shares b alone with r1 (a, b, b2) and nothing with r2.
     const int j = at(ids, b);
+    if (SeparatedAcrossLine(fb.Point, fb.Direction, fa.Point, a2, pt[(j + 1) % 3], pt[(j + 2) % 3]))
+    {
+      continue;
+    }
     const OrientedPlane& tp = star.Plane[t];
     const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
       !TrianglesMeetImproperly(r1, i1, pt, ids);
