@@ -929,6 +929,7 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
     const Vec3 &pa = frame[i].Point, &pb = frame[j].Point;
     const double radius = std::max(frame[i].Want, frame[j].Want) / this->Opt.ClearanceFraction;
     double best = std::numeric_limits<double>::infinity();
+    const Vec3 segment = pb - pa;
     index.Grid.ForEachInBox(pa.cwiseMin(pb).array() - radius, pa.cwiseMax(pb).array() + radius,
       [&](Id t)
       {
@@ -943,12 +944,28 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
         // The distance to the plane bounds the distance to the triangle from below.
         const Vec3 nrm = (p1 - p0).cross(p2 - p0);
         const double len = nrm.norm();
+        const double bound = std::min(best, radius);
         if (len > 0.0)
         {
           const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
-          if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= std::min(best, radius))
+          if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
           {
             return;
+          }
+          // Nor can it be nearer than the plane through the segment's line across the
+          // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
+          // (with a margin far above rounding) put the triangle beyond `bound`.
+          const Vec3 m = segment.cross(nrm);
+          const double mlen = m.norm();
+          if (mlen > 0.0)
+          {
+            const double reach = 1.000001 * bound * mlen;
+            const double d0 = m.dot(p0 - pa), d1 = m.dot(p1 - pa), d2 = m.dot(p2 - pa);
+            if ((d0 > reach && d1 > reach && d2 > reach) ||
+              (d0 < -reach && d1 < -reach && d2 < -reach))
+            {
+              return;
+            }
           }
         }
         best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
