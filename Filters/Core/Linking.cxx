@@ -97,10 +97,18 @@ public:
     Vec3 normal = (b - a).cross(c - a);
     const double area2 = normal.norm();
     const bool planar = area2 > 1e-12 * ((b - a).squaredNorm() + (c - a).squaredNorm());
+    // And beyond margin outside one edge's plane (through the edge, across the triangle's
+    // plane; outward normals), with a margin far above rounding so that the exact distance
+    // would agree.
+    std::array<Vec3, 3> edgeNormal;
+    const double slab = 1.000001 * margin;
     if (planar)
     {
       normal /= area2;
+      edgeNormal = { (b - a).cross(normal).normalized(), (c - b).cross(normal).normalized(),
+        (a - c).cross(normal).normalized() };
     }
+    const std::array<const Vec3*, 3> edgeStart{ &a, &b, &c };
     // Depth-first: at most one pending sibling per level, so the stack stays shallow.
     std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
     size_t top = 0;
@@ -133,6 +141,16 @@ public:
         {
           const double dp = normal.dot(this->P[s] - a), dq = normal.dot(this->Q[s] - a);
           if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+          {
+            continue;
+          }
+          bool outside = false;
+          for (int k = 0; k < 3 && !outside; ++k)
+          {
+            outside = edgeNormal[k].dot(this->P[s] - *edgeStart[k]) > slab &&
+              edgeNormal[k].dot(this->Q[s] - *edgeStart[k]) > slab;
+          }
+          if (outside)
           {
             continue;
           }
