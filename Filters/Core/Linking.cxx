@@ -97,10 +97,18 @@ public:
     Vec3 normal = (b - a).cross(c - a);
     const double area2 = normal.norm();
     const bool planar = area2 > 1e-12 * ((b - a).squaredNorm() + (c - a).squaredNorm());
+    // And beyond margin outside one edge's plane (through the edge, across the triangle's
+    // plane; outward normals), with a margin far above rounding so that the exact distance
+    // would agree.
+    std::array<Vec3, 3> edgeNormal;
+    const double slab = 1.000001 * margin;
     if (planar)
     {
       normal /= area2;
+      edgeNormal = { (b - a).cross(normal).normalized(), (c - b).cross(normal).normalized(),
+        (a - c).cross(normal).normalized() };
     }
+    const std::array<const Vec3*, 3> edgeStart{ &a, &b, &c };
     // Depth-first: at most one pending sibling per level, so the stack stays shallow.
     std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
     size_t top = 0;
@@ -133,6 +141,16 @@ public:
         {
           const double dp = normal.dot(this->P[s] - a), dq = normal.dot(this->Q[s] - a);
           if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+          {
+            continue;
+          }
+          bool outside = false;
+          for (int k = 0; k < 3 && !outside; ++k)
+          {
+            outside = edgeNormal[k].dot(this->P[s] - *edgeStart[k]) > slab &&
+              edgeNormal[k].dot(this->Q[s] - *edgeStart[k]) > slab;
+          }
+          if (outside)
           {
             continue;
           }
@@ -495,6 +513,39 @@ struct PushFrame
   Star Around;
 };
 
+/** d > 0 on the side sign of the plane through the origin with this normal, by a relative
+ * margin far above rounding. */
+bool StrictlyOnSide(const Vec3& x, const Vec3& normal, double sign)
+{
+  const double d = sign * normal.dot(x);
+  return d > 0.0 && d * d > 1e-18 * x.squaredNorm() * normal.squaredNorm();
+}
+
+/**
+ * Is there a plane through the line o + t d (d a unit vector) with x1 and x2 strictly on
+ * one side and y1 and y2 strictly on the other? Tried: the normal towards x1 made
+ * orthogonal to d, then the difference of the unit directions of the x's and the y's
+ * (both orthogonal to d). false says only that neither plane separates them.
+ */
+bool SeparatedAcrossLine(
+  const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2, const Vec3& y1, const Vec3& y2)
+{
+  const Vec3 rx1 = x1 - o, rx2 = x2 - o, ry1 = y1 - o, ry2 = y2 - o;
+  const auto flat = [&](const Vec3& r)
+  {
+    const Vec3 f = r - r.dot(d) * d;
+    const double n = f.norm();
+    return n > 0.0 ? Vec3(f / n) : Vec3::Zero();
+  };
+  const auto separates = [&](const Vec3& m)
+  {
+    return StrictlyOnSide(rx1, m, 1.0) && StrictlyOnSide(rx2, m, 1.0) &&
+      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
+  };
+  const Vec3 fx1 = flat(rx1);
+  return separates(fx1) || separates(Vec3(fx1 + flat(rx2) - flat(ry1) - flat(ry2)));
+}
+
 /**
  * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
  * triangles around a and b? A triangle T at a is certified without a test when the ribbon
@@ -529,6 +580,10 @@ bool RibbonIsClear(
   { return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0); };
   const auto at = [](const std::array<Id, 3>& ids, Id v)
   { return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2); };
+  // Across the push line of an end: a plane through a and a2 (the line a + t d_a) with b
+  // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
+  // at a whose other two corners lie strictly on the other side meets the ribbon in a
+  // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
   for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
   {
     const Star& star = fa.Around;
@@ -551,6 +606,10 @@ bool RibbonIsClear(
     // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
     const int j = at(ids, a);
     const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
+    if (SeparatedAcrossLine(fa.Point, fa.Direction, fb.Point, b2, t1, t2))
+    {
+      continue;
+    }
     if (!(sharedOne(star.Plane[t], fb.Point, b2, p1, t1, t2) ||
           !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
       !(sharedOne(star.Plane[t], b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
@@ -582,6 +641,10 @@ bool RibbonIsClear(
     }
     // T shares b alone with r1 (a, b, b2) and nothing with r2.
     const int j = at(ids, b);
+    if (SeparatedAcrossLine(fb.Point, fb.Direction, fa.Point, a2, pt[(j + 1) % 3], pt[(j + 2) % 3]))
+    {
+      continue;
+    }
     const OrientedPlane& tp = star.Plane[t];
     const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
       !TrianglesMeetImproperly(r1, i1, pt, ids);
@@ -884,6 +947,7 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
     const Vec3 &pa = frame[i].Point, &pb = frame[j].Point;
     const double radius = std::max(frame[i].Want, frame[j].Want) / this->Opt.ClearanceFraction;
     double best = std::numeric_limits<double>::infinity();
+    const Vec3 segment = pb - pa;
     index.Grid.ForEachInBox(pa.cwiseMin(pb).array() - radius, pa.cwiseMax(pb).array() + radius,
       [&](Id t)
       {
@@ -898,12 +962,28 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
         // The distance to the plane bounds the distance to the triangle from below.
         const Vec3 nrm = (p1 - p0).cross(p2 - p0);
         const double len = nrm.norm();
+        const double bound = std::min(best, radius);
         if (len > 0.0)
         {
           const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
-          if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= std::min(best, radius))
+          if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
           {
             return;
+          }
+          // Nor can it be nearer than the plane through the segment's line across the
+          // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
+          // (with a margin far above rounding) put the triangle beyond `bound`.
+          const Vec3 m = segment.cross(nrm);
+          const double mlen = m.norm();
+          if (mlen > 0.0)
+          {
+            const double reach = 1.000001 * bound * mlen;
+            const double d0 = m.dot(p0 - pa), d1 = m.dot(p1 - pa), d2 = m.dot(p2 - pa);
+            if ((d0 > reach && d1 > reach && d2 > reach) ||
+              (d0 < -reach && d1 < -reach && d2 < -reach))
+            {
+              return;
+            }
           }
         }
         best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
