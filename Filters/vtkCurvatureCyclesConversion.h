@@ -15,7 +15,10 @@
 #include "CurvatureCyclesFiltersModule.h" // for export macro
 #include "SurfaceMesh.h"
 
+#include <vtkCellArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkType.h>
 
 #include <functional>
@@ -56,6 +59,20 @@ vtkNew<ArrayT> NamedArray(const char* name, int components = 1)
   a->SetNumberOfComponents(components);
   return a;
 }
+
+/** A polyline output built cell by cell: its own double points and its lines, then set on
+ * the output polydata. */
+struct Polylines
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Lines;
+  Polylines() { this->Points->SetDataTypeToDouble(); }
+  void SetOn(vtkPolyData* out) const
+  {
+    out->SetPoints(this->Points);
+    out->SetLines(this->Lines);
+  }
+};
 
 /** The core's parallel loops (ParallelFor) partitioned by vtkSMPTools: the core stays
  * VTK-free, the filters plug this in. */

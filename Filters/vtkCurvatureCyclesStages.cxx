@@ -412,9 +412,7 @@ void WriteCycles(
   const SurfaceMesh& mesh = pm.Mesh;
   // Copies made by splitting share their vtkOriginalPointIds: name the mesh point too.
   auto meshIds = NamedArray<vtkIdTypeArray>(ArrayNames::MeshPointIds);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
+  Polylines poly;
   auto origIds = NamedArray<vtkIdTypeArray>(ArrayNames::OriginalPointIds);
   auto cycleId = NamedArray<vtkIntArray>(ArrayNames::CycleId);
   auto comp = NamedArray<vtkIntArray>(ArrayNames::Component);
@@ -427,15 +425,15 @@ void WriteCycles(
   for (size_t i = 0; i < set.Cycles.size(); ++i)
   {
     const Cycle& c = set.Cycles[i];
-    const vtkIdType first = points->GetNumberOfPoints();
-    lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
+    const vtkIdType first = poly.Points->GetNumberOfPoints();
+    poly.Lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
     for (Id v : c.Vertices)
     {
-      lines->InsertCellPoint(points->GetNumberOfPoints());
-      WriteMeshPoint(pm, v, input, points, origIds, outPd);
+      poly.Lines->InsertCellPoint(poly.Points->GetNumberOfPoints());
+      WriteMeshPoint(pm, v, input, poly.Points, origIds, outPd);
       meshIds->InsertNextValue(v);
     }
-    lines->InsertCellPoint(first);
+    poly.Lines->InsertCellPoint(first);
     cycleId->InsertNextValue(static_cast<int>(i));
     comp->InsertNextValue(c.Component);
     count->InsertNextValue(static_cast<int>(c.Edges.size()));
@@ -445,8 +443,7 @@ void WriteCycles(
       e == NoId ? -1 : pm.InputPoint[mesh.EdgeVertices[e][1]]);
     boundary->InsertNextValue(c.IsBoundaryLoop ? 1 : 0);
   }
-  out->SetPoints(points);
-  out->SetLines(lines);
+  poly.SetOn(out);
   outPd->AddArray(origIds);
   if (pm.SplitPoints > 0)
   {
@@ -701,9 +698,7 @@ void WriteMerge(vtkPolyData* sets[2], const CycleMerge& merge, vtkPolyData* outp
   outPd->CopyAllocate(pointFields);
   outCd->CopyAllocate(cellFields);
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
+  Polylines poly;
   auto source = NamedArray<vtkIntArray>(ArrayNames::SourceSet);
   auto sourceCycle = NamedArray<vtkIntArray>(ArrayNames::SourceCycleId);
   auto pairId = NamedArray<vtkIntArray>(ArrayNames::PairId);
@@ -715,12 +710,12 @@ void WriteMerge(vtkPolyData* sets[2], const CycleMerge& merge, vtkPolyData* outp
     vtkIdType n = 0;
     const vtkIdType* pts = nullptr;
     set->GetCellPoints(c.SourceCycle, n, pts);
-    lines->InsertNextCell(n);
+    poly.Lines->InsertNextCell(n);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      const vtkIdType p = points->InsertNextPoint(set->GetPoint(pts[k]));
+      const vtkIdType p = poly.Points->InsertNextPoint(set->GetPoint(pts[k]));
       outPd->CopyData(pointFields, set->GetPointData(), c.SourceSet, pts[k], p);
-      lines->InsertCellPoint(p);
+      poly.Lines->InsertCellPoint(p);
     }
     outCd->CopyData(
       cellFields, set->GetCellData(), c.SourceSet, c.SourceCycle, static_cast<vtkIdType>(i));
@@ -729,8 +724,7 @@ void WriteMerge(vtkPolyData* sets[2], const CycleMerge& merge, vtkPolyData* outp
     pairId->InsertNextValue(c.PairId);
     paired->InsertNextValue(c.PairedCycle);
   }
-  output->SetPoints(points);
-  output->SetLines(lines);
+  poly.SetOn(output);
   outCd->AddArray(source);
   outCd->AddArray(sourceCycle);
   outCd->AddArray(pairId);
