@@ -2,7 +2,8 @@
 /**
  * @file BenchCommon.h
  * @brief What the benchmark programs share: process CPU time, vtkSMPTools as the core's
- * ParallelFor, and a table-driven command line.
+ * ParallelFor, a table-driven command line, the command-line tool's time and memory as a
+ * whole process, and the min-curvature edge weights of --weights min.
  *
  * Header-only, for the programs of Testing/Benchmarks that link VTK::CommonCore (the
  * module's own SMPFor, vtkCurvatureCyclesConversion.h, is not installed with it). The
@@ -12,9 +13,19 @@
 #define curvaturecycles_BenchCommon_h
 
 #include "CoreTypes.h"
+#include "CurvatureFrame.h"
+#include "EdgeWeighting.h"
+#include "FundamentalCycles.h"
+#include "SurfaceMesh.h"
 
 #include <vtkSMPTools.h>
 
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -42,6 +53,52 @@ inline void SMPFor(Id n, const std::function<void(Id, Id)>& body)
   vtkSMPTools::For(0, static_cast<vtkIdType>(n),
     [&body](vtkIdType begin, vtkIdType end)
     { body(static_cast<Id>(begin), static_cast<Id>(end)); });
+}
+
+/** Per-edge weights of the minimum curvature direction (Sec. 5 defaults), as --weights min. */
+inline std::vector<double> MinCurvatureWeights(const PolygonSoup& soup, const SurfaceMesh& mesh)
+{
+  CurvatureFrameOptions fo;
+  fo.For = SMPFor;
+  const CurvatureField field = ComputeCurvatureFrame(soup, fo);
+  EdgeWeightOptions wo;
+  wo.For = SMPFor;
+  const EdgeWeights w = ComputeEdgeWeights(soup, field.MinDirection, field.Singular, wo);
+  return EdgeWeightsFromSides(mesh, w.Weights);
+}
+
+/**
+ * Wall seconds and peak resident memory (MiB, getrusage of the child) of the command-line
+ * tool `cli` run with args as a whole process, its standard output to /dev/null; false when
+ * it could not be started or did not exit with status 0.
+ */
+inline bool RunCli(
+  const std::string& cli, const std::vector<std::string>& args, double& seconds, double& peakMiB)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    std::vector<char*> argv{ const_cast<char*>(cli.c_str()) };
+    for (const std::string& a : args)
+    {
+      argv.push_back(const_cast<char*>(a.c_str()));
+    }
+    argv.push_back(nullptr);
+    execv(cli.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage usage;
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid)
+  {
+    return false;
+  }
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  peakMiB = usage.ru_maxrss / 1024.0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 /**

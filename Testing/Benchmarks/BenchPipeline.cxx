@@ -37,10 +37,7 @@
 
 #include <vtkSMPTools.h>
 
-#include <fcntl.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -470,31 +467,6 @@ MeshReport BenchmarkMesh(const std::string& name, int repeat, int paperLimit, bo
   return r;
 }
 
-/** Peak RSS (MiB) and wall seconds of the command-line tool on a file; -1 on failure. */
-bool RunCli(const std::string& cli, const std::string& input, const std::string& output,
-  double& peakMiB, double& seconds)
-{
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    execl(
-      cli.c_str(), cli.c_str(), input.c_str(), "-o", output.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  struct rusage usage;
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid)
-  {
-    return false;
-  }
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  peakMiB = usage.ru_maxrss / 1024.0;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 void PrintTables(const std::vector<MeshReport>& reports, int threads)
 {
   std::printf("\nms per stage, best of the runs; each cell: wall 1 thread / wall %d threads "
@@ -680,7 +652,7 @@ int main(int argc, char* argv[])
     const std::string path = workdir + "/genus3.off";
     testing::WriteOffFile(MakeBenchMesh("genus3").Soup, path);
     double peak = 0.0, seconds = 0.0;
-    const bool ok = RunCli(cli, path, workdir + "/genus3-cycles.vtp", peak, seconds);
+    const bool ok = RunCli(cli, { path, "-o", workdir + "/genus3-cycles.vtp" }, seconds, peak);
     std::printf("- curvature-cycles on %s (2M faces): %s, peak RSS %.0f MiB (goal < 1536): %s, "
                 "%.1f s including reading the OFF file\n",
       path.c_str(), ok ? "ok" : "FAILED", peak, peak < 1536 ? "met" : "NOT met", seconds);

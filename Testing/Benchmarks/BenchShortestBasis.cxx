@@ -205,18 +205,6 @@ double PaperTotal(const SurfaceMesh& mesh, TreeKind tree)
   return total;
 }
 
-/** Per-edge weights of the minimum curvature direction (Sec. 5), as --weights min. */
-std::vector<double> MinCurvatureWeights(const PolygonSoup& soup, const SurfaceMesh& mesh)
-{
-  CurvatureFrameOptions fo;
-  fo.For = SMPFor;
-  const CurvatureField field = ComputeCurvatureFrame(soup, fo);
-  EdgeWeightOptions wo;
-  wo.For = SMPFor;
-  const EdgeWeights w = ComputeEdgeWeights(soup, field.MinDirection, field.Singular, wo);
-  return EdgeWeightsFromSides(mesh, w.Weights);
-}
-
 /** The shortest basis in the weighted metric against the paper's --weights min cycles. */
 struct WeightedReport
 {
