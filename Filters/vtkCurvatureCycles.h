@@ -85,7 +85,8 @@ public:
    * Which basis each set is (vtkFundamentalCycles' BasisMethod): the paper's best cycles of
    * one spanning tree (TREE_COTREE, default), or the shortest homology basis in the metric
    * of the weights (SHORTEST). COMBINED (Weighting NEARER_ANGLE, no second set only): the
-   * greedy over the candidates of the Euclidean and the nearer-metric shortest bases, with
+   * greedy over the candidates of the Euclidean, the nearer-metric and the min- and max-line
+   * shortest bases, with
    * the guard that keeps it within 1.25x the Euclidean length (CombinedBasis.h; what the
    * command line's --curvature runs; cell data CandidateMetric, field data
    * CurvatureSelection). ShortestBasisTolerance: 0 exact, eps > 0 a total at most (1 + 2 eps)
@@ -105,7 +106,7 @@ public:
    * BasisMethod COMBINED only (CombinedBasisOptions, issue 12; defaults from there).
    * AngleWeight: strength of the route angle in the greedy's score length x (1 +
    * AngleWeight x route angle / 22.5 deg); 0 ranks by length alone (the Euclidean shortest
-   * basis's order), larger values prefer better aligned candidates. Default 1.
+   * basis's order), larger values prefer better aligned candidates. Default 8.
    * MaxLengthRatio: the guard's bound over the Euclidean shortest basis's total length (and
    * the longest candidate searched, as a multiple of each basis's longest cycle), >= 1:
    * a set longer than this is never returned. Default 1.25 (issue 12's 1.25x).

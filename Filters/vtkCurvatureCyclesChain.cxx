@@ -66,6 +66,23 @@ public:
     return this->Frame;
   }
 
+  /** The curvature tensor after `passes` Laplacian passes on the prepared soup's points
+   * (the combined selection's scoring frame, CombinedBasisOptions::ScoringPasses). */
+  const CurvatureField& Tensor(int passes)
+  {
+    if (!this->HaveTensor)
+    {
+      CurvatureFrameOptions frame = this->Options.Frame;
+      frame.For = SMPFor;
+      frame.FieldSmoothing = CurvatureFrameOptions::Smoothing::Laplacian;
+      frame.SmoothingIterations = passes;
+      this->ScoringTensor =
+        ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame, &this->Prepared.Surface.Mesh);
+      this->HaveTensor = true;
+    }
+    return this->ScoringTensor;
+  }
+
   /** The input with vtkCurvatureFrame's point data, as the weighted cycles carry it. */
   vtkPolyData* Framed()
   {
@@ -176,6 +193,8 @@ private:
   CrossFieldSummary& Summary;
   bool HaveFrame = false;
   CurvatureField Frame;
+  bool HaveTensor = false;
+  CurvatureField ScoringTensor; ///< Tensor(passes), computed once
   vtkSmartPointer<vtkPolyData> FramedInput;
 };
 
@@ -334,7 +353,10 @@ CycleSet CombinedFirstSet(const PreparedInput& prepared, const ChainOptions& o,
   co.Shortest.Tighten = cycles.Tighten;
   co.Shortest.WiderTightening = cycles.WiderTightening;
   co.Shortest.For = cycles.For;
-  CombinedBasisResult combined = ComputeCombinedBasis(mesh, fields.Field(), metric, co, curved);
+  CombinedBasisResult combined = co.ScoringPasses < 0
+    ? ComputeCombinedBasis(mesh, fields.Field(), metric, co, curved)
+    : ComputeCombinedBasisScored(
+        mesh, fields.Field(), fields.Tensor(co.ScoringPasses), metric, co, &curved);
   if (!combined.Error.empty() || combined.Aborted)
   {
     report.Error = combined.Error;

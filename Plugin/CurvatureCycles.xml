@@ -98,16 +98,16 @@
       <DoubleVectorProperty name="AngleWeight"
                             command="SetAngleWeight"
                             number_of_elements="1"
-                            default_values="1">
+                            default_values="8">
         <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="BasisMethod" value="2"/>
         </Hints>
         <Documentation
-          long_help="Basis Method Combined: the greedy ranks the candidates by length x (1 + Angle Weight x route angle / 22.5 degrees), the route angle being how far a cycle's course is from the nearer principal direction. 0 ranks by length alone (the Euclidean shortest basis's order); larger values prefer better aligned cycles. The guard still keeps the set within Max Length Ratio of the Euclidean shortest basis. Default 1 (chosen on the tuning shapes of issue 12).">
+          long_help="Basis Method Combined: the greedy ranks the candidates by length x (1 + Angle Weight x route angle / 22.5 degrees), the route angle being how far a cycle's course is from the nearer principal direction. 0 ranks by length alone (the Euclidean shortest basis's order); larger values prefer better aligned cycles. The guard still keeps the set within Max Length Ratio of the Euclidean shortest basis. Default 8 (chosen on the tuning shapes of issue 12).">
           Combined: how much the route angle counts against length in the ranking (0: length
-          alone; larger: better aligned cycles). Default 1.
+          alone; larger: better aligned cycles). Default 8.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -85,6 +85,25 @@ double NearerEdgeWeight(const std::vector<double>& points, const CurvatureField&
   return 0.5 * sum;
 }
 
+double LineEdgeWeight(
+  const std::vector<double>& points, const CurvatureField& frame, Id a, Id b, bool maxLine)
+{
+  const double d[3] = { points[3 * b] - points[3 * a], points[3 * b + 1] - points[3 * a + 1],
+    points[3 * b + 2] - points[3 * a + 2] };
+  double sum = 0.0;
+  for (const Id v : { a, b })
+  {
+    const double* e1 = &frame.MinDirection[3 * v];
+    const double* e2 = &frame.MaxDirection[3 * v];
+    const double x = std::abs(Dot(d, e1)), y = std::abs(Dot(d, e2));
+    const double theta = x + y > 0.0 ? std::atan2(maxLine ? x : y, maxLine ? y : x) : 0.0;
+    const double alpha = Anisotropy(frame, v);
+    const double w = alpha * theta + (1.0 - alpha) * Pi / 4;
+    sum += std::isfinite(w) && Dot(d, d) > 0.0 ? w : Pi / 4;
+  }
+  return 0.5 * sum;
+}
+
 std::vector<double> NearerSideWeights(const PolygonSoup& soup, const CurvatureField& frame)
 {
   const Id np = std::min<Id>(soup.NumberOfPoints(), static_cast<Id>(frame.MinCurvature.size()));

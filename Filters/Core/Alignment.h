@@ -77,6 +77,17 @@ CycleAlignment MeasureAlignment(const std::vector<double>& points, const Curvatu
 double NearerEdgeWeight(const std::vector<double>& points, const CurvatureField& frame, Id a, Id b);
 
 /**
+ * The weight of edge a-b in the metric of one principal line (the min line, or the max
+ * line when maxLine), on NearerEdgeWeight's scale: the mean over the two ends v of
+ * alpha_v x theta + (1 - alpha_v) x pi / 4, theta in [0, pi / 2] the angle of the edge's
+ * tangent part to the line (Sec. 4.2's min and max metrics, with isotropic regions at a
+ * random direction's cost). In [0, pi / 2]; pi / 4 for an edge of zero length or with a
+ * non-finite end.
+ */
+double LineEdgeWeight(
+  const std::vector<double>& points, const CurvatureField& frame, Id a, Id b, bool maxLine);
+
+/**
  * NearerEdgeWeight of every polygon side of `soup`, indexed like its Connectivity (the
  * contract of EdgeWeighting.h: entry Offsets[f] + i weights the side from point i of f to
  * point i + 1). Sides with a point out of range get pi / 8.

@@ -99,7 +99,8 @@ constexpr const char* MergeReason = "MergeReason";
  * combined greedy's, 1 the nearer-metric shortest basis, 2 the Euclidean shortest basis
  * (the fall-back: nothing curvature-aware routed better within the length bound). */
 constexpr const char* CurvatureSelection = "CurvatureSelection";
-/** Cell data: the pool a cycle came from, 0 the Euclidean candidates, 1 the nearer metric's. */
+/** Cell data: the pool a cycle came from, 0 the Euclidean candidates, 1 the nearer metric's,
+ * 2 the min line's, 3 the max line's (CombinedBasisOptions::LinePools). */
 constexpr const char* CandidateMetric = "CandidateMetric";
 
 // vtkHandleTunnelLoops, vtkRemoveSmallHandles, vtkCutToDisk (issue 13).

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace curvaturecycles
@@ -393,20 +394,31 @@ bool Failed(const ShortestBasisResult& basis, CombinedBasisResult& out)
   return true;
 }
 
-CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame,
+/** The two frames of a run: the field the candidates come from, and the one they are
+ * scored against (the same field, except for the benchmark's floor). */
+struct Frames
+{
+  const CurvatureField& Field;
+  const CurvatureField& Scoring;
+};
+
+CombinedBasisResult Combine(const SurfaceMesh& mesh, const Frames& frames,
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
   const ShortestBasisResult& euclid, const ShortestBasisResult& curved,
   bool (*progress)(void*, double), void* progressData);
 
-} // namespace
-
-CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+/** Both bases, then Combine; the frames are checked first. */
+CombinedBasisResult CombineWithBases(const SurfaceMesh& mesh, const Frames& frames,
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
-  bool (*progress)(void*, double), void* progressData)
+  const ShortestBasisResult* given, bool (*progress)(void*, double), void* progressData)
 {
   CombinedBasisResult out;
-  out.Error = CheckFrame(mesh, frame);
-  if (!out.Error.empty())
+  out.Error = CheckFrame(mesh, frames.Field);
+  if (out.Error.empty())
+  {
+    out.Error = CheckFrame(mesh, frames.Scoring);
+  }
+  if (!out.Error.empty() || (given != nullptr && Failed(*given, out)))
   {
     return out;
   }
@@ -415,6 +427,10 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
   if (Failed(euclid, out))
   {
     return out;
+  }
+  if (given != nullptr)
+  {
+    return Combine(mesh, frames, curvatureWeights, options, euclid, *given, progress, progressData);
   }
   const ShortestBasisResult curved =
     BasisWithShare(mesh, curvatureWeights, options.Shortest, progress, progressData, 0.4);
@@ -422,26 +438,33 @@ CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const Curvatur
   {
     return out;
   }
-  return Combine(mesh, frame, curvatureWeights, options, euclid, curved, progress, progressData);
+  return Combine(mesh, frames, curvatureWeights, options, euclid, curved, progress, progressData);
+}
+
+} // namespace
+
+CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  bool (*progress)(void*, double), void* progressData)
+{
+  return CombineWithBases(
+    mesh, { frame, frame }, curvatureWeights, options, nullptr, progress, progressData);
 }
 
 CombinedBasisResult ComputeCombinedBasis(const SurfaceMesh& mesh, const CurvatureField& frame,
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
   const ShortestBasisResult& curved, bool (*progress)(void*, double), void* progressData)
 {
-  CombinedBasisResult out;
-  out.Error = CheckFrame(mesh, frame);
-  if (!out.Error.empty() || Failed(curved, out))
-  {
-    return out;
-  }
-  const ShortestBasisResult euclid =
-    BasisWithShare(mesh, {}, options.Shortest, progress, progressData, 0.0);
-  if (Failed(euclid, out))
-  {
-    return out;
-  }
-  return Combine(mesh, frame, curvatureWeights, options, euclid, curved, progress, progressData);
+  return CombineWithBases(
+    mesh, { frame, frame }, curvatureWeights, options, &curved, progress, progressData);
+}
+
+CombinedBasisResult ComputeCombinedBasisScored(const SurfaceMesh& mesh, const CurvatureField& field,
+  const CurvatureField& scoring, const std::vector<double>& curvatureWeights,
+  const CombinedBasisOptions& options, const ShortestBasisResult* curved)
+{
+  return CombineWithBases(
+    mesh, { field, scoring }, curvatureWeights, options, curved, nullptr, nullptr);
 }
 
 namespace
@@ -522,8 +545,175 @@ void ImproveByExchange(const SurfaceMesh& mesh, const CurvatureField& frame,
   SetMeasures(mesh, frame, walks, report.Route[0], report.Length[0]);
 }
 
+/** Pool sources: the Euclidean and the run's curvature-aware metric, then the optional
+ * line metrics (CombinedBasisOptions::LinePools). */
+constexpr int CurvatureSource = 1;
+
+/** What the pools of every component share: per source its metric, basis and search. */
+struct PoolSetup
+{
+  ShortestBasisSeed Seed;
+  std::vector<BasisMetric> Metrics;                   ///< by source
+  std::vector<ShortestBasisResult> LineBases;         ///< with LinePools: min, max
+  std::vector<const ShortestBasisResult*> Bases;      ///< by source
+  std::vector<std::unique_ptr<SigmaSearch>> Searches; ///< by source
+};
+
+/** The metrics, bases, annotation and searches of the pools; an error, or empty. */
+std::string SetUpPools(const SurfaceMesh& mesh, const CurvatureField& field,
+  const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
+  const ShortestBasisResult& euclid, const ShortestBasisResult& curved, PoolSetup& s)
+{
+  const double epsilon = options.Shortest.WeightEpsilon;
+  s.Metrics.push_back(ComputeBasisMetric(mesh, {}, epsilon));
+  s.Metrics.push_back(ComputeBasisMetric(mesh, curvatureWeights, epsilon));
+  s.Bases = { &euclid, &curved };
+  if (options.LinePools)
+  {
+    s.LineBases.reserve(2);
+    for (const bool maxLine : { false, true })
+    {
+      std::vector<double> w(mesh.NumberOfEdges());
+      for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
+      {
+        w[e] = LineEdgeWeight(
+          mesh.Points, field, mesh.EdgeVertices[e][0], mesh.EdgeVertices[e][1], maxLine);
+      }
+      s.Metrics.push_back(ComputeBasisMetric(mesh, w, epsilon));
+      s.LineBases.push_back(ComputeShortestBasis(mesh, w, options.Shortest));
+      if (!s.LineBases.back().Error.empty())
+      {
+        return s.LineBases.back().Error;
+      }
+    }
+    s.Bases.push_back(&s.LineBases[0]);
+    s.Bases.push_back(&s.LineBases[1]);
+  }
+  s.Seed = BuildShortestBasisSeed(mesh, s.Metrics[0].Cost);
+  for (const BasisMetric& m : s.Metrics)
+  {
+    s.Searches.push_back(std::make_unique<SigmaSearch>(mesh, m.Cost, s.Seed.Annotation));
+  }
+  return s.Seed.Annotation.Error;
+}
+
+/** The pool of one component: candidates, their classes, and where each source's own
+ * basis cycles start (they come first in the source's part, in the basis' order). */
+struct ComponentPool
+{
+  std::vector<PoolItem> Items;
+  std::vector<std::vector<Word>> Classes;
+  std::vector<size_t> BasisFirst; ///< by source
+};
+
+/** The roots of component c: RootsPerCycle vertices of every cycle of the Euclidean and
+ * the curvature basis, sorted, without repeats (the line bases' cycles as roots too: tuning
+ * mean 0.65 against 0.67 for twice the searches; a net of the component as roots besides:
+ * no gain). */
+std::vector<Id> PoolRoots(const PoolSetup& s, const CombinedBasisOptions& options, Id c)
+{
+  std::vector<Id> roots;
+  AddRoots(*s.Bases[0], c, options.RootsPerCycle, roots);
+  AddRoots(*s.Bases[CurvatureSource], c, options.RootsPerCycle, roots);
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  return roots;
+}
+
+ComponentPool BuildPool(const SurfaceMesh& mesh, const CurvatureField& scoring, const PoolSetup& s,
+  const CombinedBasisOptions& options, Id c)
+{
+  const std::vector<Id> roots = PoolRoots(s, options, c);
+  const double ratio = std::max(1.0, options.MaxLengthRatio);
+  ComponentPool pool;
+  for (size_t src = 0; src < s.Searches.size(); ++src)
+  {
+    pool.BasisFirst.push_back(pool.Items.size());
+    AddPool(mesh, scoring, s.Seed.Annotation, *s.Searches[src], *s.Bases[src],
+      static_cast<int>(src), c, roots,
+      std::vector<double>(roots.size(), ratio * LongestIn(*s.Bases[src], c)), options.Shortest.For,
+      options.AngleWeight, pool.Items, pool.Classes);
+  }
+  return pool;
+}
+
+/**
+ * The greedy and the guard on a component's pool: report's sets (greedy, curvature basis,
+ * Euclidean basis) measured in the scoring frame, the one of least route angle within
+ * ratio x the Euclidean length chosen (the Euclidean basis always qualifies, ties go to
+ * it, then to the greedy's set); returns the set as pool indices.
+ */
+std::vector<size_t> SelectAndGuard(const SurfaceMesh& mesh, const CurvatureField& scoring,
+  const PoolSetup& s, const ComponentPool& pool, Id c, int bits, double ratio,
+  CombinedBasisComponent& report)
+{
+  std::vector<ScoredCandidate> keys;
+  std::vector<Word> packed;
+  for (size_t i = 0; i < pool.Items.size(); ++i)
+  {
+    keys.push_back(pool.Items[i].Key);
+    packed.insert(packed.end(), pool.Classes[i].begin(), pool.Classes[i].end());
+  }
+  std::vector<size_t> candidates[3];
+  candidates[0] = SelectIndependent(keys, packed, bits);
+  report.Candidates = static_cast<Id>(keys.size());
+  for (int set : { 1, 2 })
+  {
+    const int src = set == 1 ? CurvatureSource : 0;
+    const ShortestBasisResult& basis = *s.Bases[src];
+    size_t k = pool.BasisFirst[src];
+    for (const Cycle& cy : basis.Cycles)
+    {
+      if (cy.Component == c)
+      {
+        candidates[set].push_back(k++);
+      }
+    }
+  }
+  for (int set = 0; set < 3; ++set)
+  {
+    std::vector<const Cycle*> walks;
+    for (size_t i : candidates[set])
+    {
+      walks.push_back(&pool.Items[i].Walk);
+    }
+    SetMeasures(mesh, scoring, walks, report.Route[set], report.Length[set]);
+  }
+  for (size_t i : candidates[0])
+  {
+    report.FromCurvature += pool.Items[i].Key.Source != 0 ? 1 : 0;
+  }
+  int best = 2;
+  for (int set : { 0, 1 })
+  {
+    const bool complete = static_cast<int>(candidates[set].size()) == bits;
+    const bool shortEnough = report.Length[set] <= ratio * report.Length[2];
+    const bool better = std::isfinite(report.Route[set]) &&
+      (!std::isfinite(report.Route[best]) || report.Route[set] < report.Route[best]);
+    if (complete && shortEnough && better)
+    {
+      best = set;
+    }
+  }
+  report.Choice = static_cast<CombinedChoice>(best);
+  return candidates[best];
+}
+
+/** Appends the chosen pool items to out. */
+void Emit(const ComponentPool& pool, const std::vector<size_t>& chosen, CombinedBasisResult& out)
+{
+  for (size_t i : chosen)
+  {
+    const PoolItem& item = pool.Items[i];
+    out.Cycles.push_back(item.Walk);
+    out.Source.push_back(item.Key.Source);
+    out.Score.push_back(item.Key.Score);
+    out.RouteAngle.push_back(item.Route);
+  }
+}
+
 /** The pools, the greedy and the guard on both finished shortest bases. */
-CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame,
+CombinedBasisResult Combine(const SurfaceMesh& mesh, const Frames& frames,
   const std::vector<double>& curvatureWeights, const CombinedBasisOptions& options,
   const ShortestBasisResult& euclid, const ShortestBasisResult& curved,
   bool (*progress)(void*, double), void* progressData)
@@ -532,127 +722,32 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
   out.Messages = euclid.Messages;
   out.BasisOptimal = euclid.BasisOptimal && curved.BasisOptimal;
   out.BasisBound = std::max(euclid.BasisBound, curved.BasisBound);
-  const BasisMetric euclidCost = ComputeBasisMetric(mesh, {}, options.Shortest.WeightEpsilon);
-  const BasisMetric curvedCost =
-    ComputeBasisMetric(mesh, curvatureWeights, options.Shortest.WeightEpsilon);
-  const ShortestBasisSeed seed = BuildShortestBasisSeed(mesh, euclidCost.Cost);
-  if (!seed.Annotation.Error.empty())
+  PoolSetup s;
+  out.Error = SetUpPools(mesh, frames.Field, curvatureWeights, options, euclid, curved, s);
+  if (!out.Error.empty())
   {
-    out.Error = seed.Annotation.Error;
     return out;
   }
-  const SigmaSearch euclidSearch(mesh, euclidCost.Cost, seed.Annotation);
-  const SigmaSearch curvedSearch(mesh, curvedCost.Cost, seed.Annotation);
-
+  const double ratio = std::max(1.0, options.MaxLengthRatio);
   for (const ShortestBasisComponent& sc : euclid.Components)
   {
     const Id c = sc.Component;
-    const int bits = seed.Annotation.Generators[c];
+    const int bits = s.Seed.Annotation.Generators[c];
     if (bits == 0)
     {
       continue;
     }
-    std::vector<Id> roots;
-    AddRoots(euclid, c, options.RootsPerCycle, roots);
-    AddRoots(curved, c, options.RootsPerCycle, roots);
-    std::sort(roots.begin(), roots.end());
-    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-    const double ratio = std::max(1.0, options.MaxLengthRatio);
-    std::vector<PoolItem> pool;
-    std::vector<std::vector<Word>> classes;
-    AddPool(mesh, frame, seed.Annotation, euclidSearch, euclid, 0, c, roots,
-      std::vector<double>(roots.size(), ratio * LongestIn(euclid, c)), options.Shortest.For,
-      options.AngleWeight, pool, classes);
-    const size_t curvedFirst = pool.size(); // the curvature basis' own cycles come first
-    AddPool(mesh, frame, seed.Annotation, curvedSearch, curved, 1, c, roots,
-      std::vector<double>(roots.size(), ratio * LongestIn(curved, c)), options.Shortest.For,
-      options.AngleWeight, pool, classes);
-    std::vector<ScoredCandidate> keys;
-    std::vector<Word> packed;
-    std::vector<size_t> index;
-    for (size_t i = 0; i < pool.size(); ++i)
-    {
-      if (pool[i].Component == c)
-      {
-        keys.push_back(pool[i].Key);
-        packed.insert(packed.end(), classes[i].begin(), classes[i].end());
-        index.push_back(i);
-      }
-    }
-    const std::vector<size_t> kept = SelectIndependent(keys, packed, bits);
-
+    const ComponentPool pool = BuildPool(mesh, frames.Scoring, s, options, c);
     CombinedBasisComponent report;
     report.Component = c;
-    report.Candidates = static_cast<Id>(keys.size());
-    std::vector<const Cycle*> sets[3];
-    for (size_t k : kept)
-    {
-      sets[0].push_back(&pool[index[k]].Walk);
-      report.FromCurvature += pool[index[k]].Key.Source != 0 ? 1 : 0;
-    }
-    for (const Cycle& cy : curved.Cycles)
-    {
-      if (cy.Component == c)
-      {
-        sets[1].push_back(&cy);
-      }
-    }
-    for (const Cycle& cy : euclid.Cycles)
-    {
-      if (cy.Component == c)
-      {
-        sets[2].push_back(&cy);
-      }
-    }
-    for (int s = 0; s < 3; ++s)
-    {
-      SetMeasures(mesh, frame, sets[s], report.Route[s], report.Length[s]);
-    }
-    // The guard: the least route angle among the sets within the length bound; the
-    // Euclidean basis always qualifies, ties go to it, then to the greedy's set.
-    int best = 2;
-    for (int s : { 0, 1 })
-    {
-      const bool complete = static_cast<int>(sets[s].size()) == bits;
-      const bool shortEnough = report.Length[s] <= ratio * report.Length[2];
-      const bool better = std::isfinite(report.Route[s]) &&
-        (!std::isfinite(report.Route[best]) || report.Route[s] < report.Route[best]);
-      if (complete && shortEnough && better)
-      {
-        best = s;
-      }
-    }
-    report.Choice = static_cast<CombinedChoice>(best);
-    // The set returned, as pool indices: the greedy's, or a basis' own cycles (first in
-    // their pool, in the basis' order).
-    std::vector<size_t> chosen;
-    if (best == 0)
-    {
-      for (size_t k : kept)
-      {
-        chosen.push_back(index[k]);
-      }
-    }
-    else
-    {
-      for (size_t k = 0; k < sets[best].size(); ++k)
-      {
-        chosen.push_back((best == 1 ? curvedFirst : 0) + k);
-      }
-    }
+    std::vector<size_t> chosen =
+      SelectAndGuard(mesh, frames.Scoring, s, pool, c, bits, ratio, report);
     if ((options.Exchange || options.RouteBound) && bits <= 64)
     {
-      ImproveByExchange(mesh, frame, pool, classes, bits, ratio * report.Length[2],
-        options.Exchange, options.RouteBound, chosen, report);
+      ImproveByExchange(mesh, frames.Scoring, pool.Items, pool.Classes, bits,
+        ratio * report.Length[2], options.Exchange, options.RouteBound, chosen, report);
     }
-    for (size_t i : chosen)
-    {
-      const PoolItem& item = pool[i];
-      out.Cycles.push_back(item.Walk);
-      out.Source.push_back(item.Key.Source);
-      out.Score.push_back(item.Key.Score);
-      out.RouteAngle.push_back(item.Route);
-    }
+    Emit(pool, chosen, out);
     out.Components.push_back(report);
     if (progress != nullptr &&
       !progress(progressData, 0.8 + 0.2 * (c + 1) / mesh.Components.size()))
@@ -664,7 +759,7 @@ CombinedBasisResult Combine(const SurfaceMesh& mesh, const CurvatureField& frame
   }
   for (const Cycle& cy : out.Cycles)
   {
-    out.WeightedLength.push_back(curvedSearch.WalkCost(cy));
+    out.WeightedLength.push_back(s.Searches[CurvatureSource]->WalkCost(cy));
   }
   return out;
 }

@@ -20,17 +20,20 @@
  * checked on every mesh (exit 1 when it fails or a set lacks its 2g cycles).
  *
  *   BenchCurvatureBasis [--combined W1,W2,..] [--roots N] [--tolerance T] [--exchange 0|1]
- *       [--floor 0|1] [--quick 0|1] [--smoke] [FILE.off ...]
+ *       [--floor 0|1] [--quick 0|1] [--lines 0|1] [--score-passes N]
+ *       [--reference tensor|covariance] [--smoke] [FILE.off ...]
  * --smoke: the generated "animal" only (the CTest run). --combined: the AngleWeights of the
  * combined sets (CombinedBasis.h; default the core's); --roots: their RootsPerCycle; --exchange:
- * their Exchange; --floor 1: a "floor" row, the combined selection run with the reference frame
- * itself as its field (greedy, guard and exchange optimise the very measure the rows report:
- * what the pool allows within the length bound); --quick 1: only the shortest, nearer,
- * combined (and floor) sets on the Laplacian field; --tolerance:
- * the trees' weight tolerance of the tree-cotree sets (default FundamentalCycleOptions'). The note
- * column says whether a merge found a mixed basis and which set the combined guard returned; the
- * summary gives per set the route ratio to the Euclidean shortest basis (mean, worst, meshes within
- * 1.05x), the length ratio and the merges' mixed-basis rate.
+ * their Exchange; --lines, --score-passes: their LinePools and ScoringPasses; --reference
+ * covariance: every set scored against the raw normal-covariance frame (2 rings, an
+ * estimator independent of the tensor the selection scores with) instead; --floor 1: a "floor" row,
+ * the combined selection run with the reference frame itself as its field (greedy, guard and
+ * exchange optimise the very measure the rows report: what the pool allows within the length
+ * bound); --quick 1: only the shortest, nearer, combined (and floor) sets on the Laplacian field;
+ * --tolerance: the trees' weight tolerance of the tree-cotree sets (default
+ * FundamentalCycleOptions'). The note column says whether a merge found a mixed basis and which set
+ * the combined guard returned; the summary gives per set the route ratio to the Euclidean shortest
+ * basis (mean, worst, meshes within 1.05x), the length ratio and the merges' mixed-basis rate.
  */
 #include "Alignment.h"
 #include "ArrayNames.h"
@@ -88,6 +91,16 @@ bool Exchange = CombinedBasisOptions().Exchange;
 /** --floor 1: also the "floor" set, the combined selection scored and exchanged against the
  * reference frame itself (what the pool allows within the length bound, by the measure). */
 bool Floor = false;
+/** --lines 0|1: CombinedBasisOptions::LinePools of the combined and floor sets (default
+ * the core's). */
+bool LinePools = CombinedBasisOptions().LinePools;
+/** --score-passes N: CombinedBasisOptions::ScoringPasses of the combined sets (default the
+ * core's): scored against the tensor after N Laplacian passes, as the chain does (-1: the
+ * run's field). */
+int ScorePasses = CombinedBasisOptions().ScoringPasses;
+/** --reference covariance: score every set against the raw normal-covariance frame (2
+ * rings) instead of the raw curvature tensor. */
+bool CovarianceReference = false;
 /** --quick 1: only the shortest, nearer and combined sets, Laplacian field. */
 bool Quick = false;
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
@@ -210,10 +223,19 @@ void Row(const std::string& mesh, const char* field, const std::string& set,
 
 /** The combined greedy (CombinedBasis.h) with each AngleWeight asked, exact bases. */
 void MeasureCombined(const std::string& name, const char* fieldName, const SurfaceMesh& mesh,
-  const CurvatureField& frame, const std::vector<double>& w, const std::vector<double>& x,
+  const CurvatureField& frame, const std::vector<double>& w, const PolygonSoup& soup,
   const CurvatureField& reference, double shortest, size_t generators)
 {
   static const char* choices[] = { "greedy", "curvature", "euclidean" };
+  const std::vector<double>& x = soup.Points;
+  // The scoring frame as the chain computes it (ScoringPasses Laplacian passes of the tensor).
+  CurvatureField scoring;
+  if (ScorePasses >= 0)
+  {
+    CurvatureFrameOptions so;
+    so.SmoothingIterations = ScorePasses;
+    scoring = ComputeCurvatureFrame(soup, so);
+  }
   for (double weight : CombinedWeights)
   {
     CombinedBasisOptions co;
@@ -221,7 +243,11 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.Shortest.Tolerance = 0.0;
     co.RootsPerCycle = RootsPerCycle;
     co.Exchange = Exchange;
-    const CombinedBasisResult combined = ComputeCombinedBasis(mesh, frame, w, co);
+    co.LinePools = LinePools;
+    co.ScoringPasses = ScorePasses;
+    const CombinedBasisResult combined = ScorePasses >= 0
+      ? ComputeCombinedBasisScored(mesh, frame, scoring, w, co)
+      : ComputeCombinedBasis(mesh, frame, w, co);
     const Walks walks = WalksOf(combined.Cycles);
     std::string note;
     for (const CombinedBasisComponent& c : combined.Components)
@@ -242,7 +268,8 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.RootsPerCycle = RootsPerCycle;
     co.Exchange = true;
     co.RouteBound = true;
-    const CombinedBasisResult floor = ComputeCombinedBasis(mesh, reference, w, co);
+    co.LinePools = LinePools;
+    const CombinedBasisResult floor = ComputeCombinedBasisScored(mesh, frame, reference, w, co);
     const Walks walks = WalksOf(floor.Cycles);
     // The set's angle is a ratio over all its components: at least the least bound.
     double bound = std::numeric_limits<double>::infinity();
@@ -286,6 +313,13 @@ void Measure(const std::string& name, vtkPolyData* input)
   }
   CurvatureFrameOptions raw;
   raw.SmoothingIterations = 0;
+  if (CovarianceReference)
+  {
+    // --reference covariance: an estimator independent of the tensor the selection scores
+    // with (the paper's normal covariance, 2 rings).
+    raw.Method = CurvatureFrameOptions::Estimator::NormalCovariance;
+    raw.NeighborhoodRings = 2;
+  }
   const CurvatureField reference = ComputeCurvatureFrame(soup, raw);
   ShortestBasisOptions exact;
   exact.Tolerance = 0.0;
@@ -328,7 +362,7 @@ void Measure(const std::string& name, vtkPolyData* input)
     const ShortestBasisResult nearer = ComputeShortestBasis(mesh, w, exact);
     Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer.Cycles), shortest,
       generators);
-    MeasureCombined(name, fieldName, mesh, frame, w, soup.Points, reference, shortest, generators);
+    MeasureCombined(name, fieldName, mesh, frame, w, soup, reference, shortest, generators);
     if (Quick)
     {
       continue;
@@ -378,11 +412,14 @@ int main(int argc, char* argv[])
   while (argc > first + 1 &&
     (std::strcmp(argv[first], "--combined") == 0 || std::strcmp(argv[first], "--tolerance") == 0 ||
       std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--exchange") == 0 ||
-      std::strcmp(argv[first], "--floor") == 0 || std::strcmp(argv[first], "--quick") == 0))
+      std::strcmp(argv[first], "--floor") == 0 || std::strcmp(argv[first], "--quick") == 0 ||
+      std::strcmp(argv[first], "--lines") == 0 || std::strcmp(argv[first], "--score-passes") == 0 ||
+      std::strcmp(argv[first], "--reference") == 0))
   {
     bool* flag = std::strcmp(argv[first], "--exchange") == 0 ? &Exchange
       : std::strcmp(argv[first], "--floor") == 0             ? &Floor
       : std::strcmp(argv[first], "--quick") == 0             ? &Quick
+      : std::strcmp(argv[first], "--lines") == 0             ? &LinePools
                                                              : nullptr;
     if (flag != nullptr)
     {
@@ -393,6 +430,18 @@ int main(int argc, char* argv[])
     if (std::strcmp(argv[first], "--roots") == 0)
     {
       RootsPerCycle = std::atoi(argv[first + 1]);
+      first += 2;
+      continue;
+    }
+    if (std::strcmp(argv[first], "--reference") == 0)
+    {
+      CovarianceReference = std::strcmp(argv[first + 1], "covariance") == 0;
+      first += 2;
+      continue;
+    }
+    if (std::strcmp(argv[first], "--score-passes") == 0)
+    {
+      ScorePasses = std::atoi(argv[first + 1]);
       first += 2;
       continue;
     }

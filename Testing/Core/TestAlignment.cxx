@@ -241,6 +241,36 @@ void TestNearerWeight()
   }
   check(contract, "NearerSideWeights follows the side contract, symmetric in the ends");
 }
+/** The line metrics' weight: along a meridian (the max line of the torus's outer equator)
+ * 0 for the max line and pi / 2 for the min line where fully anisotropic, pi / 4 for both
+ * where isotropic, the diagonal pi / 4, symmetric in the ends. */
+void TestLineWeight()
+{
+  const AnalyticSurface torus = MakeTorus(R, Rt, Nu, Nv);
+  CurvatureField f = ExactTorusFrame(torus);
+  const std::vector<double>& x = torus.Soup.Points;
+  const Id a = GridId(0, 0), b = GridId(0, 1);
+  // Partly anisotropic, the exact frame: alpha x (0 or pi / 2) + (1 - alpha) x pi / 4 per end.
+  const double alphas = Anisotropy(f, a) + Anisotropy(f, b);
+  const double expectMax = 0.5 * (2.0 - alphas) * TestPi / 4;
+  const double expectMin = 0.5 * (alphas * TestPi / 2 + (2.0 - alphas) * TestPi / 4);
+  check(std::abs(LineEdgeWeight(x, f, a, b, true) - expectMax) < 1e-12,
+    "max line, along a meridian", LineEdgeWeight(x, f, a, b, true) - expectMax);
+  check(std::abs(LineEdgeWeight(x, f, a, b, false) - expectMin) < 1e-12,
+    "min line, along a meridian", LineEdgeWeight(x, f, a, b, false) - expectMin);
+  check(LineEdgeWeight(x, f, a, b, false) == LineEdgeWeight(x, f, b, a, false),
+    "symmetric in the ends");
+  std::fill(f.MinCurvature.begin(), f.MinCurvature.end(), 0.0); // fully anisotropic
+  check(std::abs(LineEdgeWeight(x, f, a, b, true)) < 1e-12, "alpha 1, along the max line: 0");
+  check(std::abs(LineEdgeWeight(x, f, a, b, false) - TestPi / 2) < 1e-12,
+    "alpha 1, across the min line: pi / 2");
+  std::fill(f.MinCurvature.begin(), f.MinCurvature.end(), -1.0);
+  std::fill(f.MaxCurvature.begin(), f.MaxCurvature.end(), 1.0); // umbilic: alpha 0
+  check(std::abs(LineEdgeWeight(x, f, a, b, false) - TestPi / 4) < 1e-12 &&
+      std::abs(LineEdgeWeight(x, f, a, b, true) - TestPi / 4) < 1e-12,
+    "isotropic: pi / 4 for both lines");
+  check(std::abs(LineEdgeWeight(x, f, a, a, true) - TestPi / 4) < 1e-12, "zero length: pi / 4");
+}
 } // namespace
 
 int main()
@@ -249,5 +279,6 @@ int main()
   TestRandomDirections();
   TestIsotropic();
   TestNearerWeight();
+  TestLineWeight();
   return check.Result("TestAlignment");
 }

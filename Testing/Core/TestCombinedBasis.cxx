@@ -10,6 +10,10 @@
 //   at most MaxLengthRatio x as long); the greedy's total score at most that of both
 //   shortest bases (both are in the pool); AngleWeight 0 gives the Euclidean shortest
 //   basis's total length (the oracle: ComputeShortestBasis, exact).
+// - Scored against another frame (ComputeCombinedBasisScored, the raw tensor): a valid
+//   basis; the Euclidean route is the one measured here in that frame, the guard's promise
+//   holds in it, and the greedy's score is at most that of the Euclidean and of both
+//   line-metric shortest bases (computed here with LineEdgeWeight; all in the pool).
 // - A frame of the wrong size is an error, not a crash.
 #include "Alignment.h"
 #include "CombinedBasis.h"
@@ -157,6 +161,63 @@ double TotalScore(const SurfaceMesh& m, const CurvatureField& frame,
   return total;
 }
 
+/** The shortest basis (exact) in the min- or max-line metric, computed here. */
+ShortestBasisResult LineBasis(const SurfaceMesh& m, const CurvatureField& frame, bool maxLine)
+{
+  std::vector<double> w(m.NumberOfEdges());
+  for (Id e = 0; e < m.NumberOfEdges(); ++e)
+  {
+    w[e] = LineEdgeWeight(m.Points, frame, m.EdgeVertices[e][0], m.EdgeVertices[e][1], maxLine);
+  }
+  ShortestBasisOptions exact;
+  exact.Tolerance = 0.0;
+  return ComputeShortestBasis(m, w, exact);
+}
+
+void CheckScored(Checker& check, const std::string& name, const PolygonSoup& soup,
+  const SurfaceMesh& m, const CurvatureField& frame, const std::vector<double>& w,
+  const CombinedBasisOptions& o, const ShortestBasisResult& euclid)
+{
+  CurvatureFrameOptions rawOptions;
+  rawOptions.SmoothingIterations = 0;
+  const CurvatureField raw = ComputeCurvatureFrame(soup, rawOptions);
+  const CombinedBasisResult r = ComputeCombinedBasisScored(m, frame, raw, w, o);
+  check(r.Error.empty(), name + " scored: no error (" + r.Error + ")");
+  CycleSet set;
+  set.Cycles = r.Cycles;
+  CheckCycleSet(check, m, set, name + " scored");
+  const ShortestBasisResult lines[2] = { LineBasis(m, frame, false), LineBasis(m, frame, true) };
+  for (const CombinedBasisComponent& c : r.Components)
+  {
+    const std::string where = name + " scored component " + std::to_string(c.Component);
+    std::vector<std::vector<Id>> walks;
+    for (const Cycle& cy : euclid.Cycles)
+    {
+      if (cy.Component == c.Component)
+      {
+        walks.push_back(cy.Vertices);
+      }
+    }
+    const CycleAlignment e = MeasureAlignment(m.Points, raw, walks);
+    check(!(e.Route.Weight > 0.0) || std::abs(c.Route[2] - e.Route.Angle) < 1e-9,
+      where + ": Euclidean route in the scoring frame", c.Route[2] - e.Route.Angle);
+    const int s = static_cast<int>(c.Choice);
+    check(!std::isfinite(c.Route[2]) || c.Route[s] <= c.Route[2],
+      where + ": routes no worse than the Euclidean basis", c.Route[s] - c.Route[2]);
+    if (c.Choice == CombinedChoice::Combined)
+    {
+      const double mine = TotalScore(m, raw, r.Cycles, c.Component, o.AngleWeight);
+      for (const ShortestBasisResult& line : lines)
+      {
+        const double other = TotalScore(m, raw, line.Cycles, c.Component, o.AngleWeight);
+        check(mine <= other * (1 + 1e-9), where + ": greedy score <= a line basis's", mine / other);
+      }
+      const double e2 = TotalScore(m, raw, euclid.Cycles, c.Component, o.AngleWeight);
+      check(mine <= e2 * (1 + 1e-9), where + ": greedy score <= Euclidean basis's", mine / e2);
+    }
+  }
+}
+
 void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
 {
   const SurfaceMesh m = BuildSurfaceMesh(soup);
@@ -235,6 +296,11 @@ void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
       given.Components[i].Candidates == r.Components[i].Candidates;
   }
   check(same, name + ": a given curvature basis changes nothing");
+
+  // Scored against another frame (the raw tensor, as the chain scores with
+  // ScoringPasses): a valid basis; the guard's promise and the greedy's least score hold in
+  // that frame, against the oracle's Euclidean and line-metric bases too (all in the pool).
+  CheckScored(check, name, soup, m, frame, w, o, euclid);
 
   // The exchange keeps a valid basis within the bound and never routes worse than the
   // guard's set; the proven floor lies below every pool basis within the bound that the

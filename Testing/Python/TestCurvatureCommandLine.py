@@ -142,8 +142,8 @@ def main():
               ("combined", "nearer", "euclidean")[int(sel.GetTuple1(0))] == selection[0],
               "%s: CurvatureSelection field data as reported" % mesh)
         check(pools is not None and pools.GetNumberOfTuples() == 2 * genus and
-              all(pools.GetTuple1(i) in (0, 1) for i in range(2 * genus)),
-              "%s: CandidateMetric 0/1 per cycle" % mesh)
+              all(pools.GetTuple1(i) in (0, 1, 2, 3) for i in range(2 * genus)),
+              "%s: CandidateMetric 0-3 per cycle" % mesh)
         text_code, text, _ = run(os.path.join(DATA, mesh), "--curvature")
         check(text_code == 0 and "curvature selection per component: " + selection[0] in text,
               "%s --curvature: text report names the selection" % mesh)
