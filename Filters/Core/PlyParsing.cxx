@@ -21,6 +21,18 @@ namespace
 
 constexpr char NoComment = '\n'; // PLY bodies have no comments
 constexpr long long MaxId = std::numeric_limits<Id>::max();
+constexpr const char* TooManyCorners = "more than 2^31 - 1 face corners";
+
+/** Ends the face just read; false, the soup unchanged, when its corners overflow an Id. */
+bool CloseFace(PolygonSoup& soup)
+{
+  if (static_cast<long long>(soup.Connectivity.size()) > MaxId)
+  {
+    return false;
+  }
+  soup.Offsets.push_back(static_cast<Id>(soup.Connectivity.size()));
+  return true;
+}
 
 struct TypeName
 {
@@ -355,13 +367,9 @@ struct AsciiBody
       this->Soup.Points.push_back(xyz[1]);
       this->Soup.Points.push_back(xyz[2]);
     }
-    if (isFace && static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (isFace && !CloseFace(this->Soup))
     {
-      return this->Fail(p, "more than 2^31 - 1 face corners");
-    }
-    if (isFace)
-    {
-      this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
+      return this->Fail(p, TooManyCorners);
     }
     return true;
   }
@@ -395,6 +403,15 @@ struct AsciiBody
 
 // --- binary body -----------------------------------------------------------------------
 
+/** The value of type T in the first sizeof(T) bytes of b (host order). */
+template<typename T>
+double Load(const unsigned char* b)
+{
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
 /** A binary value of type t at p, its bytes reversed if swap (file and host differ). */
 double BinaryValue(const char* p, PlyType t, bool swap)
 {
@@ -411,42 +428,18 @@ double BinaryValue(const char* p, PlyType t, bool swap)
     case PlyType::UInt8:
       return b[0];
     case PlyType::Int16:
-    {
-      std::int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::int16_t>(b);
     case PlyType::UInt16:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return Load<std::uint16_t>(b);
     case PlyType::Int32:
-    {
-      std::int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::int32_t>(b);
     case PlyType::UInt32:
-    {
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<std::uint32_t>(b);
     case PlyType::Float32:
-    {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return Load<float>(b);
     case PlyType::Float64:
     default:
-    {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+      return Load<double>(b);
   }
 }
 
@@ -605,13 +598,12 @@ struct BinaryBody
 
   bool EndFace()
   {
-    if (static_cast<long long>(this->Soup.Connectivity.size()) > MaxId)
+    if (!CloseFace(this->Soup))
     {
       this->Error.Line = -1;
-      this->Error.Message = "more than 2^31 - 1 face corners";
+      this->Error.Message = TooManyCorners;
       return false;
     }
-    this->Soup.Offsets.push_back(static_cast<Id>(this->Soup.Connectivity.size()));
     return true;
   }
 
