@@ -449,7 +449,8 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
     {
       os << " " << w;
     }
-    os << " (combined: the greedy over both metrics; nearer: the nearer-metric shortest basis; "
+    os << " (combined: the greedy over the candidates of all metrics; nearer: the nearer-metric "
+          "shortest basis; "
           "euclidean: the Euclidean shortest basis, nothing routed better within "
        << CombinedBasisOptions().MaxLengthRatio << "x its length)\n";
   }
@@ -457,7 +458,8 @@ void PrintText(std::ostream& os, const Report& r, vtkPolyData* cycles)
   if (basis.Known)
   {
     os << "basis: "
-       << (basis.Combined ? "combined (greedy over the Euclidean and nearer-metric candidates)"
+       << (basis.Combined
+              ? "combined (greedy over the Euclidean, nearer- and line-metric candidates)"
               : !basis.Shortest ? "paper (the best cycles of one spanning tree, Sec. 3)"
               : basis.Optimal   ? "shortest (proven optimal)"
                                 : "shortest (certified: total at most ")

@@ -606,15 +606,15 @@ struct ComponentPool
   std::vector<size_t> BasisFirst; ///< by source
 };
 
-/** The roots of component c: RootsPerCycle vertices of every cycle of the Euclidean and
- * the curvature basis, sorted, without repeats (the line bases' cycles as roots too: tuning
+/** The roots of component c: perCycle vertices of every cycle of the Euclidean and the
+ * curvature basis, sorted, without repeats (the line bases' cycles as roots too: tuning
  * mean 0.65 against 0.67 for twice the searches; a net of the component as roots besides:
  * no gain). */
-std::vector<Id> PoolRoots(const PoolSetup& s, const CombinedBasisOptions& options, Id c)
+std::vector<Id> PoolRoots(const PoolSetup& s, int perCycle, Id c)
 {
   std::vector<Id> roots;
-  AddRoots(*s.Bases[0], c, options.RootsPerCycle, roots);
-  AddRoots(*s.Bases[CurvatureSource], c, options.RootsPerCycle, roots);
+  AddRoots(*s.Bases[0], c, perCycle, roots);
+  AddRoots(*s.Bases[CurvatureSource], c, perCycle, roots);
   std::sort(roots.begin(), roots.end());
   roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
   return roots;
@@ -623,15 +623,17 @@ std::vector<Id> PoolRoots(const PoolSetup& s, const CombinedBasisOptions& option
 ComponentPool BuildPool(const SurfaceMesh& mesh, const CurvatureField& scoring, const PoolSetup& s,
   const CombinedBasisOptions& options, Id c)
 {
-  const std::vector<Id> roots = PoolRoots(s, options, c);
+  const std::vector<Id> roots[2] = { PoolRoots(s, options.RootsPerCycle, c),
+    PoolRoots(s, options.LineRootsPerCycle, c) };
   const double ratio = std::max(1.0, options.MaxLengthRatio);
   ComponentPool pool;
   for (size_t src = 0; src < s.Searches.size(); ++src)
   {
+    const std::vector<Id>& from = roots[src > CurvatureSource ? 1 : 0];
     pool.BasisFirst.push_back(pool.Items.size());
     AddPool(mesh, scoring, s.Seed.Annotation, *s.Searches[src], *s.Bases[src],
-      static_cast<int>(src), c, roots,
-      std::vector<double>(roots.size(), ratio * LongestIn(*s.Bases[src], c)), options.Shortest.For,
+      static_cast<int>(src), c, from,
+      std::vector<double>(from.size(), ratio * LongestIn(*s.Bases[src], c)), options.Shortest.For,
       options.AngleWeight, pool.Items, pool.Classes);
   }
   return pool;

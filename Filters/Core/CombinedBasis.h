@@ -74,6 +74,11 @@ struct CombinedBasisOptions
    * 0.74 -> 0.67 (with AngleWeight 8 and ScoringPasses 1), for about 2x the CPU of the
    * selection (Testing/Benchmarks/README.md). */
   bool LinePools = true;
+  /** Roots of the line pools' searches: this many vertices of every cycle of the Euclidean
+   * and the curvature basis (RootsPerCycle's roots when equal). A cost knob: tuning shapes
+   * 0.67 (16), 0.68 (8, 4), 0.70 (2, 1); 4 cut --curvature's CPU on bracket-486k by a
+   * quarter but gave 0.81 instead of 0.78 on the held-out shapes. */
+  int LineRootsPerCycle = 16;
   /** The frame the candidates are scored against (route angles of score, guard and
    * exchange): the curvature tensor after this many Laplacian passes (Sec. 5), which the
    * command line's chain computes beside its field; -1: the run's field itself. The field

@@ -20,11 +20,12 @@
  * checked on every mesh (exit 1 when it fails or a set lacks its 2g cycles).
  *
  *   BenchCurvatureBasis [--combined W1,W2,..] [--roots N] [--tolerance T] [--exchange 0|1]
- *       [--floor 0|1] [--quick 0|1] [--lines 0|1] [--score-passes N]
+ *       [--floor 0|1] [--quick 0|1] [--lines 0|1] [--line-roots N] [--score-passes N]
  *       [--reference tensor|covariance] [--smoke] [FILE.off ...]
  * --smoke: the generated "animal" only (the CTest run). --combined: the AngleWeights of the
  * combined sets (CombinedBasis.h; default the core's); --roots: their RootsPerCycle; --exchange:
- * their Exchange; --lines, --score-passes: their LinePools and ScoringPasses; --reference
+ * their Exchange; --lines, --line-roots, --score-passes: their LinePools, LineRootsPerCycle
+ * and ScoringPasses; --reference
  * covariance: every set scored against the raw normal-covariance frame (2 rings, an
  * estimator independent of the tensor the selection scores with) instead; --floor 1: a "floor" row,
  * the combined selection run with the reference frame itself as its field (greedy, guard and
@@ -94,6 +95,8 @@ bool Floor = false;
 /** --lines 0|1: CombinedBasisOptions::LinePools of the combined and floor sets (default
  * the core's). */
 bool LinePools = CombinedBasisOptions().LinePools;
+/** --line-roots N: CombinedBasisOptions::LineRootsPerCycle (default the core's). */
+int LineRoots = CombinedBasisOptions().LineRootsPerCycle;
 /** --score-passes N: CombinedBasisOptions::ScoringPasses of the combined sets (default the
  * core's): scored against the tensor after N Laplacian passes, as the chain does (-1: the
  * run's field). */
@@ -242,6 +245,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     co.AngleWeight = weight;
     co.Shortest.Tolerance = 0.0;
     co.RootsPerCycle = RootsPerCycle;
+    co.LineRootsPerCycle = LineRoots;
     co.Exchange = Exchange;
     co.LinePools = LinePools;
     co.ScoringPasses = ScorePasses;
@@ -266,6 +270,7 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
     CombinedBasisOptions co;
     co.Shortest.Tolerance = 0.0;
     co.RootsPerCycle = RootsPerCycle;
+    co.LineRootsPerCycle = LineRoots;
     co.Exchange = true;
     co.RouteBound = true;
     co.LinePools = LinePools;
@@ -414,6 +419,7 @@ int main(int argc, char* argv[])
       std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--exchange") == 0 ||
       std::strcmp(argv[first], "--floor") == 0 || std::strcmp(argv[first], "--quick") == 0 ||
       std::strcmp(argv[first], "--lines") == 0 || std::strcmp(argv[first], "--score-passes") == 0 ||
+      std::strcmp(argv[first], "--line-roots") == 0 ||
       std::strcmp(argv[first], "--reference") == 0))
   {
     bool* flag = std::strcmp(argv[first], "--exchange") == 0 ? &Exchange
@@ -427,9 +433,9 @@ int main(int argc, char* argv[])
       first += 2;
       continue;
     }
-    if (std::strcmp(argv[first], "--roots") == 0)
+    if (std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--line-roots") == 0)
     {
-      RootsPerCycle = std::atoi(argv[first + 1]);
+      (argv[first][2] == 'r' ? RootsPerCycle : LineRoots) = std::atoi(argv[first + 1]);
       first += 2;
       continue;
     }
