@@ -215,6 +215,9 @@ struct SigmaSearch::Scratch
   std::vector<Raw> Raws;
   std::vector<Word> RawClasses;
   std::vector<Id> Sorted;
+  /** With a stop rank: indices of Raws not yet in Flushed, a min-heap in the greedy's order. */
+  std::vector<Id> Pending;
+  bool Track = false;
   int Words = 1;
 
   void Begin(Id n, int words)
@@ -241,6 +244,25 @@ struct SigmaSearch::Scratch
     this->Heap.Clear();
     this->Raws.clear();
     this->RawClasses.clear();
+    this->Pending.clear();
+    this->Track = false;
+  }
+  /** The greedy's order of Raws (Select's sort): shorter first, then by edge. */
+  bool Before(Id x, Id y) const
+  {
+    const Raw& p = this->Raws[x];
+    const Raw& q = this->Raws[y];
+    return p.Length < q.Length || (p.Length == q.Length && p.Edge < q.Edge);
+  }
+  void Found(double length, Id edge)
+  {
+    this->Raws.push_back({ length, edge });
+    if (this->Track)
+    {
+      this->Pending.push_back(static_cast<Id>(this->Raws.size()) - 1);
+      std::push_heap(this->Pending.begin(), this->Pending.end(),
+        [this](Id x, Id y) { return this->Before(y, x); });
+    }
   }
   bool Settled(Id v) const { return this->Nodes[v].Stamp == this->Base + 1; }
   const Word* PrefixOf(Id v) const
@@ -387,8 +409,8 @@ void SigmaSearch::SettleCandidates(Scratch& s, Id v, double d, double maxLength)
         const Word cls = pv[0] ^ u.Prefix ^ arc.Ann;
         if (cls != 0)
         {
-          s.Raws.push_back({ length, arc.Edge });
           s.RawClasses.push_back(cls);
+          s.Found(length, arc.Edge);
         }
         continue;
       }
@@ -406,7 +428,7 @@ void SigmaSearch::SettleCandidates(Scratch& s, Id v, double d, double maxLength)
         s.RawClasses.resize(at); // null-homologous: never part of a basis
         continue;
       }
-      s.Raws.push_back({ length, arc.Edge });
+      s.Found(length, arc.Edge);
     }
     else
     {
@@ -434,17 +456,47 @@ void SigmaSearch::SettleCandidates(Scratch& s, Id v, double d, double maxLength)
 }
 
 /**
+ * Whether the root's greedy is complete before a vertex at distance d is settled: the
+ * candidates shorter than 2d (all found by now, SigmaSearch.h) go into `flushed` in the
+ * greedy's order, and the rank reached `flushed`'s bits.
+ */
+bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) const
+{
+  // A candidate found later closes at a vertex settled at D >= d, and is at least 2D long
+  // up to three roundings (D <= d(a) + c(e) as relaxed): 1e-9 is far above them.
+  const double bound = 2.0 * d * (1.0 - 1e-9);
+  auto after = [&s](Id x, Id y) { return s.Before(y, x); };
+  while (!s.Pending.empty() && s.Raws[s.Pending.front()].Length < bound)
+  {
+    const Id i = s.Pending.front();
+    std::pop_heap(s.Pending.begin(), s.Pending.end(), after);
+    s.Pending.pop_back();
+    if (flushed.Insert(s.RawClasses.data() + static_cast<size_t>(i) * s.Words) &&
+      flushed.Rank() == flushed.BitCount())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
  * Dijkstra from root (RadixHeap), up to radius (stopA, stopB != NoId: until
- * both are settled instead); collects the candidates of length <= maxLength.
+ * both are settled instead); collects the candidates of length <= maxLength. With
+ * stopRank > 0 (the component's generators, for a reducing search) it stops as soon as the
+ * root's greedy has that rank among the candidates it is sure to have (Complete): the
+ * greedy keeps nothing after, so Select returns what the whole search would.
  */
 void SigmaSearch::Run(
-  Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB) const
+  Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank) const
 {
   const Id c = this->MeshRef.VertexComponent[root];
   s.Begin(this->MeshRef.NumberOfPoints, this->AnnotationRef.Words(c));
   const int words = s.Words;
   s.Nodes[root] = Scratch::Node{ 0.0, s.Base, NoId, NoId, 0, 0 };
   s.Heap.Push(0.0, root);
+  ClassElimination flushed(stopRank > 0 ? stopRank : 0);
+  s.Track = stopRank > 0;
   Id pending = stopA == NoId ? 0 : (stopA == stopB ? 1 : 2);
   while (!s.Heap.Empty())
   {
@@ -457,6 +509,10 @@ void SigmaSearch::Run(
       continue;
     }
     if (stopA == NoId && d > radius)
+    {
+      break;
+    }
+    if (!s.Pending.empty() && this->Complete(s, flushed, d))
     {
       break;
     }
@@ -572,7 +628,8 @@ std::vector<SigmaFound> SigmaSearch::FromRoot(
     return {};
   }
   std::unique_ptr<Scratch> s = this->Acquire();
-  this->Run(*s, root, 0.5 * maxLength, maxLength, NoId, NoId);
+  this->Run(*s, root, 0.5 * maxLength, maxLength, NoId, NoId,
+    reduce ? this->AnnotationRef.Generators[c] : 0);
   std::vector<SigmaFound> out = this->Select(*s, root, reduce, withWalks);
   this->Release(std::move(s));
   return out;
@@ -641,7 +698,7 @@ Cycle SigmaSearch::Walk(Id root, Id edge) const
   }
   std::unique_ptr<Scratch> s = this->Acquire();
   this->Run(*s, root, std::numeric_limits<double>::infinity(), -1.0, mesh.EdgeVertices[edge][0],
-    mesh.EdgeVertices[edge][1]);
+    mesh.EdgeVertices[edge][1], 0);
   Cycle walk = this->ExtractWalk(*s, edge);
   this->Release(std::move(s));
   return walk;

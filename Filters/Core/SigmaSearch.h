@@ -19,6 +19,13 @@
  * a candidate dependent on shorter ones of its root is dependent on shorter ones of any
  * union, so the greedy over the union never takes it.
  *
+ * A reducing search stops as soon as that greedy basis is complete (rank 2g): a candidate
+ * closes when the later of its ends is settled, at a distance D no greater than its other
+ * end's plus c(e), so it is at least 2D long; before a vertex at distance d is settled,
+ * every candidate shorter than 2d is known, and once those reach rank 2g in the greedy's
+ * order nothing later is kept. Searches that never reach rank 2g (most, on genus > 1)
+ * run to their radius as before.
+ *
  * Ties: the exactness argument above needs only that T_x is a shortest-path tree, not
  * which one, so equal path lengths need no special rule. What must hold is that a search
  * stopped at radius r is the prefix of the unstopped one (the same tree on what it
@@ -164,7 +171,9 @@ private:
   };
   std::unique_ptr<Scratch> Acquire() const;
   void Release(std::unique_ptr<Scratch> s) const;
-  void Run(Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB) const;
+  void Run(
+    Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank) const;
+  bool Complete(Scratch& s, ClassElimination& flushed, double d) const;
   void SettleCandidates(Scratch& s, Id v, double d, double maxLength) const;
   std::vector<SigmaFound> Select(Scratch& s, Id root, bool reduce, bool withWalks) const;
   Cycle ExtractWalk(Scratch& s, Id edge) const;

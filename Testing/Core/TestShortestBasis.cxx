@@ -492,6 +492,91 @@ void CheckParallelAdjacency(Checker& check)
   }
 }
 
+/**
+ * The early stop of a reducing search (SigmaSearch.h: it ends once the root's greedy has
+ * rank 2g) against the greedy run here over the same root's whole candidate list (a search
+ * that does not reduce never stops early): the same candidates, classes and walks, from
+ * every vertex, under the Euclidean and a random metric, with an unbounded cap (every
+ * search reaches rank 2g) and a cap near the basis' longest cycle (some do); and it does
+ * stop early, or it would test nothing.
+ */
+void CheckEarlyStop(Checker& check)
+{
+  std::vector<TestMesh> meshes = ValidTestMeshes();
+  MeshRequest request;
+  request.Faces = 1500;
+  meshes.push_back(
+    { "torus-bumps", MakeGeneratedMesh(*FindMeshCase("torus-bumps"), request).Soup, { 1 }, { 0 } });
+  std::mt19937 random(7);
+  for (const TestMesh& t : meshes)
+  {
+    const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
+    std::vector<double> weights(m.NumberOfEdges());
+    for (double& w : weights)
+    {
+      w = std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    }
+    for (bool weighted : { false, true })
+    {
+      const std::vector<double> cost =
+        ComputeBasisMetric(m, weighted ? weights : std::vector<double>(), 0.1).Cost;
+      const ShortestBasisSeed seed = BuildShortestBasisSeed(m, cost);
+      const SigmaSearch search(m, cost, seed.Annotation);
+      const ShortestBasisResult basis = ComputeShortestBasisWithCosts(m, cost, {});
+      double longest = 0.0;
+      for (double l : basis.WeightedLength)
+      {
+        longest = std::max(longest, l);
+      }
+      bool same = true;
+      long long reducedSettled = 0, fullSettled = 0;
+      for (double cap : { 1e30, 1.25 * longest })
+      {
+        for (Id v = 0; v < m.NumberOfPoints; ++v)
+        {
+          const Id c = m.VertexComponent[v];
+          if (c == NoId || !m.Components[c].Valid())
+          {
+            continue;
+          }
+          const long long s0 = search.SettledVertices();
+          const std::vector<SigmaFound> reduced = search.FromRoot(v, cap, true, true);
+          const long long s1 = search.SettledVertices();
+          const std::vector<SigmaFound> all = search.FromRoot(v, cap, false, true);
+          reducedSettled += s1 - s0;
+          fullSettled += search.SettledVertices() - s1;
+          const int bits = seed.Annotation.Generators[c];
+          ClassElimination greedy(bits);
+          std::vector<const SigmaFound*> expected;
+          for (const SigmaFound& f : all)
+          {
+            if (greedy.Insert(f.Class.data()))
+            {
+              expected.push_back(&f);
+            }
+          }
+          same = same && reduced.size() == expected.size();
+          for (size_t i = 0; same && i < reduced.size(); ++i)
+          {
+            const SigmaFound& a = reduced[i];
+            const SigmaFound& b = *expected[i];
+            same = a.Candidate.Length == b.Candidate.Length &&
+              a.Candidate.Edge == b.Candidate.Edge && a.Class == b.Class &&
+              a.Walk.Vertices == b.Walk.Vertices && a.Walk.Edges == b.Walk.Edges;
+          }
+        }
+      }
+      const std::string name = t.Name + (weighted ? " weighted" : " euclidean");
+      check(same, name + ": a reducing search that stops at rank 2g keeps the greedy of all");
+      if (fullSettled > 0) // genus 0: no searches
+      {
+        check(reducedSettled < fullSettled, name + ": reducing searches stop early",
+          static_cast<double>(reducedSettled));
+      }
+    }
+  }
+}
+
 void CheckBadInput(Checker& check)
 {
   const SurfaceMesh m = BuildSurfaceMesh(Torus(8, 6, true));
@@ -578,6 +663,7 @@ int main()
   }
   CheckCandidateStream(check);
   CheckParallelAdjacency(check);
+  CheckEarlyStop(check);
   CheckBadInput(check);
   CheckProgress(check);
   return check.Result("TestShortestBasis");
