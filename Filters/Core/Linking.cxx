@@ -891,6 +891,14 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
   {
     scan(0, this->M.NumberOfRealFaces);
   }
+  size_t triangles = 0;
+  for (Id f = 0; f < this->M.NumberOfRealFaces; ++f)
+  {
+    triangles += keep[f] ? this->M.FaceOffsets[f + 1] - this->M.FaceOffsets[f] - 2 : 0;
+  }
+  near.Triangles.Vertices.reserve(triangles);
+  near.Triangles.Face.reserve(triangles);
+  near.Triangles.WholeFace.reserve(triangles);
   for (Id f = 0; f < this->M.NumberOfRealFaces; ++f)
   {
     if (keep[f])

@@ -11,6 +11,7 @@
 #include "LoopTestMeshes.h"
 #include "MeshChecks.h"
 #include "ShortestBasis.h"
+#include "Surgery.h"
 #include "TestChecker.h"
 
 #include <cmath>
@@ -362,6 +363,13 @@ std::vector<SpaceSurface> GeneratedSpaceSurfaces()
     out.push_back(s);
   }
   {
+    // The mug: its handle's centre line closed through the wall, a circle around the
+    // handle outside.
+    const GeneratedMesh g = make("mug");
+    out.push_back({ "generated mug", g.Soup, { ToPolygon(Curve(g, "core")->Points) },
+      { ToPolygon(Curve(g, "meridian")->Points) }, 0 });
+  }
+  {
     // The torus cavity is component 1 (the sphere first); its inside is the cavity.
     const GeneratedMesh g = make("torus-in-sphere");
     out.push_back({ "generated torus-in-sphere", g.Soup,
@@ -467,6 +475,59 @@ void TestGeneratedShapes(Checker& check)
   }
 }
 
+/**
+ * The mug's two loops (ComputeHandleTunnelLoops, what vtkHandleTunnelLoops computes): the
+ * handle loop goes around the handle's cross-section (close to the handle's centre circle,
+ * about 2 pi 0.14 long, links the core, not the meridian), the tunnel loop through the hole
+ * between handle and cup (links the meridian circle around the handle, not the core).
+ */
+void TestMug(Checker& check)
+{
+  const GeneratedMesh g = MakeGeneratedMesh(*FindMeshCase("mug"));
+  const SurfaceMesh m = BuildSurfaceMesh(g.Soup);
+  const LinkingContext ctx(m, LinkingOptions());
+  const HandleTunnelLoopsResult loops = ComputeHandleTunnelLoops(ctx);
+  const Polygon3 core = ToPolygon(Curve(g, "core")->Points);
+  const Polygon3 meridian = ToPolygon(Curve(g, "meridian")->Points);
+  check(loops.Loops.size() == 2 && loops.Types.size() == 2 && loops.Problems.empty(),
+    "mug: two loops (" + (loops.Problems.empty() ? std::string() : loops.Problems[0]) + ")");
+  int handles = 0, tunnels = 0;
+  for (size_t k = 0; k < loops.Loops.size() && k < loops.Types.size(); ++k)
+  {
+    const Polygon3 walk = WalkPoints(m, loops.Loops[k]);
+    const int withCore = CrossingLinkingNumber(core, walk);
+    const int withMeridian = CrossingLinkingNumber(walk, meridian);
+    double length = 0.0, farthest = 0.0;
+    for (size_t i = 0; i < walk.size(); ++i)
+    {
+      length += (walk[(i + 1) % walk.size()] - walk[i]).norm();
+      // Distance from the handle's centre circle (radius 0.6 around (1, 0, 1), plane xz).
+      const Vec3 q = walk[i] - Vec3(1.0, 0.0, 1.0);
+      const double ring = std::hypot(q.x(), q.z()) - 0.6;
+      farthest = std::max(farthest, std::hypot(ring, q.y()));
+    }
+    if (loops.Types[k] == LoopType::Handle)
+    {
+      ++handles;
+      check(std::abs(withCore) == 1 && withMeridian == 0,
+        "mug: the handle loop links the handle's core once and not the meridian (" +
+          std::to_string(withCore) + ", " + std::to_string(withMeridian) + ")");
+      check(farthest < 0.25 && length < 1.2,
+        "mug: the handle loop goes around the handle's cross-section (" + std::to_string(farthest) +
+          " from its centre line, length " + std::to_string(length) + ")");
+    }
+    else if (loops.Types[k] == LoopType::Tunnel)
+    {
+      ++tunnels;
+      check(withCore == 0 && std::abs(withMeridian) == 1,
+        "mug: the tunnel loop passes through the hole: it links the meridian once, not the "
+        "core (" +
+          std::to_string(withCore) + ", " + std::to_string(withMeridian) + ")");
+    }
+  }
+  check(handles == 1 && tunnels == 1, "mug: one handle loop and one tunnel loop");
+}
+
 } // namespace
 
 int main()
@@ -483,5 +544,6 @@ int main()
   TestBasis(check, PlateWithCurves(3, true, 4), "genus-3 plate");
   TestBasis(check, TrefoilWithCurves(90, 8, 0.35), "trefoil tube", true);
   TestGeneratedShapes(check);
+  TestMug(check);
   return check.Result("TestHandleTunnel");
 }

@@ -318,6 +318,9 @@ std::vector<MeshCase> BuildCatalog()
   c.push_back(Case("torus-tiny-features", T,
     "large torus with a tiny handle (arch) and a tiny tunnel (drilled hole)", 30000, 0.0, 1,
     TorusTinyFeatures));
+  c.push_back(Case("mug", T,
+    "mug (cup with a handle, genus 1), handle core and meridian given: loops, not tuned on", 6000,
+    0.0, 1, Mug));
   c.push_back(Case("torus-in-sphere", T, "torus cavity inside a sphere (two nested components)",
     10000, 0.0, 1, TorusInSphere));
   // CAD parts keep their creases and corners through the coarsening and land 8-20% above

@@ -58,9 +58,10 @@ struct MeshRequest
 
 /**
  * A closed polyline (3 coordinates per vertex) with a known relation to the surface:
- *  - "core" (knot tubes): the tube's centre curve, inside the solid;
+ *  - "core" (knot tubes): the tube's centre curve, inside the solid; (mug) the handle's
+ *    centre line closed through the wall;
  *  - "meridian": a circle of twice the tube radius around the core (links it once),
- *    outside the solid;
+ *    outside the solid; (mug) a circle around the handle's outermost cross-section;
  *  - "handle-meridian" (torus-tiny-features): a circle around the tiny handle's bar,
  *    outside the solid; "tunnel-core": the axis of the tiny drilled hole, closed far
  *    away, outside the solid.

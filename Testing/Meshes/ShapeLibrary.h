@@ -37,6 +37,7 @@ ImplicitShape TorusBumps();
 ImplicitShape Ellipsoid(double a, double b, double c);
 ImplicitShape TorusTinyFeatures();
 ImplicitShape TorusInSphere();
+ImplicitShape Mug();
 
 // CAD-like parts (CadShapes.cxx).
 ImplicitShape Bracket();

@@ -261,6 +261,62 @@ ImplicitShape TorusTinyFeatures()
 /** A torus (R = 1.8, r = 0.6) inside a sphere (radius 3): the solid is the ball minus the
  * solid torus, so the sphere's normals point out and the torus's point into its tube.
  * Two components, the sphere first. */
+/**
+ * A mug: a round-edged cup (outer radius 1, height 2, wall 0.2 thick, bottom 0.2) with a
+ * handle, a torus tube (centre line a circle of radius 0.6 around (1, 0, 1) in the xz-plane,
+ * tube radius 0.14) cut at x = 0.9 inside the wall; smooth fillets. Genus 1: the handle
+ * loop goes around the handle's cross-section (it bounds a disk in the ceramic), the tunnel
+ * loop through the hole between handle and cup. Curves: "core", the handle's centre line
+ * closed by a chord through the wall (x = 0.92, inside the solid); "meridian", a circle of
+ * radius 0.3 around the handle's outermost cross-section (outside the solid).
+ */
+ImplicitShape Mug()
+{
+  ImplicitShape shape;
+  constexpr double R = 0.6, r = 0.14, cx = 1.0, cz = 1.0;
+  shape.Surface.Value = [](const Point3& p)
+  {
+    // The cup is bent (z - 0.06 (x^2 + y^2)): no flat bottom or rim, which the relaxation
+    // of a smooth shape would fold.
+    const double rounding = 0.1;
+    const Point3 w(p.x(), p.y(), p.z() - 0.06 * (p.x() * p.x() + p.y() * p.y()));
+    const double outer =
+      SdCylinder(w, Point3(0, 0, 1), 2, 1.0 - rounding, 1.0 - rounding) - rounding;
+    const double cavity =
+      SdCylinder(w, Point3(0, 0, 1.35), 2, 0.8 - rounding, 1.15 - rounding) - rounding;
+    const double cup = SmoothMax(outer, -cavity, 0.08);
+    const Point3 q(p.x() - cx, p.z() - cz, p.y()); // the handle's plane xz as the torus' xy
+    const double handle = std::max(SdTorusZ(q, Point3::Zero(), R, r), 0.9 - p.x());
+    return SmoothMin(cup, handle, 0.06);
+  };
+  // The bend's Jacobian has norm below 1.15 on the box.
+  shape.Surface.Lipschitz = 1.15;
+  SetBounds(shape.Surface, Point3(-1.05, -1.05, -0.05), Point3(cx + R + r + 0.05, 1.05, 2.2));
+  shape.Genus = { 1 };
+  shape.Surface.FeatureSize = r;
+  std::vector<double> core, meridian;
+  const double end = std::acos((0.92 - cx) / R);
+  const int samples = 96;
+  for (int i = 0; i <= samples; ++i)
+  {
+    const double t = -end + 2.0 * end * i / samples;
+    core.insert(core.end(), { cx + R * std::cos(t), 0.0, cz + R * std::sin(t) });
+  }
+  for (int i = 1; i < 16; ++i) // the chord back through the wall
+  {
+    const double z = cz + R * std::sin(end) * (1.0 - 2.0 * i / 16.0);
+    core.insert(core.end(), { 0.92, 0.0, z });
+  }
+  for (int i = 0; i < 64; ++i)
+  {
+    const double t = 2.0 * Pi * i / 64;
+    meridian.insert(meridian.end(), { cx + R + 0.3 * std::cos(t), 0.3 * std::sin(t), cz });
+  }
+  shape.Curves.push_back({ "core", core });
+  shape.Curves.push_back({ "meridian", meridian });
+  return shape;
+}
+
 ImplicitShape TorusInSphere()
 {
   ImplicitShape shape;
