@@ -148,12 +148,21 @@ public:
     this->With(name, [&target](const std::string& v) { target.push_back(std::atof(v.c_str())); });
   }
 
+  /** Arguments that do not start with "--" (file names) are appended to `target`; without
+   * this they are unknown. */
+  void Operands(std::vector<std::string>& target) { this->Rest = &target; }
+
   /** Applies argv[1..] in order; false, with the usage on stderr, at an unknown argument. */
   bool Parse(int argc, char* argv[]) const
   {
     for (int i = 1; i < argc; ++i)
     {
       const Entry* entry = this->Find(argv[i]);
+      if (entry == nullptr && this->Rest != nullptr && std::string(argv[i]).rfind("--", 0) != 0)
+      {
+        this->Rest->push_back(argv[i]);
+        continue;
+      }
       if (entry == nullptr)
       {
         std::fprintf(stderr, "usage: %s\n", this->Usage.c_str());
@@ -187,6 +196,7 @@ private:
 
   std::string Usage;
   std::vector<Entry> Entries;
+  std::vector<std::string>* Rest = nullptr;
 };
 
 } // namespace bench

@@ -38,6 +38,7 @@
  */
 #include "Alignment.h"
 #include "ArrayNames.h"
+#include "BenchCommon.h"
 #include "CombinedBasis.h"
 #include "CurvatureFrame.h"
 #include "CycleBasis.h"
@@ -51,6 +52,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
@@ -409,71 +411,58 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
   pd->SetPolys(polys);
   return pd;
 }
+
+/** The benchmark's options, bound to the globals above (flags take 0 or 1). */
+bench::CommandLine Options(std::vector<std::string>& meshes, bool& smoke)
+{
+  bench::CommandLine args("BenchCurvatureBasis [--smoke] [--combined W,W,...] [--tolerance T] "
+                          "[--roots N] [--line-roots N] [--exchange 0|1] [--floor 0|1] "
+                          "[--quick 0|1] [--lines 0|1] [--score-passes N] "
+                          "[--reference tensor|covariance] [MESH.off ...]");
+  const auto flag = [&args](const char* name, bool& target)
+  { args.With(name, [&target](const std::string& v) { target = std::atoi(v.c_str()) != 0; }); };
+  flag("--exchange", Exchange);
+  flag("--floor", Floor);
+  flag("--quick", Quick);
+  flag("--lines", LinePools);
+  args.Int("--roots", RootsPerCycle);
+  args.Int("--line-roots", LineRoots);
+  args.Int("--score-passes", ScorePasses);
+  args.With("--reference", [](const std::string& v) { CovarianceReference = v == "covariance"; });
+  args.With("--tolerance", [](const std::string& v) { TreeTolerance = std::atof(v.c_str()); });
+  args.With("--combined",
+    [](const std::string& v)
+    {
+      CombinedWeights.clear();
+      for (const char* p = v.c_str(); *p;)
+      {
+        char* end = nullptr;
+        CombinedWeights.push_back(std::strtod(p, &end));
+        if (end == p)
+        {
+          break;
+        }
+        p = *end == ',' ? end + 1 : end;
+      }
+    });
+  args.Flag("--smoke", smoke);
+  args.Operands(meshes);
+  return args;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  int first = 1;
-  while (argc > first + 1 &&
-    (std::strcmp(argv[first], "--combined") == 0 || std::strcmp(argv[first], "--tolerance") == 0 ||
-      std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--exchange") == 0 ||
-      std::strcmp(argv[first], "--floor") == 0 || std::strcmp(argv[first], "--quick") == 0 ||
-      std::strcmp(argv[first], "--lines") == 0 || std::strcmp(argv[first], "--score-passes") == 0 ||
-      std::strcmp(argv[first], "--line-roots") == 0 ||
-      std::strcmp(argv[first], "--reference") == 0))
+  std::vector<std::string> meshes;
+  bool smoke = false;
+  if (!Options(meshes, smoke).Parse(argc, argv))
   {
-    bool* flag = std::strcmp(argv[first], "--exchange") == 0 ? &Exchange
-      : std::strcmp(argv[first], "--floor") == 0             ? &Floor
-      : std::strcmp(argv[first], "--quick") == 0             ? &Quick
-      : std::strcmp(argv[first], "--lines") == 0             ? &LinePools
-                                                             : nullptr;
-    if (flag != nullptr)
-    {
-      *flag = std::atoi(argv[first + 1]) != 0;
-      first += 2;
-      continue;
-    }
-    if (std::strcmp(argv[first], "--roots") == 0 || std::strcmp(argv[first], "--line-roots") == 0)
-    {
-      (argv[first][2] == 'r' ? RootsPerCycle : LineRoots) = std::atoi(argv[first + 1]);
-      first += 2;
-      continue;
-    }
-    if (std::strcmp(argv[first], "--reference") == 0)
-    {
-      CovarianceReference = std::strcmp(argv[first + 1], "covariance") == 0;
-      first += 2;
-      continue;
-    }
-    if (std::strcmp(argv[first], "--score-passes") == 0)
-    {
-      ScorePasses = std::atoi(argv[first + 1]);
-      first += 2;
-      continue;
-    }
-    if (std::strcmp(argv[first], "--tolerance") == 0)
-    {
-      TreeTolerance = std::atof(argv[first + 1]);
-      first += 2;
-      continue;
-    }
-    CombinedWeights.clear();
-    for (const char* p = argv[first + 1]; *p;)
-    {
-      char* end = nullptr;
-      CombinedWeights.push_back(std::strtod(p, &end));
-      if (end == p)
-      {
-        break;
-      }
-      p = *end == ',' ? end + 1 : end;
-    }
-    first += 2;
+    return 2;
   }
   std::printf(
     "| mesh | field | set | cycles | route angle | edge angle | length | x shortest | note |\n"
     "|---|---|---|---:|---:|---:|---:|---:|---|\n");
-  if (argc <= first || std::strcmp(argv[first], "--smoke") == 0)
+  if (meshes.empty() || smoke)
   {
     const testing::MeshCase* animal = testing::FindMeshCase("animal");
     Check(animal != nullptr, "a generated animal");
@@ -483,17 +472,17 @@ int main(int argc, char* argv[])
     }
     Measure("animal", ToPolyData(testing::MakeGeneratedMesh(*animal).Soup));
   }
-  for (int i = first; i < argc; ++i)
+  for (const std::string& file : meshes)
   {
-    if (std::strcmp(argv[i], "--smoke") == 0)
+    vtkNew<vtkOFFReader> reader;
+    reader->SetFileName(file.c_str());
+    const bool read = reader->GetExecutive()->Update() != 0;
+    Check(read && reader->GetOutput()->GetNumberOfPolys() > 0, file + ": read as an OFF surface");
+    if (!read)
     {
       continue;
     }
-    vtkNew<vtkOFFReader> reader;
-    reader->SetFileName(argv[i]);
-    reader->Update();
-    std::string name = argv[i];
-    name = name.substr(name.find_last_of('/') + 1);
+    std::string name = file.substr(file.find_last_of('/') + 1);
     Measure(name.substr(0, name.find_last_of('.')), reader->GetOutput());
   }
   std::printf("\n| field set | route / shortest mean | worst | meshes <= 1.05 | length mean | max "
