@@ -20,11 +20,10 @@
 // --classification: part 1's cycle stage and classification rows only (for profiling).
 // --smoke (the CTest run): the tiny mesh, asserts labels on every cycle, the checks passed,
 // one disk per component for every cut graph; no time is asserted.
+#include "BenchCommon.h"
 #include "BenchMeshes.h"
 
 #include "ArrayNames.h"
-#include "CurvatureFrame.h"
-#include "EdgeWeighting.h"
 #include "FundamentalCycles.h"
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
@@ -48,17 +47,12 @@
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
-#include <fcntl.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -72,13 +66,6 @@ using namespace curvaturecycles;
 namespace
 {
 
-double CpuMs()
-{
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 /** Best wall ms (and the CPU ms of that run) of `repeat` runs of f. */
 struct Timing
 {
@@ -89,7 +76,7 @@ Timing Best(int repeat, const std::function<void()>& f)
   Timing t;
   for (int r = 0; r < repeat; ++r)
   {
-    const double c0 = CpuMs();
+    const double c0 = bench::ProcessCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     f();
     const double wall =
@@ -97,16 +84,10 @@ Timing Best(int repeat, const std::function<void()>& f)
     if (wall < t.Wall)
     {
       t.Wall = wall;
-      t.Cpu = CpuMs() - c0;
+      t.Cpu = bench::ProcessCpuMs() - c0;
     }
   }
   return t;
-}
-
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType b, vtkIdType e) { body(static_cast<Id>(b), static_cast<Id>(e)); });
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
@@ -135,18 +116,6 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
-/** The cycle stage's input: min-curvature edge weights (Sec. 5 defaults). */
-std::vector<double> MinWeights(const PolygonSoup& soup, const SurfaceMesh& mesh)
-{
-  CurvatureFrameOptions fo;
-  fo.For = SMPFor;
-  const CurvatureField field = ComputeCurvatureFrame(soup, fo);
-  EdgeWeightOptions wo;
-  wo.For = SMPFor;
-  const EdgeWeights w = ComputeEdgeWeights(soup, field.MinDirection, field.Singular, wo);
-  return EdgeWeightsFromSides(mesh, w.Weights);
-}
-
 void Row(const char* what, const Timing& t, double reference)
 {
   std::printf("| %s | %.1f | %.1f | %s |\n", what, t.Wall, t.Cpu,
@@ -160,9 +129,9 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
 {
   const bench::BenchMesh bm = bench::MakeBenchMesh(name);
   const SurfaceMesh mesh = BuildSurfaceMesh(bm.Soup);
-  const std::vector<double> weights = MinWeights(bm.Soup, mesh);
+  const std::vector<double> weights = bench::MinCurvatureWeights(bm.Soup, mesh);
   FundamentalCycleOptions co;
-  co.For = SMPFor;
+  co.For = bench::SMPFor;
   CycleSet set;
   const Timing cycles = Best(repeat, [&] { set = ComputeFundamentalCycles(mesh, weights, co); });
   size_t edges = 0;
@@ -172,7 +141,7 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
   }
   LinkingOptions lo;
   lo.CheckEmbedding = false;
-  lo.For = SMPFor;
+  lo.For = bench::SMPFor;
   const Timing context = Best(repeat, [&] { LinkingContext ctx(mesh, lo); });
   const LinkingContext ctx(mesh, lo);
   LoopClassification labels;
@@ -415,36 +384,6 @@ void BenchmarkBasisLengths()
   std::printf("| total | | | %.2f | %.2f | %.3f | | |\n", sums[0], sums[1], sums[1] / sums[0]);
 }
 
-/** Wall seconds and peak RSS of curvature-cycles with extra arguments. */
-bool RunCli(
-  const std::string& cli, const std::vector<std::string>& args, double& seconds, double& peak)
-{
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    std::vector<char*> argv{ const_cast<char*>(cli.c_str()) };
-    for (const std::string& a : args)
-    {
-      argv.push_back(const_cast<char*>(a.c_str()));
-    }
-    argv.push_back(nullptr);
-    execv(cli.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  struct rusage usage;
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid)
-  {
-    return false;
-  }
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  peak = usage.ru_maxrss / 1024.0;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 /** Part 3. */
 void BenchmarkCli(const std::string& cli, const std::string& name, const std::string& dir)
 {
@@ -463,7 +402,7 @@ void BenchmarkCli(const std::string& cli, const std::string& name, const std::st
   for (const auto& [label, args] : runs)
   {
     double seconds = 0, peak = 0;
-    const bool ok = RunCli(cli, args, seconds, peak);
+    const bool ok = bench::RunCli(cli, args, seconds, peak);
     Check(ok, std::string("curvature-cycles ") + label);
     std::printf("| %s | %.2f | %.0f |\n", label, seconds, peak);
   }
