@@ -26,6 +26,7 @@
 //   BenchCrossField --smoke         CTest: a tiny mesh, Poincare-Hopf and identical results
 //                                   on 1 and 2 threads; no time asserted
 // The loops are partitioned by vtkSMPTools, as the VTK filters will do.
+#include "BenchCommon.h"
 #include "BenchMeshes.h"
 #include "CrossField.h"
 #include "CurvatureTestMeshes.h"
@@ -40,7 +41,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -52,49 +52,6 @@ using namespace curvaturecycles::testing;
 namespace
 {
 constexpr double Deg = 180.0 / TestPi;
-
-double ProcessCpuMs()
-{
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-void SMPFor(Id n, const std::function<void(Id, Id)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-    [&body](vtkIdType begin, vtkIdType end)
-    { body(static_cast<Id>(begin), static_cast<Id>(end)); });
-}
-
-/** Points moved along the exact normal by up to +-fraction of the mean edge length. */
-AnalyticSurface Noisy(AnalyticSurface s, double fraction)
-{
-  double sum = 0.0;
-  Id count = 0;
-  for (Id f = 0; f < s.Soup.NumberOfFaces(); ++f)
-  {
-    for (Id c = s.Soup.Offsets[f]; c < s.Soup.Offsets[f + 1]; ++c)
-    {
-      const Id a = s.Soup.Connectivity[c];
-      const Id b = s.Soup.Connectivity[c + 1 < s.Soup.Offsets[f + 1] ? c + 1 : s.Soup.Offsets[f]];
-      sum +=
-        (Eigen::Vector3d(&s.Soup.Points[3 * a]) - Eigen::Vector3d(&s.Soup.Points[3 * b])).norm();
-      ++count;
-    }
-  }
-  Lcg rng;
-  rng.State = 12345;
-  for (Id p = 0; p < s.Soup.NumberOfPoints(); ++p)
-  {
-    const double d = 2.0 * fraction * (sum / count) * rng.Next();
-    for (int k = 0; k < 3; ++k)
-    {
-      s.Soup.Points[3 * p + k] += d * s.Normal[3 * p + k];
-    }
-  }
-  return s;
-}
 
 struct Errors
 {
@@ -361,13 +318,13 @@ void TimeField(const SurfaceMesh& mesh, const CurvatureField& tensor, const Cros
 {
   for (int r = 0; r < runs; ++r)
   {
-    const double c0 = ProcessCpuMs();
+    const double c0 = bench::ProcessCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     out = CrossField();
     out = ComputeCrossField(mesh, tensor, o);
     const double wall =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = ProcessCpuMs() - c0;
+    const double cpu = bench::ProcessCpuMs() - c0;
     if (r == 0)
     {
       cold = { wall, cpu };
@@ -424,7 +381,7 @@ FieldInputs PrepareFieldInputs(const std::string& name)
   in.Mesh = BuildSurfaceMesh(in.Bench.Soup);
   CurvatureFrameOptions raw;
   raw.SmoothingIterations = 0;
-  raw.For = SMPFor;
+  raw.For = bench::SMPFor;
   in.Tensor = ComputeCurvatureFrame(in.Bench.Soup, raw);
   return in;
 }
@@ -470,7 +427,7 @@ void TimingTable(const std::string& name, bool cholesky, double alignment, bool 
       vtkSMPTools::Initialize(threads);
       CrossFieldOptions o;
       o.Solver = solver;
-      o.For = SMPFor;
+      o.For = bench::SMPFor;
       o.FieldAlignment = alignment;
       CrossField x;
       Timing cold, best;
@@ -521,7 +478,7 @@ void ToleranceTable(const std::string& name, double alignment)
   const SurfaceMesh& mesh = in.Mesh;
   const CurvatureField& tensor = in.Tensor;
   CrossFieldOptions o;
-  o.For = SMPFor;
+  o.For = bench::SMPFor;
   o.FieldAlignment = alignment;
   o.SolverTolerance = 1e-9;
   const CrossField reference = ComputeCrossField(mesh, tensor, o);
@@ -563,7 +520,7 @@ int Smoke()
   raw.SmoothingIterations = 0;
   const CurvatureField tensor = ComputeCurvatureFrame(b.Soup, raw);
   CrossFieldOptions o;
-  o.For = SMPFor;
+  o.For = bench::SMPFor;
   vtkSMPTools::Initialize(1);
   const CrossField one = ComputeCrossField(mesh, tensor, o);
   vtkSMPTools::Initialize(2);

@@ -517,35 +517,6 @@ void TestAccuracy(Checker& check)
   }
 }
 
-/** Points moved along the exact normal by up to +-fraction of the mean edge length. */
-AnalyticSurface Noisy(AnalyticSurface s, double fraction)
-{
-  double sum = 0.0;
-  Id count = 0;
-  for (Id f = 0; f < s.Soup.NumberOfFaces(); ++f)
-  {
-    for (Id c = s.Soup.Offsets[f]; c < s.Soup.Offsets[f + 1]; ++c)
-    {
-      const Id a = s.Soup.Connectivity[c];
-      const Id b = s.Soup.Connectivity[c + 1 < s.Soup.Offsets[f + 1] ? c + 1 : s.Soup.Offsets[f]];
-      sum +=
-        (Eigen::Vector3d(&s.Soup.Points[3 * a]) - Eigen::Vector3d(&s.Soup.Points[3 * b])).norm();
-      ++count;
-    }
-  }
-  Lcg rng;
-  rng.State = 12345;
-  for (Id p = 0; p < s.Soup.NumberOfPoints(); ++p)
-  {
-    const double d = 2.0 * fraction * (sum / count) * rng.Next();
-    for (int k = 0; k < 3; ++k)
-    {
-      s.Soup.Points[3 * p + k] += d * s.Normal[3 * p + k];
-    }
-  }
-  return s;
-}
-
 /** Noise robustness: on an ellipsoid with 10% normal noise, the default field has fewer
  * singularities than today's 3-pass Laplacian field (its indices counted the same way: at
  * FieldAlignment 1 the cross field reproduces a given field) and a smaller error. */
