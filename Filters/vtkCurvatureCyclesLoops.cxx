@@ -2,6 +2,7 @@
 #include "vtkCurvatureCyclesLoops.h"
 
 #include "ArrayNames.h"
+#include "vtkCurvatureCyclesConversion.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -76,9 +77,7 @@ void WriteLoops(const PreparedInput& prepared, const std::vector<Cycle>& loops, 
 {
   const PreparedSurface& pm = prepared.Surface;
   vtkPolyData* input = prepared.Input;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
+  Polylines poly;
   auto origIds = NamedArray<vtkIdTypeArray>(ArrayNames::OriginalPointIds);
   auto cycleId = NamedArray<vtkIntArray>(ArrayNames::CycleId);
   auto comp = NamedArray<vtkIntArray>(ArrayNames::Component);
@@ -89,23 +88,22 @@ void WriteLoops(const PreparedInput& prepared, const std::vector<Cycle>& loops, 
   for (size_t i = 0; i < loops.size(); ++i)
   {
     const Cycle& c = loops[i];
-    const vtkIdType first = points->GetNumberOfPoints();
-    lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
+    const vtkIdType first = poly.Points->GetNumberOfPoints();
+    poly.Lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
     for (Id v : c.Vertices)
     {
-      const vtkIdType p = points->InsertNextPoint(&pm.Mesh.Points[3 * static_cast<size_t>(v)]);
+      const vtkIdType p = poly.Points->InsertNextPoint(&pm.Mesh.Points[3 * static_cast<size_t>(v)]);
       outPd->CopyData(input->GetPointData(), pm.InputPoint[v], p);
       origIds->InsertNextValue(pm.InputPoint[v]);
-      lines->InsertCellPoint(p);
+      poly.Lines->InsertCellPoint(p);
     }
-    lines->InsertCellPoint(first);
+    poly.Lines->InsertCellPoint(first);
     cycleId->InsertNextValue(static_cast<int>(i));
     comp->InsertNextValue(c.Component);
     count->InsertNextValue(static_cast<int>(c.Edges.size()));
     length->InsertNextValue(c.Length);
   }
-  out->SetPoints(points);
-  out->SetLines(lines);
+  poly.SetOn(out);
   outPd->AddArray(origIds);
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ cycleId, comp, count, length })
   {

@@ -8,7 +8,6 @@
 #include "vtkCurvatureCyclesLoops.h"
 #include "vtkCurvatureCyclesStages.h"
 
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
@@ -18,7 +17,6 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <sstream>
@@ -43,28 +41,25 @@ void WriteRemovedLoops(
   const PreparedInput& prepared, const std::vector<RemovedLoop>& removed, vtkPolyData* out)
 {
   vtkPolyData* input = prepared.Input;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
+  Polylines poly;
   auto origIds = NamedArray<vtkIdTypeArray>(ArrayNames::OriginalPointIds);
   auto type = NamedArray<vtkIntArray>(ArrayNames::LoopType);
   auto length = NamedArray<vtkDoubleArray>(ArrayNames::Length);
   for (const RemovedLoop& l : removed)
   {
-    const vtkIdType first = points->GetNumberOfPoints();
-    lines->InsertNextCell(static_cast<vtkIdType>(l.InputPoints.size()) + 1);
+    const vtkIdType first = poly.Points->GetNumberOfPoints();
+    poly.Lines->InsertNextCell(static_cast<vtkIdType>(l.InputPoints.size()) + 1);
     for (Id p : l.InputPoints)
     {
       const vtkIdType in = prepared.Surface.InputPoint[p];
-      lines->InsertCellPoint(points->InsertNextPoint(input->GetPoint(in)));
+      poly.Lines->InsertCellPoint(poly.Points->InsertNextPoint(input->GetPoint(in)));
       origIds->InsertNextValue(in);
     }
-    lines->InsertCellPoint(first);
+    poly.Lines->InsertCellPoint(first);
     type->InsertNextValue(static_cast<int>(l.Type));
     length->InsertNextValue(l.Length);
   }
-  out->SetPoints(points);
-  out->SetLines(lines);
+  poly.SetOn(out);
   out->GetPointData()->AddArray(origIds);
   out->GetCellData()->AddArray(type);
   out->GetCellData()->AddArray(length);
