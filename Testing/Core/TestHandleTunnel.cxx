@@ -412,6 +412,24 @@ bool CurvesOnTheirSides(const SurfaceMesh& m, const SpaceSurface& s)
   return true;
 }
 
+/** A generated shape of Testing/Meshes as the tests classify it: the mesh case generated,
+ * its surface mesh, and the linking context on it (which refers to the mesh: not copied). */
+struct GeneratedLinking
+{
+  explicit GeneratedLinking(const std::string& name)
+    : Generated(MakeGeneratedMesh(*FindMeshCase(name)))
+    , Mesh(BuildSurfaceMesh(Generated.Soup))
+    , Context(Mesh, LinkingOptions())
+  {
+  }
+  GeneratedLinking(const GeneratedLinking&) = delete;
+  GeneratedLinking& operator=(const GeneratedLinking&) = delete;
+
+  const GeneratedMesh Generated;
+  const SurfaceMesh Mesh;
+  const LinkingContext Context;
+};
+
 void TestGeneratedShapes(Checker& check)
 {
   for (const SpaceSurface& s : GeneratedSpaceSurfaces())
@@ -446,9 +464,8 @@ void TestGeneratedShapes(Checker& check)
       basis.Loops.size(), static_cast<long long>(basis.CoverLoops));
   }
   // Two linked trefoil tubes: each component's labels come from its own core and meridian.
-  const GeneratedMesh g = MakeGeneratedMesh(*FindMeshCase("two-trefoils"));
-  const SurfaceMesh m = BuildSurfaceMesh(g.Soup);
-  const LinkingContext ctx(m, LinkingOptions());
+  const GeneratedLinking trefoils("two-trefoils");
+  const auto& [g, m, ctx] = trefoils;
   const std::vector<Cycle> reference = ReferenceBasis(m);
   for (int k = 0; k < 2; ++k)
   {
@@ -483,9 +500,8 @@ void TestGeneratedShapes(Checker& check)
  */
 void TestMug(Checker& check)
 {
-  const GeneratedMesh g = MakeGeneratedMesh(*FindMeshCase("mug"));
-  const SurfaceMesh m = BuildSurfaceMesh(g.Soup);
-  const LinkingContext ctx(m, LinkingOptions());
+  const GeneratedLinking mug("mug");
+  const auto& [g, m, ctx] = mug;
   const HandleTunnelLoopsResult loops = ComputeHandleTunnelLoops(ctx);
   const Polygon3 core = ToPolygon(Curve(g, "core")->Points);
   const Polygon3 meridian = ToPolygon(Curve(g, "meridian")->Points);
