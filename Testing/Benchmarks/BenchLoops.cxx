@@ -24,6 +24,7 @@
 #include "BenchMeshes.h"
 
 #include "ArrayNames.h"
+#include "CandidateStreams.h"
 #include "FundamentalCycles.h"
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
@@ -353,17 +354,7 @@ void BenchmarkBasisLengths()
           lower += cy.Length;
         }
       }
-      size_t at = 0;
-      const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref,
-        [&](Cycle& next)
-        {
-          if (at >= mine.size())
-          {
-            return false;
-          }
-          next = mine[at++];
-          return true;
-        });
+      const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref, testing::StreamOf(mine));
       double length = 0.0;
       for (const Cycle& l : basis.Loops)
       {

@@ -5,6 +5,7 @@
 // meridian circles outside); refusals of bounded and invalid components; the greedy
 // handle-and-tunnel basis from a brute-force sigma(x, e) stream, with the cover search where
 // the stream has no loop of a type (the trefoil's Seifert longitude).
+#include "CandidateStreams.h"
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
 #include "Intersection.h"
@@ -444,17 +445,7 @@ void TestGeneratedShapes(Checker& check)
     const std::vector<Cycle> mine = OnComponent(shortest.Cycles, s.Component);
     cycles.insert(cycles.end(), mine.begin(), mine.end());
     const ReferenceLinking ref = ComputeReferenceLinking(ctx, s.Component, ReferenceBasis(m));
-    size_t at = 0;
-    const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref,
-      [&](Cycle& next)
-      {
-        if (at >= mine.size())
-        {
-          return false;
-        }
-        next = mine[at++];
-        return true;
-      });
+    const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref, testing::StreamOf(mine));
     check(basis.Complete,
       s.Name + ": handle-and-tunnel basis from the shortest basis (" + basis.Problem + ")");
     cycles.insert(cycles.end(), basis.Loops.begin(), basis.Loops.end());
