@@ -227,6 +227,18 @@ void Row(const std::string& mesh, const char* field, const std::string& set,
 }
 
 /** The combined greedy (CombinedBasis.h) with each AngleWeight asked, exact bases. */
+/** What the combined and floor sets share: exact shortest paths (tolerance 0) and the pools
+ * of the command line (--roots, --line-roots, --lines). */
+CombinedBasisOptions PoolOptions()
+{
+  CombinedBasisOptions co;
+  co.Shortest.Tolerance = 0.0;
+  co.RootsPerCycle = RootsPerCycle;
+  co.LineRootsPerCycle = LineRoots;
+  co.LinePools = LinePools;
+  return co;
+}
+
 void MeasureCombined(const std::string& name, const char* fieldName, const SurfaceMesh& mesh,
   const CurvatureField& frame, const std::vector<double>& w, const PolygonSoup& soup,
   const CurvatureField& reference, double shortest, size_t generators)
@@ -243,13 +255,9 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
   }
   for (double weight : CombinedWeights)
   {
-    CombinedBasisOptions co;
+    CombinedBasisOptions co = PoolOptions();
     co.AngleWeight = weight;
-    co.Shortest.Tolerance = 0.0;
-    co.RootsPerCycle = RootsPerCycle;
-    co.LineRootsPerCycle = LineRoots;
     co.Exchange = Exchange;
-    co.LinePools = LinePools;
     co.ScoringPasses = ScorePasses;
     const CombinedBasisResult combined = ScorePasses >= 0
       ? ComputeCombinedBasisScored(mesh, frame, scoring, w, co)
@@ -269,13 +277,9 @@ void MeasureCombined(const std::string& name, const char* fieldName, const Surfa
   }
   if (Floor)
   {
-    CombinedBasisOptions co;
-    co.Shortest.Tolerance = 0.0;
-    co.RootsPerCycle = RootsPerCycle;
-    co.LineRootsPerCycle = LineRoots;
+    CombinedBasisOptions co = PoolOptions();
     co.Exchange = true;
     co.RouteBound = true;
-    co.LinePools = LinePools;
     const CombinedBasisResult floor = ComputeCombinedBasisScored(mesh, frame, reference, w, co);
     const Walks walks = WalksOf(floor.Cycles);
     // The set's angle is a ratio over all its components: at least the least bound.
