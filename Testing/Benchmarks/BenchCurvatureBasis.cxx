@@ -108,6 +108,9 @@ int ScorePasses = CombinedBasisOptions().ScoringPasses;
 bool CovarianceReference = false;
 /** --quick 1: only the shortest, nearer and combined sets, Laplacian field. */
 bool Quick = false;
+/** --cli 1: also a row for `--curvature` exactly as the command line runs it (certified
+ * bases, not the exact ones of the combined-W rows), with the Laplacian field. */
+bool CliRow = false;
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
 /** The cycles of a chain output as walks of input point ids. */
@@ -182,6 +185,15 @@ ChainResult RunSet(vtkPolyData* input, CurvatureFrameOptions::Smoothing field, c
   else if (std::strcmp(set, "nearer-cli") == 0)
   {
     o.Weighting = ChainOptions::Field::Nearer;
+  }
+  else if (std::strcmp(set, "curvature-cli") == 0)
+  {
+    // --curvature as the command line runs it: certified bases (the default tolerance), the
+    // chain's own field, scoring frame and nearer weights.
+    o.Weighting = ChainOptions::Field::Nearer;
+    o.Basis.Method = BasisMethod::Shortest;
+    o.CombinedSelection = true;
+    return RunChain(input, o, OptionNames::CommandLine());
   }
   if (std::strstr(set, "-shortest") != nullptr || std::strcmp(set, "nearer-cli") == 0)
   {
@@ -370,6 +382,13 @@ void Measure(const std::string& name, vtkPolyData* input)
     Row(name, fieldName, "nearer", soup.Points, reference, WalksOf(nearer.Cycles), shortest,
       generators);
     MeasureCombined(name, fieldName, mesh, frame, w, soup, reference, shortest, generators);
+    if (CliRow && field == CurvatureFrameOptions::Smoothing::Laplacian)
+    {
+      const ChainResult run = RunSet(input, field, "curvature-cli");
+      Row(name, fieldName, "curvature-cli", soup.Points, reference, WalksOf(run.Result), shortest,
+        generators);
+      Check(run.Computed, name + ": --curvature as the CLI runs it: " + run.Failure);
+    }
     if (Quick)
     {
       continue;
@@ -417,7 +436,7 @@ bench::CommandLine Options(std::vector<std::string>& meshes, bool& smoke)
 {
   bench::CommandLine args("BenchCurvatureBasis [--smoke] [--combined W,W,...] [--tolerance T] "
                           "[--roots N] [--line-roots N] [--exchange 0|1] [--floor 0|1] "
-                          "[--quick 0|1] [--lines 0|1] [--score-passes N] "
+                          "[--quick 0|1] [--lines 0|1] [--cli 0|1] [--score-passes N] "
                           "[--reference tensor|covariance] [MESH.off ...]");
   const auto flag = [&args](const char* name, bool& target)
   { args.With(name, [&target](const std::string& v) { target = std::atoi(v.c_str()) != 0; }); };
@@ -425,6 +444,7 @@ bench::CommandLine Options(std::vector<std::string>& meshes, bool& smoke)
   flag("--floor", Floor);
   flag("--quick", Quick);
   flag("--lines", LinePools);
+  flag("--cli", CliRow);
   args.Int("--roots", RootsPerCycle);
   args.Int("--line-roots", LineRoots);
   args.Int("--score-passes", ScorePasses);
