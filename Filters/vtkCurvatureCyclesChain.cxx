@@ -67,10 +67,11 @@ public:
   }
 
   /** The curvature tensor after `passes` Laplacian passes on the prepared soup's points
-   * (the combined selection's scoring frame, CombinedBasisOptions::ScoringPasses). */
+   * (the combined selection's scoring frame, CombinedBasisOptions::ScoringPasses; computed
+   * once per pass count). */
   const CurvatureField& Tensor(int passes)
   {
-    if (!this->HaveTensor)
+    if (this->TensorPasses != passes)
     {
       CurvatureFrameOptions frame = this->Options.Frame;
       frame.For = SMPFor;
@@ -78,7 +79,7 @@ public:
       frame.SmoothingIterations = passes;
       this->ScoringTensor =
         ComputeCurvatureFrame(this->Prepared.Surface.Soup, frame, &this->Prepared.Surface.Mesh);
-      this->HaveTensor = true;
+      this->TensorPasses = passes;
     }
     return this->ScoringTensor;
   }
@@ -193,8 +194,8 @@ private:
   CrossFieldSummary& Summary;
   bool HaveFrame = false;
   CurvatureField Frame;
-  bool HaveTensor = false;
-  CurvatureField ScoringTensor; ///< Tensor(passes), computed once
+  int TensorPasses = -1;        ///< the passes of ScoringTensor; -1: none yet
+  CurvatureField ScoringTensor; ///< Tensor(TensorPasses)
   vtkSmartPointer<vtkPolyData> FramedInput;
 };
 
