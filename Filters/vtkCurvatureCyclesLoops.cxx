@@ -75,40 +75,7 @@ bool LoopFilterInputs(vtkAlgorithm* self, vtkInformationVector** inputVector, bo
 
 void WriteLoops(const PreparedInput& prepared, const std::vector<Cycle>& loops, vtkPolyData* out)
 {
-  const PreparedSurface& pm = prepared.Surface;
-  vtkPolyData* input = prepared.Input;
-  Polylines poly;
-  auto origIds = NamedArray<vtkIdTypeArray>(ArrayNames::OriginalPointIds);
-  auto cycleId = NamedArray<vtkIntArray>(ArrayNames::CycleId);
-  auto comp = NamedArray<vtkIntArray>(ArrayNames::Component);
-  auto count = NamedArray<vtkIntArray>(ArrayNames::EdgeCount);
-  auto length = NamedArray<vtkDoubleArray>(ArrayNames::Length);
-  vtkPointData* outPd = out->GetPointData();
-  outPd->CopyAllocate(input->GetPointData());
-  for (size_t i = 0; i < loops.size(); ++i)
-  {
-    const Cycle& c = loops[i];
-    const vtkIdType first = poly.Points->GetNumberOfPoints();
-    poly.Lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
-    for (Id v : c.Vertices)
-    {
-      const vtkIdType p = poly.Points->InsertNextPoint(&pm.Mesh.Points[3 * static_cast<size_t>(v)]);
-      outPd->CopyData(input->GetPointData(), pm.InputPoint[v], p);
-      origIds->InsertNextValue(pm.InputPoint[v]);
-      poly.Lines->InsertCellPoint(p);
-    }
-    poly.Lines->InsertCellPoint(first);
-    cycleId->InsertNextValue(static_cast<int>(i));
-    comp->InsertNextValue(c.Component);
-    count->InsertNextValue(static_cast<int>(c.Edges.size()));
-    length->InsertNextValue(c.Length);
-  }
-  poly.SetOn(out);
-  outPd->AddArray(origIds);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ cycleId, comp, count, length })
-  {
-    out->GetCellData()->AddArray(a);
-  }
+  WriteCyclePolylines(prepared.Surface, loops, prepared.Input, false, out);
 }
 
 void AddIntMatrix(vtkFieldData* fd, const char* name, const std::vector<int>& m, vtkIdType n)

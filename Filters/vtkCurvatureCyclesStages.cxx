@@ -404,12 +404,11 @@ void WriteMeshPoint(const PreparedSurface& pm, Id v, vtkPolyData* input, vtkPoin
   origIds->InsertNextValue(pm.InputPoint[v]);
 }
 
-/** Port 0: one closed polyline per cycle, with its own points. */
-void WriteCycles(
-  const PreparedInput& prepared, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
+} // namespace
+
+void WriteCyclePolylines(const PreparedSurface& pm, const std::vector<Cycle>& cycles,
+  vtkPolyData* pointData, bool meshPointIds, vtkPolyData* out)
 {
-  const PreparedSurface& pm = prepared.Surface;
-  const SurfaceMesh& mesh = pm.Mesh;
   // Copies made by splitting share their vtkOriginalPointIds: name the mesh point too.
   auto meshIds = NamedArray<vtkIdTypeArray>(ArrayNames::MeshPointIds);
   Polylines poly;
@@ -418,19 +417,17 @@ void WriteCycles(
   auto comp = NamedArray<vtkIntArray>(ArrayNames::Component);
   auto count = NamedArray<vtkIntArray>(ArrayNames::EdgeCount);
   auto length = NamedArray<vtkDoubleArray>(ArrayNames::Length);
-  auto gen = NamedArray<vtkIdTypeArray>(ArrayNames::GeneratorEdge, 2);
-  auto boundary = NamedArray<vtkCharArray>(ArrayNames::BoundaryLoop);
   vtkPointData* outPd = out->GetPointData();
-  outPd->CopyAllocate(input->GetPointData());
-  for (size_t i = 0; i < set.Cycles.size(); ++i)
+  outPd->CopyAllocate(pointData->GetPointData());
+  for (size_t i = 0; i < cycles.size(); ++i)
   {
-    const Cycle& c = set.Cycles[i];
+    const Cycle& c = cycles[i];
     const vtkIdType first = poly.Points->GetNumberOfPoints();
     poly.Lines->InsertNextCell(static_cast<vtkIdType>(c.Vertices.size()) + 1);
     for (Id v : c.Vertices)
     {
       poly.Lines->InsertCellPoint(poly.Points->GetNumberOfPoints());
-      WriteMeshPoint(pm, v, input, poly.Points, origIds, outPd);
+      WriteMeshPoint(pm, v, pointData, poly.Points, origIds, outPd);
       meshIds->InsertNextValue(v);
     }
     poly.Lines->InsertCellPoint(first);
@@ -438,23 +435,41 @@ void WriteCycles(
     comp->InsertNextValue(c.Component);
     count->InsertNextValue(static_cast<int>(c.Edges.size()));
     length->InsertNextValue(c.Length);
+  }
+  poly.SetOn(out);
+  outPd->AddArray(origIds);
+  if (meshPointIds && pm.SplitPoints > 0)
+  {
+    outPd->AddArray(meshIds);
+  }
+  vtkCellData* cd = out->GetCellData();
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ cycleId, comp, count, length })
+  {
+    cd->AddArray(a);
+  }
+}
+
+namespace
+{
+
+/** Port 0: the cycle polylines, with each cycle's generator edge and boundary flag. */
+void WriteCycles(
+  const PreparedInput& prepared, const CycleSet& set, vtkPolyData* input, vtkPolyData* out)
+{
+  const PreparedSurface& pm = prepared.Surface;
+  const SurfaceMesh& mesh = pm.Mesh;
+  WriteCyclePolylines(pm, set.Cycles, input, true, out);
+  auto gen = NamedArray<vtkIdTypeArray>(ArrayNames::GeneratorEdge, 2);
+  auto boundary = NamedArray<vtkCharArray>(ArrayNames::BoundaryLoop);
+  for (const Cycle& c : set.Cycles)
+  {
     const Id e = c.GeneratorEdge;
     gen->InsertNextTuple2(e == NoId ? -1 : pm.InputPoint[mesh.EdgeVertices[e][0]],
       e == NoId ? -1 : pm.InputPoint[mesh.EdgeVertices[e][1]]);
     boundary->InsertNextValue(c.IsBoundaryLoop ? 1 : 0);
   }
-  poly.SetOn(out);
-  outPd->AddArray(origIds);
-  if (pm.SplitPoints > 0)
-  {
-    outPd->AddArray(meshIds);
-  }
-  vtkCellData* cd = out->GetCellData();
-  for (vtkDataArray* a :
-    std::initializer_list<vtkDataArray*>{ cycleId, comp, count, length, gen, boundary })
-  {
-    cd->AddArray(a);
-  }
+  out->GetCellData()->AddArray(gen);
+  out->GetCellData()->AddArray(boundary);
 }
 
 /** The field data of the basis: its method and, for the shortest basis, its guarantee. */

@@ -168,6 +168,17 @@ CURVATURECYCLESFILTERS_EXPORT void WriteCycleOutputs(const PreparedInput& prepar
   vtkPolyData* decomposition, vtkPolyData* pointData = nullptr,
   const CycleBasisReport* basis = nullptr);
 
+/**
+ * One closed polyline per cycle (its own points, the first repeated at the end), the cycle
+ * outputs' common part: point data vtkOriginalPointIds and the point data of `pointData` (a
+ * polydata with the input's points), with `meshPointIds` also MeshPointIds when splitting
+ * made copies; cell data CycleId, Component, EdgeCount and Length, in this order (a caller
+ * adds its own cell arrays after them). vtkFundamentalCycles' cycles and the loop filters'
+ * loops are written by it.
+ */
+CURVATURECYCLESFILTERS_EXPORT void WriteCyclePolylines(const PreparedSurface& pm,
+  const std::vector<Cycle>& cycles, vtkPolyData* pointData, bool meshPointIds, vtkPolyData* out);
+
 /** The repairs a vtkFundamentalCycles output was computed with (its field and point data). */
 CURVATURECYCLESFILTERS_EXPORT PrepareOptions RepairsOfCycles(vtkPolyData* cycles);
 
