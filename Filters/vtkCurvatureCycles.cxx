@@ -38,17 +38,12 @@ static_assert(
 
 vtkCurvatureCycles::vtkCurvatureCycles()
 {
+  SetSharedCycleDefaults(this);
   const PipelineOptions pipeline;
   const CurvatureFrameOptions frame;
-  const FundamentalCycleOptions cycles;
-  const PrepareOptions prepare;
   const CycleMergeOptions merge;
-  const CycleBasisOptions basis;
-  const ShortestBasisOptions shortest;
   const CrossFieldOptions cross;
   const CombinedBasisOptions combined;
-  this->BasisMethod = static_cast<int>(basis.Method);
-  this->ShortestBasisTolerance = shortest.Tolerance;
   this->AngleWeight = combined.AngleWeight;
   this->MaxLengthRatio = combined.MaxLengthRatio;
   this->RootsPerCycle = combined.RootsPerCycle;
@@ -62,12 +57,6 @@ vtkCurvatureCycles::vtkCurvatureCycles()
   this->FieldAlignment = cross.FieldAlignment;
   this->SmoothingIterations = frame.SmoothingIterations;
   this->TurbulenceThreshold = frame.TurbulenceThreshold;
-  this->TreeType = static_cast<int>(cycles.Tree);
-  this->Tighten = cycles.Tighten;
-  this->RootPointId = cycles.RootPoint;
-  this->MergeDuplicatePoints = prepare.MergePoints;
-  this->MergeTolerance = prepare.MergeTolerance;
-  this->SplitNonManifold = prepare.SplitNonManifold;
   this->SearchVerifiedChoice = merge.SearchVerifiedChoice;
   this->SetNumberOfOutputPorts(2);
 }
@@ -100,9 +89,7 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
   o.Cycles.Tree = static_cast<TreeKind>(self->GetTreeType());
   o.Cycles.Tighten = self->GetTighten();
   o.RootPoint = self->GetRootPointId();
-  o.Prepare.MergePoints = self->GetMergeDuplicatePoints();
-  o.Prepare.MergeTolerance = self->GetMergeTolerance();
-  o.Prepare.SplitNonManifold = self->GetSplitNonManifold();
+  o.Prepare = RepairsOf(self);
   o.Merge.SearchVerifiedChoice = self->GetSearchVerifiedChoice();
   // COMBINED: the shortest bases of both metrics and the greedy over them (the chain's
   // CombinedSelection, as --curvature sets it).

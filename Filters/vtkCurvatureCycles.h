@@ -258,29 +258,30 @@ private:
 
   // Defaults: the constructor copies them from the core's PipelineOptions, CurvatureFrame-,
   // CrossField-, FundamentalCycle-, CycleBasis-, ShortestBasis-, CombinedBasis-, Prepare- and
-  // CycleMergeOptions, where they are written once.
-  int Weighting;
-  int SecondSet;
-  int BasisMethod;
-  double ShortestBasisTolerance;
-  double AngleWeight;
-  double MaxLengthRatio;
-  int RootsPerCycle;
-  bool Pair;
-  int Estimator;
-  bool AreaWeighted;
-  int NeighborhoodRings;
-  int FieldSmoothing;
-  double FieldAlignment;
-  int SmoothingIterations;
-  double TurbulenceThreshold;
-  int TreeType;
-  bool Tighten;
-  vtkIdType RootPointId;
-  bool MergeDuplicatePoints;
-  double MergeTolerance;
-  bool SplitNonManifold;
-  bool SearchVerifiedChoice;
+  // CycleMergeOptions, where they are written once (the ones vtkFundamentalCycles has too
+  // through its setters, hence the zero initialisers).
+  int Weighting{};
+  int SecondSet{};
+  int BasisMethod{};
+  double ShortestBasisTolerance{};
+  double AngleWeight{};
+  double MaxLengthRatio{};
+  int RootsPerCycle{};
+  bool Pair{};
+  int Estimator{};
+  bool AreaWeighted{};
+  int NeighborhoodRings{};
+  int FieldSmoothing{};
+  double FieldAlignment{};
+  int SmoothingIterations{};
+  double TurbulenceThreshold{};
+  int TreeType{};
+  bool Tighten{};
+  vtkIdType RootPointId{};
+  bool MergeDuplicatePoints{};
+  double MergeTolerance{};
+  bool SplitNonManifold{};
+  bool SearchVerifiedChoice{};
 };
 
 #endif

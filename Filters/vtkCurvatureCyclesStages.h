@@ -129,6 +129,41 @@ CURVATURECYCLESFILTERS_EXPORT std::string DescribeBasisError(
 CURVATURECYCLESFILTERS_EXPORT CycleBasisOptions BasisOptionsOf(
   int method, double shortestTolerance);
 
+/**
+ * The defaults of the parameters vtkFundamentalCycles and vtkCurvatureCycles share (the
+ * basis, the tree, tightening, the root, the repairs), from the core structs where they are
+ * written once: both constructors call it, so the all-in-one filter's cycles default as the
+ * cycle filter's do. Through the public setters: the members must be initialised first.
+ */
+template<typename Filter>
+void SetSharedCycleDefaults(Filter* filter)
+{
+  const FundamentalCycleOptions cycles;
+  const CycleBasisOptions basis;
+  const ShortestBasisOptions shortest; // CycleBasisOptions::Shortest, as constructed
+  const PrepareOptions prepare;
+  filter->SetBasisMethod(static_cast<int>(basis.Method));
+  filter->SetShortestBasisTolerance(shortest.Tolerance);
+  filter->SetTreeType(static_cast<int>(cycles.Tree));
+  filter->SetTighten(cycles.Tighten);
+  filter->SetRootPointId(cycles.RootPoint);
+  filter->SetMergeDuplicatePoints(prepare.MergePoints);
+  filter->SetMergeTolerance(prepare.MergeTolerance);
+  filter->SetSplitNonManifold(prepare.SplitNonManifold);
+}
+
+/** The repairs a filter's MergeDuplicatePoints, MergeTolerance and SplitNonManifold ask for
+ * (vtkFundamentalCycles, vtkCurvatureCycles). */
+template<typename Filter>
+PrepareOptions RepairsOf(Filter* filter)
+{
+  PrepareOptions repairs;
+  repairs.MergePoints = filter->GetMergeDuplicatePoints();
+  repairs.MergeTolerance = filter->GetMergeTolerance();
+  repairs.SplitNonManifold = filter->GetSplitNonManifold();
+  return repairs;
+}
+
 /** The core's RootPoint of a front end's root id (-1: none; beyond the core's ids: NoId). */
 CURVATURECYCLESFILTERS_EXPORT Id RootPointOf(long long root);
 

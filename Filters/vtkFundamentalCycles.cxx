@@ -76,13 +76,8 @@ static_assert(vtkFundamentalCycles::TREE_EDGE == static_cast<int>(EdgeRole::Tree
 
 vtkFundamentalCycles::vtkFundamentalCycles()
 {
+  SetSharedCycleDefaults(this);
   const FundamentalCycleOptions cycles;
-  const CycleBasisOptions basis;
-  const ShortestBasisOptions shortest; // CycleBasisOptions::Shortest, as constructed
-  const PrepareOptions prepare;
-  this->BasisMethod = static_cast<int>(basis.Method);
-  this->ShortestBasisTolerance = shortest.Tolerance;
-  this->TreeType = static_cast<int>(cycles.Tree);
   this->WeightMode = static_cast<int>(cycles.Weights);
   this->LengthMeasure = static_cast<int>(cycles.Length);
   this->WeightedLengthEpsilon = cycles.WeightEpsilon;
@@ -91,10 +86,6 @@ vtkFundamentalCycles::vtkFundamentalCycles()
   this->Tighten = cycles.Tighten;
   this->WiderTightening = cycles.WiderTightening;
   this->BoundaryGenerators = cycles.BoundaryGenerators;
-  this->RootPointId = cycles.RootPoint;
-  this->MergeDuplicatePoints = prepare.MergePoints;
-  this->MergeTolerance = prepare.MergeTolerance;
-  this->SplitNonManifold = prepare.SplitNonManifold;
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, ArrayNames::EdgeWeights);
@@ -151,11 +142,7 @@ int vtkFundamentalCycles::RequestData(
                   << " verts): fundamental cycles need a surface made of polygons.");
     return 0;
   }
-  PrepareOptions repairs;
-  repairs.MergePoints = this->MergeDuplicatePoints;
-  repairs.MergeTolerance = this->MergeTolerance;
-  repairs.SplitNonManifold = this->SplitNonManifold;
-  const PreparedInput pm = PrepareInput(input, repairs);
+  const PreparedInput pm = PrepareInput(input, RepairsOf(this));
   const SurfaceMesh& mesh = pm.Surface.Mesh;
   this->UpdateProgress(0.2);
   if (mesh.Components.empty())

@@ -306,22 +306,23 @@ private:
 
   // Defaults: the constructor copies them from the core's option structs
   // (curvaturecycles::FundamentalCycleOptions, CycleBasisOptions, PrepareOptions), where
-  // they are written once.
-  int BasisMethod;
-  double ShortestBasisTolerance;
-  int TreeType;
-  int WeightMode;
-  int LengthMeasure;
-  double WeightedLengthEpsilon;
-  double WeightTolerance;
-  int SelectionMethod;
-  bool Tighten;
-  bool WiderTightening;
-  bool BoundaryGenerators;
-  vtkIdType RootPointId;
-  bool MergeDuplicatePoints;
-  double MergeTolerance;
-  bool SplitNonManifold;
+  // they are written once (the ones vtkCurvatureCycles has too through its setters, hence
+  // the zero initialisers).
+  int BasisMethod{};
+  double ShortestBasisTolerance{};
+  int TreeType{};
+  int WeightMode{};
+  int LengthMeasure{};
+  double WeightedLengthEpsilon{};
+  double WeightTolerance{};
+  int SelectionMethod{};
+  bool Tighten{};
+  bool WiderTightening{};
+  bool BoundaryGenerators{};
+  vtkIdType RootPointId{};
+  bool MergeDuplicatePoints{};
+  double MergeTolerance{};
+  bool SplitNonManifold{};
 };
 
 #endif

@@ -110,7 +110,16 @@ CORE_FIELD = re.compile(r"^\s*(?:[\w:<>]+\s+)+(\w+)\s*=\s*([^;]+);", re.M)
 # `this->TreeType = static_cast<int>(cycles.Tree);` or `this->Tighten = cycles.Tighten;`.
 CTOR_STRUCT = re.compile(r"const\s+(\w+)\s+(\w+)\s*;")
 CTOR_COPY = re.compile(r"this->(\w+)\s*=\s*(?:static_cast<[\w:]+>\(\s*)?(\w+)\.(\w+)\s*\)?\s*;")
-MEMBER_WITHOUT_DEFAULT = re.compile(r"^\s+(?:bool|int|double|vtkIdType)\s+(\w+)\s*;", re.M)
+# The defaults two filters share, set by one template of vtkCurvatureCyclesStages.h through
+# the setters: `filter->SetTreeType(static_cast<int>(cycles.Tree));`, called by each
+# constructor as `SetSharedCycleDefaults(this);`.
+SHARED_DEFAULTS = re.compile(r"^void (Set\w+Defaults)\(\w+\* \w+\)\s*\{(.*?)^\}", re.S | re.M)
+SHARED_CALL = re.compile(r"\b(Set\w+Defaults)\(this\);")
+SETTER_COPY = re.compile(
+    r"\w+->Set(\w+)\(\s*(?:static_cast<[\w:]+>\(\s*)?(\w+)\.(\w+)\s*\)?\s*\);")
+# A member without a default of its own (`int TreeType;`, or zeroed: `int TreeType{};`).
+MEMBER_WITHOUT_DEFAULT = re.compile(
+    r"^\s+(?:bool|int|double|vtkIdType)\s+(\w+)\s*(?:\{\})?;", re.M)
 
 
 def strip_comments(text):
@@ -158,13 +167,19 @@ def constructor_defaults(name, cxx, structs):
     match = re.search(r"\b%s::%s\(\)\s*\{(.*?)^\}" % (name, name), text, re.S | re.M)
     if match is None:
         return {}
-    body = match.group(1)
-    variables = {var: struct for struct, var in CTOR_STRUCT.findall(body)}
     copied = {}
-    for member, var, field in CTOR_COPY.findall(body):
-        struct = variables.get(var)
-        if struct in structs and field in structs[struct]:
-            copied[member] = ("%s::%s" % (struct, field), structs[struct][field])
+    bodies = [match.group(1)]
+    called = set(SHARED_CALL.findall(match.group(1)))
+    if called:
+        with open(os.path.join(os.path.dirname(cxx), "vtkCurvatureCyclesStages.h")) as f:
+            shared = dict(SHARED_DEFAULTS.findall(strip_comments(f.read())))
+        bodies += [shared.get(helper, "") for helper in sorted(called)]
+    for body in bodies:
+        variables = {var: struct for struct, var in CTOR_STRUCT.findall(body)}
+        for member, var, field in CTOR_COPY.findall(body) + SETTER_COPY.findall(body):
+            struct = variables.get(var)
+            if struct in structs and field in structs[struct]:
+                copied[member] = ("%s::%s" % (struct, field), structs[struct][field])
     return copied
 
 
