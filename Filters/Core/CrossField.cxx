@@ -2,6 +2,7 @@
 #include "CrossField.h"
 
 #include "ConnectionMultigrid.h"
+#include "Vec3Arrays.h"
 
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
@@ -19,7 +20,6 @@ namespace curvaturecycles
 {
 namespace
 {
-using Vec3 = Eigen::Vector3d;
 using Complex = std::complex<double>;
 using SparseMatrix = Eigen::SparseMatrix<Complex, Eigen::ColMajor, int>;
 /** The conjugate gradient's copy of the matrix: single precision halves the memory it
@@ -41,25 +41,6 @@ Vec3 PointOf(const SurfaceMesh& m, Id v)
 {
   const double* p = &m.Points[3 * static_cast<size_t>(v)];
   return Vec3(p[0], p[1], p[2]);
-}
-
-template<typename Array>
-Vec3 Get3(const Array& a, Id i)
-{
-  return Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
-}
-
-template<typename Array>
-void Set3(Array& a, Id i, const Vec3& v)
-{
-  a[3 * i] = v[0];
-  a[3 * i + 1] = v[1];
-  a[3 * i + 2] = v[2];
-}
-
-bool IsFinite(const Vec3& v)
-{
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
 /** x reduced to [0, 2 pi). */

@@ -2,6 +2,7 @@
 #include "CurvatureFrame.h"
 #include "CrossField.h"
 #include "SurfaceMesh.h"
+#include "Vec3Arrays.h"
 
 #include <Eigen/Dense>
 
@@ -16,29 +17,9 @@ namespace curvaturecycles
 {
 namespace
 {
-using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 constexpr double Pi = 3.14159265358979323846;
-
-template<typename Array>
-Vec3 Get3(const Array& a, Id i)
-{
-  return Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
-}
-
-template<typename Array>
-void Set3(Array& a, Id i, const Vec3& v)
-{
-  a[3 * i] = v[0];
-  a[3 * i + 1] = v[1];
-  a[3 * i + 2] = v[2];
-}
-
-bool IsFinite(const Vec3& v)
-{
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
 
 /** Corner after / before corner i of an n-gon (no integer division in the hot loops). */
 Id NextCorner(Id i, Id n)
