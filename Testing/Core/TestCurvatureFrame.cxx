@@ -77,20 +77,41 @@ CurvatureField Frame(const PolygonSoup& soup, Estimator method, int iterations =
   return ComputeCurvatureFrame(soup, options);
 }
 
+/** What each estimator must reach on an analytic surface (degrees of the min direction). */
+struct EstimatorBounds
+{
+  double TensorMedian;
+  double TensorP90;
+  double CovarianceMedian;
+};
+
+/**
+ * Both estimators on `s` (Sec. 5 and Rusinkiewicz's tensor): valid frames, the min direction
+ * within `bounds` where the anisotropy is at least `minAnisotropy`, and the tensor nearer
+ * the exact directions than the paper's covariance. Returns the tensor's frame.
+ */
+CurvatureField CheckEstimators(
+  const std::string& name, const AnalyticSurface& s, double minAnisotropy, EstimatorBounds bounds)
+{
+  const CurvatureField tensor = Frame(s.Soup, Estimator::CurvatureTensor);
+  const CurvatureField covariance = Frame(s.Soup, Estimator::NormalCovariance);
+  check(FrameDefect(tensor) < 1e-9, name + " tensor frame valid", FrameDefect(tensor));
+  check(FrameDefect(covariance) < 1e-9, name + " covariance frame valid", FrameDefect(covariance));
+  const auto et = MinDirectionErrors(s, tensor, minAnisotropy);
+  const auto ec = MinDirectionErrors(s, covariance, minAnisotropy);
+  check(Quantile(et, 0.5) < bounds.TensorMedian, name + " tensor median error", Quantile(et, 0.5));
+  check(Quantile(et, 0.9) < bounds.TensorP90, name + " tensor p90 error", Quantile(et, 0.9));
+  check(Quantile(ec, 0.5) < bounds.CovarianceMedian, name + " covariance median error",
+    Quantile(ec, 0.5));
+  check(Quantile(et, 0.5) < Quantile(ec, 0.5), "tensor beats covariance on the " + name);
+  return tensor;
+}
+
 void TestTorus()
 {
   const double R = 2.0, r = 0.7;
   const AnalyticSurface torus = MakeTorus(R, r, 85, 30);
-  const CurvatureField tensor = Frame(torus.Soup, Estimator::CurvatureTensor);
-  const CurvatureField covariance = Frame(torus.Soup, Estimator::NormalCovariance);
-  check(FrameDefect(tensor) < 1e-9, "torus tensor frame valid", FrameDefect(tensor));
-  check(FrameDefect(covariance) < 1e-9, "torus covariance frame valid", FrameDefect(covariance));
-  const auto et = MinDirectionErrors(torus, tensor, 0.0);
-  const auto ec = MinDirectionErrors(torus, covariance, 0.0);
-  check(Quantile(et, 0.5) < 1.0, "torus tensor median error < 1 deg", Quantile(et, 0.5));
-  check(Quantile(et, 0.9) < 2.0, "torus tensor p90 error < 2 deg", Quantile(et, 0.9));
-  check(Quantile(ec, 0.5) < 10.0, "torus covariance median error < 10 deg", Quantile(ec, 0.5));
-  check(Quantile(et, 0.5) < Quantile(ec, 0.5), "tensor beats covariance on the torus");
+  const CurvatureField tensor = CheckEstimators("torus", torus, 0.0, { 1.0, 2.0, 10.0 });
   // Principal values: cos t / (R + r cos t) along the parallel, 1 / r along the meridian.
   std::vector<double> minErr, maxErr;
   for (Id p = 0; p < torus.Soup.NumberOfPoints(); ++p)
@@ -108,16 +129,7 @@ void TestTorus()
 void TestEllipsoid()
 {
   const AnalyticSurface ell = MakeIcoEllipsoid(2.0, 1.4, 1.0, 4);
-  const CurvatureField tensor = Frame(ell.Soup, Estimator::CurvatureTensor);
-  const CurvatureField covariance = Frame(ell.Soup, Estimator::NormalCovariance);
-  check(FrameDefect(tensor) < 1e-9, "ellipsoid tensor frame valid", FrameDefect(tensor));
-  check(FrameDefect(covariance) < 1e-9, "ellipsoid covariance frame", FrameDefect(covariance));
-  const auto et = MinDirectionErrors(ell, tensor, 0.2);
-  const auto ec = MinDirectionErrors(ell, covariance, 0.2);
-  check(Quantile(et, 0.5) < 1.0, "ellipsoid tensor median error < 1 deg", Quantile(et, 0.5));
-  check(Quantile(et, 0.9) < 3.0, "ellipsoid tensor p90 error < 3 deg", Quantile(et, 0.9));
-  check(Quantile(ec, 0.5) < 10.0, "ellipsoid covariance median < 10 deg", Quantile(ec, 0.5));
-  check(Quantile(et, 0.5) < Quantile(ec, 0.5), "tensor beats covariance on the ellipsoid");
+  const CurvatureField tensor = CheckEstimators("ellipsoid", ell, 0.2, { 1.0, 3.0, 10.0 });
   // The four umbilics are found, and every hub sits near one (Sec. 5 twirls).
   Id hubs = 0;
   for (Id p = 0; p < ell.Soup.NumberOfPoints(); ++p)
