@@ -8,6 +8,7 @@
 #define SoupPolyData_h
 
 #include "CoreTypes.h"
+#include "CurvatureTestMeshes.h" // MakeQuadTorus
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -45,6 +46,13 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup, int poin
   pd->SetPoints(points);
   pd->SetPolys(polys);
   return pd;
+}
+
+/** The analytic quad torus of Testing/Meshes (MakeQuadTorus) with vtkPoints' default float
+ * points, as the curvature filters' tests read it. */
+inline vtkSmartPointer<vtkPolyData> QuadTorusPolyData(double R, double r, int nu, int nv)
+{
+  return ToPolyData(testing::MakeQuadTorus(R, r, nu, nv), VTK_FLOAT);
 }
 
 } // namespace vtktesting

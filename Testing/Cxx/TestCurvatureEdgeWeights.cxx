@@ -31,19 +31,12 @@ namespace ArrayNames = curvaturecycles::ArrayNames;
 
 using curvaturecycles::testing::Checker;
 using curvaturecycles::testing::TestPi;
-using curvaturecycles::vtktesting::ToPolyData;
+using curvaturecycles::vtktesting::QuadTorusPolyData;
 
 namespace
 {
 Checker check;
-constexpr double Pi = TestPi;
-constexpr double Deg = Pi / 180;
-
-/** The analytic quad torus of Testing/Meshes with vtkPoints' default float points. */
-vtkSmartPointer<vtkPolyData> MakeQuadTorus(double R, double r, int nu, int nv)
-{
-  return ToPolyData(curvaturecycles::testing::MakeQuadTorus(R, r, nu, nv), VTK_FLOAT);
-}
+constexpr double Deg = TestPi / 180;
 
 double SideAngle(vtkPolyData* mesh, vtkDataArray* field, vtkIdType a, vtkIdType b)
 {
@@ -66,7 +59,7 @@ double SideAngle(vtkPolyData* mesh, vtkDataArray* field, vtkIdType a, vtkIdType 
 void TestTorus()
 {
   const int nu = 60, nv = 24;
-  auto torus = MakeQuadTorus(2.0, 0.7, nu, nv);
+  auto torus = QuadTorusPolyData(2.0, 0.7, nu, nv);
   vtkNew<vtkCurvatureFrame> frame;
   frame->SetInputData(torus);
   vtkNew<vtkCurvatureEdgeWeights> weights;
@@ -96,7 +89,7 @@ void TestTorus()
       for (vtkIdType i = 0; i < n; ++i)
       {
         const double value = w->GetComponent(c, static_cast<int>(i));
-        check(value >= 0 && value <= 0.5 * Pi, "weight in [0, pi/2]", value);
+        check(value >= 0 && value <= 0.5 * TestPi, "weight in [0, pi/2]", value);
         check(std::abs(value - SideAngle(out, field, ids[i], ids[(i + 1) % n])) < 1e-9,
           "component i weights side i -> i+1");
         // Sides 0 and 2 of quad (i, j) run along the parallel, 1 and 3 along the meridian.
@@ -129,7 +122,7 @@ void TestTorus()
 
 void TestCustomFieldAndHubs()
 {
-  auto torus = MakeQuadTorus(2.0, 0.7, 30, 12);
+  auto torus = QuadTorusPolyData(2.0, 0.7, 30, 12);
   // A field along z: every parallel side is orthogonal to it.
   vtkNew<vtkDoubleArray> up;
   up->SetName("Up");
@@ -152,7 +145,7 @@ void TestCustomFieldAndHubs()
   vtkDataArray* w = weights->GetOutput()->GetCellData()->GetArray(ArrayNames::EdgeWeights);
   // Quad 0 touches the hub point 0 with its sides 0 and 3; side 1, 2 do not.
   check(w->GetComponent(0, 0) == 0 && w->GetComponent(0, 3) == 0, "hub sides weigh 0");
-  check(std::abs(w->GetComponent(1, 0) - 0.5 * Pi) < 1e-9, "parallel side across Up",
+  check(std::abs(w->GetComponent(1, 0) - 0.5 * TestPi) < 1e-9, "parallel side across Up",
     w->GetComponent(1, 0));
   weights->UseHubsOff();
   weights->Update();
@@ -169,7 +162,7 @@ void TestCustomFieldAndHubs()
   vtkNew<vtkCurvatureEdgeWeights> missing;
   missing->AddObserver(vtkCommand::ErrorEvent, observer);
   missing->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  missing->SetInputData(MakeQuadTorus(2.0, 0.7, 8, 4));
+  missing->SetInputData(QuadTorusPolyData(2.0, 0.7, 8, 4));
   missing->Update();
   check(observer->GetError(), "missing field is an error");
   check(observer->GetErrorMessage().find(ArrayNames::MinCurvatureDirection) != std::string::npos,
@@ -180,7 +173,7 @@ void TestCustomFieldAndHubs()
   vtkNew<vtkCurvatureEdgeWeights> custom;
   custom->AddObserver(vtkCommand::ErrorEvent, chosen);
   custom->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, chosen);
-  custom->SetInputData(MakeQuadTorus(2.0, 0.7, 8, 4));
+  custom->SetInputData(QuadTorusPolyData(2.0, 0.7, 8, 4));
   custom->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MyField");
   custom->Update();
   const std::string message = chosen->GetErrorMessage();
@@ -189,7 +182,7 @@ void TestCustomFieldAndHubs()
       message.find(ArrayNames::MinCurvatureDirection) == std::string::npos,
     "a missing chosen field is reported under its own name");
   // A field of the wrong shape says what it has.
-  vtkSmartPointer<vtkPolyData> flat = MakeQuadTorus(2.0, 0.7, 8, 4);
+  vtkSmartPointer<vtkPolyData> flat = QuadTorusPolyData(2.0, 0.7, 8, 4);
   vtkNew<vtkDoubleArray> scalar;
   scalar->SetName("MyField");
   scalar->SetNumberOfTuples(flat->GetNumberOfPoints());
@@ -207,7 +200,7 @@ void TestCustomFieldAndHubs()
 void TestNearerSelection()
 {
   vtkNew<vtkCurvatureFrame> frame;
-  frame->SetInputData(MakeQuadTorus(2.0, 0.7, 30, 12));
+  frame->SetInputData(QuadTorusPolyData(2.0, 0.7, 30, 12));
   frame->Update();
   vtkPolyData* surface = frame->GetOutput();
   auto weightsOf = [](vtkCurvatureEdgeWeights* filter)

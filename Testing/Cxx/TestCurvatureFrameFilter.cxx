@@ -25,18 +25,11 @@ namespace ArrayNames = curvaturecycles::ArrayNames;
 using curvaturecycles::testing::Checker;
 using curvaturecycles::testing::Quantile;
 using curvaturecycles::testing::TestPi;
-using curvaturecycles::vtktesting::ToPolyData;
+using curvaturecycles::vtktesting::QuadTorusPolyData;
 
 namespace
 {
 Checker check;
-constexpr double Pi = TestPi;
-
-/** The analytic quad torus of Testing/Meshes with vtkPoints' default float points. */
-vtkSmartPointer<vtkPolyData> MakeQuadTorus(double R, double r, int nu, int nv)
-{
-  return ToPolyData(curvaturecycles::testing::MakeQuadTorus(R, r, nu, nv), VTK_FLOAT);
-}
 
 /** Sign-free angle between the line field at point p and the torus parallel there. */
 double ParallelError(vtkPolyData* mesh, vtkDataArray* field, vtkIdType p)
@@ -85,7 +78,7 @@ double FrameDefect(vtkPolyData* out)
 
 void TestTorus()
 {
-  auto torus = MakeQuadTorus(2.0, 0.7, 90, 32);
+  auto torus = QuadTorusPolyData(2.0, 0.7, 90, 32);
   double median[2];
   for (int estimator :
     { vtkCurvatureFrame::NORMAL_COVARIANCE, vtkCurvatureFrame::CURVATURE_TENSOR })
@@ -113,7 +106,7 @@ void TestTorus()
     for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
     {
       errors.push_back(
-        ParallelError(out, pd->GetArray(ArrayNames::MinCurvatureDirection), p) * 180 / Pi);
+        ParallelError(out, pd->GetArray(ArrayNames::MinCurvatureDirection), p) * 180 / TestPi);
     }
     median[estimator] = Quantile(errors, 0.5);
     check(Quantile(errors, 0.5) < (estimator ? 1.0 : 10.0), "min direction along parallels",
@@ -149,7 +142,7 @@ void TestParameters()
     check(print.str().find(name) != std::string::npos, "PrintSelf lists every parameter");
   }
   // A zero threshold makes every point with any field variation a twirl.
-  auto torus = MakeQuadTorus(2.0, 0.7, 20, 8);
+  auto torus = QuadTorusPolyData(2.0, 0.7, 20, 8);
   frame->SetInputData(torus);
   frame->SetEstimatorToCurvatureTensor();
   frame->SetTurbulenceThreshold(0.0);
@@ -160,7 +153,7 @@ void TestParameters()
 
 void TestBadInput()
 {
-  auto mesh = MakeQuadTorus(2.0, 0.7, 20, 8);
+  auto mesh = QuadTorusPolyData(2.0, 0.7, 20, 8);
   const vtkIdType isolated = mesh->GetPoints()->InsertNextPoint(9, 9, 9);
   const vtkIdType nanPoint = mesh->GetPoints()->InsertNextPoint(std::nan(""), 0, 0);
   const vtkIdType degenerate[3] = { 0, 1, 1 };
