@@ -20,6 +20,25 @@ namespace curvaturecycles
 namespace testing
 {
 
+/** The three spanning trees of Sec. 3.2 (FundamentalCycleOptions::Tree), for the tests that
+ * run on each. */
+constexpr TreeKind AllTreeKinds[] = { TreeKind::MinimumSpanning, TreeKind::BreadthFirst,
+  TreeKind::ShortestPath };
+
+/** body(test mesh, its surface, tree) for every valid test mesh and each of AllTreeKinds. */
+template<typename Body>
+void ForEachMeshAndTree(Body&& body)
+{
+  for (const TestMesh& t : ValidTestMeshes())
+  {
+    const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
+    for (TreeKind kind : AllTreeKinds)
+    {
+      body(t, m, kind);
+    }
+  }
+}
+
 inline bool IsClosedWalk(const SurfaceMesh& m, const Cycle& c)
 {
   const size_t n = c.Vertices.size();

@@ -3,6 +3,7 @@
 // an edge is a bridge iff deleting it disconnects its ends; a bridge is dangling iff the
 // side it cuts off (one of the two parts) is a tree.
 #include "Cograph.h"
+#include "CycleInvariants.h" // ForEachMeshAndTree
 #include "TestChecker.h"
 #include "TestMeshes.h"
 
@@ -93,10 +94,8 @@ Multigraph RandomMultigraph(unsigned seed, Id nodes, Id edges)
 int main()
 {
   Checker check;
-  for (const TestMesh& t : ValidTestMeshes())
-  {
-    const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
-    for (TreeKind k : { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  ForEachMeshAndTree(
+    [&](const TestMesh& t, const SurfaceMesh& m, TreeKind k)
     {
       const RootedTree tree = BuildSpanningTree(m, k, {});
       const Multigraph g = BuildCograph(m, tree);
@@ -113,8 +112,7 @@ int main()
         expected += ci.Faces + ci.BoundaryLoops - 1 + 2 * ci.Genus;
       }
       check(present == expected, t.Name + ": cograph edge count");
-    }
-  }
+    });
   for (unsigned seed = 1; seed <= 200; ++seed)
   {
     const Id nodes = 2 + seed % 30;

@@ -30,8 +30,7 @@ void CheckAllOptions(Checker& check, const TestMesh& t)
 {
   const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
   const std::vector<std::vector<double>> weightSets = { {}, RandomWeights(m, 1) };
-  for (TreeKind tree :
-    { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  for (TreeKind tree : AllTreeKinds)
   {
     for (CycleLength len : { CycleLength::Hops, CycleLength::Geometric })
     {

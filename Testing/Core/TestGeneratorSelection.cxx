@@ -35,15 +35,12 @@ void Compare(Checker& check, const SurfaceMesh& m, TreeKind kind, const std::vec
 int main()
 {
   Checker check;
-  for (const TestMesh& t : ValidTestMeshes())
-  {
-    const SurfaceMesh m = BuildSurfaceMesh(t.Soup);
-    for (TreeKind k : { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  ForEachMeshAndTree(
+    [&](const TestMesh& t, const SurfaceMesh& m, TreeKind k)
     {
       Compare(check, m, k, {}, false, t.Name);
       Compare(check, m, k, {}, true, t.Name);
-    }
-  }
+    });
   // Random plates: random holes, triangulations, labels and orientations; integer weights
   // in a small range so that ties are frequent.
   for (unsigned seed = 1; seed <= 60; ++seed)

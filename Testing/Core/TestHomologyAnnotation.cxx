@@ -131,8 +131,7 @@ void CheckMesh(Checker& check, const std::string& name, const PolygonSoup& soup)
 {
   const SurfaceMesh m = BuildSurfaceMesh(soup);
   std::vector<CycleSet> sets;
-  for (TreeKind kind :
-    { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  for (TreeKind kind : AllTreeKinds)
   {
     FundamentalCycleOptions o;
     o.Tree = kind;

@@ -253,8 +253,7 @@ void TwoThreads(Id n, const std::function<void(Id, Id)>& body)
 void CheckBeatsTreeCotree(Checker& check, const SurfaceMesh& m, const std::vector<double>& weights,
   const std::vector<double>& cost, double exact, const std::string& name)
 {
-  for (TreeKind tree :
-    { TreeKind::MinimumSpanning, TreeKind::BreadthFirst, TreeKind::ShortestPath })
+  for (TreeKind tree : AllTreeKinds)
   {
     for (bool tighten : { false, true })
     {
