@@ -4,6 +4,8 @@
 // maximum direction -> one cycle set per weighting (Sec. 3) -> merge of the two sets into
 // one basis of complementary pairs, one min cycle and one max cycle each (Sec. 4.2).
 //   CurvaturePipelineExample mesh.off [cycles.vtp]
+#include "ExampleIO.h" // MeshReader, WriteCycles
+
 #include <vtkCellData.h>
 #include <vtkCurvatureEdgeWeights.h>
 #include <vtkCurvatureFrame.h>
@@ -12,22 +14,18 @@
 #include <vtkFieldData.h>
 #include <vtkFundamentalCycles.h>
 #include <vtkNew.h>
-#include <vtkOFFReader.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <iostream>
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
+  auto reader = MeshReader(argc, argv);
+  if (reader == nullptr)
   {
-    std::cerr << "usage: " << argv[0] << " mesh.off [cycles.vtp]\n";
     return 1;
   }
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(argv[1]);
 
   // Point data MinCurvatureDirection, MaxCurvatureDirection, Normals, Singular, ...
   vtkNew<vtkCurvatureFrame> frame;
@@ -59,9 +57,7 @@ int main(int argc, char* argv[])
   vtkDataArray* sourceSet = out->GetCellData()->GetArray("SourceSet");
   vtkDataArray* pair = out->GetCellData()->GetArray("PairId");
   vtkDataArray* length = out->GetCellData()->GetArray("Length");
-  vtkDataArray* genus = alongMin->GetOutput()->GetFieldData()->GetArray("Genus");
-  if (merged == nullptr || sourceSet == nullptr || pair == nullptr || length == nullptr ||
-    genus == nullptr)
+  if (merged == nullptr || sourceSet == nullptr || pair == nullptr || length == nullptr)
   {
     return 1;
   }
@@ -72,16 +68,5 @@ int main(int argc, char* argv[])
     std::cout << "cycle " << i << ": from the " << (sourceSet->GetTuple1(i) == 0 ? "min" : "max")
               << " set, pair " << pair->GetTuple1(i) << ", length " << length->GetTuple1(i) << "\n";
   }
-  int expected = 0;
-  for (vtkIdType c = 0; c < genus->GetNumberOfTuples(); ++c)
-  {
-    expected += 2 * static_cast<int>(genus->GetTuple1(c));
-  }
-  std::cout << out->GetNumberOfCells() << " cycles\n";
-
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(out);
-  writer->SetFileName(argc > 2 ? argv[2] : "cycles.vtp");
-  writer->Write();
-  return out->GetNumberOfCells() == expected ? 0 : 1;
+  return WriteCycles(out, alongMin->GetOutput(), argc, argv);
 }
