@@ -143,18 +143,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   PolygonSoup soup;
-  ParseError error;
-  if (!ParseObj(text, soup, error))
+  if (!ParsedWellFormed(text, ParseObj, soup, Target, false))
   {
-    RequireCleanRefusal(text, soup, error, Target, false);
     return 0;
   }
-  Require(WellFormed(soup), Target, "accepted soup well formed");
   for (Id f = 0; f < soup.NumberOfFaces(); ++f)
   {
     Require(soup.Offsets[f + 1] - soup.Offsets[f] >= 3, Target, "faces have 3 corners or more");
   }
   PolygonSoup back;
+  ParseError error;
   Require(ParseObj(WriteObj(soup), back, error) && back.Points == soup.Points &&
       back.Offsets == soup.Offsets && back.Connectivity == soup.Connectivity,
     Target, "written back, read back identical");

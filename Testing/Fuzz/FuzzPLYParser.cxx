@@ -93,14 +93,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   PolygonSoup soup;
-  ParseError error;
   PlyHeader header;
-  if (!ParsePly(text, soup, error, &header))
+  const auto parse = [&header](std::string_view t, PolygonSoup& s, ParseError& e)
+  { return ParsePly(t, s, e, &header); };
+  if (!ParsedWellFormed(text, parse, soup, Target, true))
   {
-    RequireCleanRefusal(text, soup, error, Target, true);
     return 0;
   }
-  Require(WellFormed(soup), Target, "accepted soup well formed");
   Require(soup.NumberOfPoints() == header.Elements[header.Vertex].Count, Target,
     "as many points as announced");
   Require(soup.NumberOfFaces() == (header.Face >= 0 ? header.Elements[header.Face].Count : 0),
@@ -125,6 +124,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
       continue; // binary NaN and infinity have no ASCII form this parser accepts
     }
     PolygonSoup back;
+    ParseError error;
     Require(ParsePly(WritePly(soup, format), back, error), Target, "written back, read back");
     Require(back.Points.size() == soup.Points.size() &&
         (soup.Points.empty() ||

@@ -133,6 +133,24 @@ inline void RequireCleanRefusal(std::string_view text, const PolygonSoup& soup,
   Require(!error.Message.empty(), target, "error has a message");
 }
 
+/**
+ * The parser targets' common start: `parse(text, soup, error)` (ParseObj, ParsePly, ...)
+ * either refuses cleanly (RequireCleanRefusal: false) or accepts a well-formed soup (true).
+ */
+template<typename Parse>
+bool ParsedWellFormed(
+  std::string_view text, Parse&& parse, PolygonSoup& soup, const char* target, bool lineless)
+{
+  ParseError error;
+  if (!parse(text, soup, error))
+  {
+    RequireCleanRefusal(text, soup, error, target, lineless);
+    return false;
+  }
+  Require(WellFormed(soup), target, "accepted soup well formed");
+  return true;
+}
+
 } // namespace fuzzing
 } // namespace curvaturecycles
 
