@@ -108,12 +108,9 @@ ChainOptions OptionsOf(vtkCurvatureCycles* self)
 int vtkCurvatureCycles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* cycles = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* decomposition = vtkPolyData::GetData(outputVector, 1);
-  if (input == nullptr || cycles == nullptr || decomposition == nullptr)
+  vtkPolyData *input, *cycles, *decomposition;
+  if (!TwoOutputRequest(this, inputVector, outputVector, input, cycles, decomposition))
   {
-    vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
   if (this->SecondSet == OTHER_FIELD &&

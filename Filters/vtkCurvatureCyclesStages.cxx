@@ -13,6 +13,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -96,6 +97,21 @@ std::string SeamWarning(
 }
 
 } // namespace
+
+bool TwoOutputRequest(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, vtkPolyData*& input, vtkPolyData*& first,
+  vtkPolyData*& second)
+{
+  input = vtkPolyData::GetData(inputVector[0], 0);
+  first = vtkPolyData::GetData(outputVector, 0);
+  second = vtkPolyData::GetData(outputVector, 1);
+  if (input == nullptr || first == nullptr || second == nullptr)
+  {
+    vtkErrorWithObjectMacro(algorithm, << "Input and outputs must be vtkPolyData.");
+    return false;
+  }
+  return true;
+}
 
 void ReportMessages(vtkAlgorithm* algorithm, const StageMessages& messages)
 {

@@ -33,6 +33,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkInformationVector;
 class vtkPointData;
 class vtkPolyData;
 
@@ -81,6 +82,13 @@ struct StageMessages
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
 };
+
+/** The polydata of a request of a filter with one input and two outputs (port 0 of
+ * `inputVector`, ports 0 and 1 of `outputVector`); false, with an error on `algorithm`, when
+ * one is missing or not a vtkPolyData. */
+CURVATURECYCLESFILTERS_EXPORT bool TwoOutputRequest(vtkAlgorithm* algorithm,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, vtkPolyData*& input,
+  vtkPolyData*& first, vtkPolyData*& second);
 
 /**
  * The messages as `algorithm`'s own: each error with vtkErrorMacro, then each warning with

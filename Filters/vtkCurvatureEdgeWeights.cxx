@@ -281,12 +281,9 @@ const char* vtkCurvatureEdgeWeights::GetDirectionAsString()
 int vtkCurvatureEdgeWeights::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* lines = vtkPolyData::GetData(outputVector, 1);
-  if (input == nullptr || output == nullptr || lines == nullptr)
+  vtkPolyData *input, *output, *lines;
+  if (!TwoOutputRequest(this, inputVector, outputVector, input, output, lines))
   {
-    vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
   // Under MPI each rank weights the sides of its own piece: a side needs the field at its

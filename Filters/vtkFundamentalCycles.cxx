@@ -119,12 +119,9 @@ FundamentalCycleOptions CycleOptions(vtkFundamentalCycles* self)
 int vtkFundamentalCycles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* cycles = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* decomposition = vtkPolyData::GetData(outputVector, 1);
-  if (input == nullptr || cycles == nullptr || decomposition == nullptr)
+  vtkPolyData *input, *cycles, *decomposition;
+  if (!TwoOutputRequest(this, inputVector, outputVector, input, cycles, decomposition))
   {
-    vtkErrorMacro(<< "Input and outputs must be vtkPolyData.");
     return 0;
   }
   // Under MPI the whole surface is needed: gathered onto rank 0, the other ranks give an
