@@ -62,22 +62,21 @@ CycleSet ShortestCycleSet(const SurfaceMesh& mesh, const BasisMetric& metric,
   }
   report.Optimal = result.BasisOptimal;
   report.Bound = result.BasisBound;
-  if (keep != nullptr)
-  {
-    *keep = ShortestBasisResult();
-    keep->Cycles = result.Cycles;
-    keep->WeightedLength = result.WeightedLength;
-    keep->Roots = result.Roots;
-    keep->BasisOptimal = result.BasisOptimal;
-    keep->BasisBound = result.BasisBound;
-    keep->Components = result.Components;
-    keep->Messages = result.Messages;
-  }
   set.Roles = SeedRoles(mesh, result.Tree, result.Generators);
   set.CandidateLength = std::move(result.LoopLength);
   set.Tree = std::move(result.Tree);
   set.Generators = std::move(result.Generators);
-  set.Cycles = std::move(result.Cycles);
+  if (keep == nullptr)
+  {
+    set.Cycles = std::move(result.Cycles);
+    return set;
+  }
+  set.Cycles = result.Cycles;
+  // The rest of the result is kept: all of it but what the set took over.
+  result.LoopLength = {};
+  result.Tree = RootedTree();
+  result.Generators = {};
+  *keep = std::move(result);
   return set;
 }
 
