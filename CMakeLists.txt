@@ -1,5 +1,7 @@
 # 3.13: add_link_options (CURVATURECYCLES_SANITIZE) and hexadecimal numbers in math(EXPR)
-# (Testing/Cxx); the rest, VTK 9.1's module API and FindPython3 included, needs 3.12.
+# (Testing/Cxx), both new in 3.13; the rest, VTK 9.1's and ParaView 5.11's module API
+# (their packages refuse CMake < 3.12) and FindPython3 included, needs 3.12. The tests need
+# 3.20 tools (checked below, with BUILD_TESTING).
 cmake_minimum_required(VERSION 3.13)
 project(CurvatureCycles VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -71,19 +73,34 @@ set(curvaturecycles_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-pac
 set(CURVATURECYCLES_PYTHONPATH "${CMAKE_BINARY_DIR}/${curvaturecycles_python_destination}")
 
 if (BUILD_TESTING)
+  # Two tests run this CMake's own tools on a nested build: Example-Cxx-Installed runs
+  # `cmake --install` (3.15), CurvatureCycles.ParaViewPlugin runs `ctest --test-dir` (3.20,
+  # as does the README's test command).
+  if (CMAKE_VERSION VERSION_LESS "3.20")
+    message(FATAL_ERROR "The tests need CMake 3.20 or newer (this is ${CMAKE_VERSION}): "
+      "configure with -DBUILD_TESTING=OFF to build the module, the wrapping and the tool only.")
+  endif ()
   include(CTest)
   include("${VTK_DIR}/vtkModuleTesting.cmake")
 endif ()
 
 # The module CurvatureCycles::Filters: Filters/vtk.module, beside the Filters/CMakeLists.txt
-# that builds it, as VTK's module system assumes ("module files are assumed to live next to
-# the CMakeLists.txt file which will build the module", vtkModule.cmake): vtk_module_build
-# enters the folder of each vtk.module with add_subdirectory, so a vtk.module at the top
-# would add this folder to itself, which CMake refuses ("The binary directory ... is already
-# used to build a source directory"). The module's tests live in the top-level Testing/,
-# which vtk_module_build enters as the module's testing directory (TEST_DIRECTORY_NAME is
-# relative to the module's folder), with the test data and output directories below: the
-# VTK test functions (vtk_add_test_cxx) then work there as in any VTK module's Testing/.
+# that builds it, as in VTK's Examples/Modules/Wrapping (module/vtk.module). vtk_module_build
+# enters the folder of each vtk.module with add_subdirectory("${CMAKE_SOURCE_DIR}/<rel>"
+# "${CMAKE_BINARY_DIR}/<rel>"), <rel> being that folder relative to CMAKE_SOURCE_DIR, with no
+# option for either folder. A vtk.module at the top makes <rel> empty: CMake refuses to add
+# the top folder into its own binary folder ("The binary directory ... is already used to
+# build a source directory"), with VTK 9.1 and with ParaView 5.11's VTK 9.2 (whose
+# paraview_add_plugin MODULE_FILES calls the same vtk_module_build). The ways around it
+# (shadowing CMAKE_BINARY_DIR around vtk_module_build, a copy of vtk.module in the build tree)
+# depend on how vtkModule.cmake computes these folders, not on its documented API (issue 15).
+#
+# The module's tests live in the top-level Testing/: TEST_DIRECTORY_NAME, the testing folder
+# vtk_module_build looks for in each module's folder, is "../Testing", relative to Filters/.
+# vtk_module_build enters it as the module's testing directory (binary folder <build>/Testing),
+# so the VTK test functions (vtk_add_test_cxx) work there as in any VTK module's Testing/.
+# TEST_OUTPUT_DIRECTORY is given: its default, ${CMAKE_BINARY_DIR}/${TEST_DIRECTORY_NAME}/Temporary,
+# would be outside the build tree.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
   REQUEST_MODULES CurvatureCycles::Filters
