@@ -9,6 +9,8 @@ vtk_module_wrap_python(
   PYTHON_PACKAGE "curvaturecycles"
   MODULE_DESTINATION "${curvaturecycles_python_destination}"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles"
+  # With LIBRARY_DESTINATION, vtk_module_wrap_python gives the installed extension module the
+  # run path from its folder to the module library ($ORIGIN/../../..).
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_EXPORT CurvatureCyclesPython
   BUILD_STATIC OFF
@@ -20,9 +22,3 @@ set(curvaturecycles_package_dir
 configure_file("${CMAKE_CURRENT_LIST_DIR}/__init__.py.in" "${curvaturecycles_package_dir}/__init__.py" COPYONLY)
 install(FILES "${curvaturecycles_package_dir}/__init__.py"
   DESTINATION "${curvaturecycles_python_destination}/curvaturecycles")
-
-# Installed extension modules find the module library through a relative rpath.
-if (TARGET CurvatureCyclesFiltersPython)
-  set_target_properties(CurvatureCyclesFiltersPython PROPERTIES
-    INSTALL_RPATH "$ORIGIN/../../..")
-endif ()
