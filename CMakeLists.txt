@@ -71,6 +71,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # that put it on PYTHONPATH are declared.
 set(curvaturecycles_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 set(CURVATURECYCLES_PYTHONPATH "${CMAKE_BINARY_DIR}/${curvaturecycles_python_destination}")
+# The CMake package's folder (installed, and the same below the build tree): the module's
+# targets (vtk_module_build), the wrapping's (Filters/Python), the config (CMake/).
+set(curvaturecycles_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles")
 
 if (BUILD_TESTING)
   # Two tests run this CMake's own tools on a nested build: Example-Cxx-Installed runs
@@ -112,7 +115,7 @@ vtk_module_build(
   INSTALL_EXPORT CurvatureCycles
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/curvaturecycles"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles"
+  CMAKE_DESTINATION "${curvaturecycles_cmake_destination}"
   LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/CurvatureCycles"
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/CurvatureCycles"
   TEST_DIRECTORY_NAME "../Testing"

@@ -5,6 +5,8 @@ cmake_minimum_required(VERSION 3.12)
 project(CurvatureCyclesExample LANGUAGES CXX)
 
 find_package(CurvatureCycles REQUIRED)
+# The installed Python package's folder, for a PYTHONPATH (build-against-install.sh checks it).
+message(STATUS "CurvatureCycles_PYTHONPATH: ${CurvatureCycles_PYTHONPATH}")
 find_package(VTK REQUIRED COMPONENTS CommonCore IOXML)
 
 add_executable(FundamentalCyclesExample FundamentalCyclesExample.cxx)

@@ -13,6 +13,11 @@ test -f "$work/prefix/include/curvaturecycles/vtkFundamentalCycles.h"
   -DCurvatureCycles_DIR="$work/prefix/lib/cmake/CurvatureCycles" > "$work.configure.log" 2>&1 ||
   { cat "$work.configure.log"; exit 1; }
 "$cmake" --build "$work/example" -j 2
+# The package's CurvatureCycles_PYTHONPATH is the prefix's Python folder (it was once the
+# prefix of Eigen, whose config, found by ours, overwrote PACKAGE_PREFIX_DIR).
+pythonpath="$(sed -n 's/^-- CurvatureCycles_PYTHONPATH: //p' "$work.configure.log")"
+[ "$pythonpath" = "$work/prefix/lib/python3/dist-packages" ] ||
+  { echo "CurvatureCycles_PYTHONPATH is '$pythonpath', not $work/prefix/lib/python3/dist-packages"; exit 1; }
 "$work/example/FundamentalCyclesExample" "$data/genus3.off" "$work/cycles.vtp" | tee "$work.run.log"
 grep -q "^6 cycles" "$work.run.log" || { echo "expected 6 cycles on genus3.off"; exit 1; }
 "$work/example/CurvaturePipelineExample" "$data/genus3.off" "$work/curvature-cycles.vtp" | tee "$work.pipeline.log"
@@ -25,5 +30,5 @@ LD_LIBRARY_PATH= "$work/prefix/bin/curvature-cycles" "$data/genus3.off" --json -
   > "$work.cli.json"
 grep -q '"genus": 3' "$work.cli.json" || { echo "installed curvature-cycles: no genus 3 in its report"; exit 1; }
 # The installed Python package, with nothing from the build tree on the path.
-PYTHONPATH="$work/prefix/lib/python3/dist-packages" "$python" -c \
+PYTHONPATH="$pythonpath" "$python" -c \
   "from curvaturecycles import vtkFundamentalCycles; print('installed python package:', vtkFundamentalCycles.__name__)"

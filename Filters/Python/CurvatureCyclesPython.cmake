@@ -8,7 +8,7 @@ vtk_module_wrap_python(
   TARGET CurvatureCycles::PythonModules
   PYTHON_PACKAGE "curvaturecycles"
   MODULE_DESTINATION "${curvaturecycles_python_destination}"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/CurvatureCycles"
+  CMAKE_DESTINATION "${curvaturecycles_cmake_destination}"
   # With LIBRARY_DESTINATION, vtk_module_wrap_python gives the installed extension module the
   # run path from its folder to the module library ($ORIGIN/../../..).
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
