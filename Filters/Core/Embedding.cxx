@@ -161,6 +161,41 @@ bool DisjointTrianglesMeet(const std::array<Vec3, 3>& a, const std::array<Vec3, 
   return false;
 }
 
+/**
+ * The tests of Ericson 5.1.5 at corner q of the triangle a q r (q = b with r = c, and q = c
+ * with r = b: the same tests with the roles of the two corners swapped). daq = aq . (p - a),
+ * dar = ar . (p - a). Dq = aq . (p - q), Dr = ar . (p - q), Edge: the barycentric weight of
+ * r times the triangle's doubled area (vc for q = b, vb for q = c). Nearest is q itself, or
+ * a point of the edge aq, or neither (Nearest false).
+ */
+struct CornerRegion
+{
+  double Dq = 0.0, Dr = 0.0, Edge = 0.0;
+  bool Nearest = false;
+  Vec3 Point;
+};
+CornerRegion TestCorner(const Vec3& p, const Vec3& a, const Vec3& q, const Vec3& aq, const Vec3& ar,
+  double daq, double dar)
+{
+  CornerRegion t;
+  const Vec3 qp = p - q;
+  t.Dq = aq.dot(qp);
+  t.Dr = ar.dot(qp);
+  if (t.Dq >= 0 && t.Dr <= t.Dq)
+  {
+    t.Nearest = true;
+    t.Point = q;
+    return t;
+  }
+  t.Edge = daq * t.Dr - t.Dq * dar;
+  if (t.Edge <= 0 && daq >= 0 && t.Dq <= 0)
+  {
+    t.Nearest = true;
+    t.Point = a + aq * (daq / (daq - t.Dq));
+  }
+  return t;
+}
+
 /** Ericson, Real-Time Collision Detection 5.1.5: closest point of triangle abc to p. */
 Vec3 ClosestPointOnTriangleImpl(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -170,33 +205,23 @@ Vec3 ClosestPointOnTriangleImpl(const Vec3& p, const Vec3& a, const Vec3& b, con
   {
     return a;
   }
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3)
+  const CornerRegion atB = TestCorner(p, a, b, ab, ac, d1, d2); // d3, d4, vc
+  if (atB.Nearest)
   {
-    return b;
+    return atB.Point;
   }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  const CornerRegion atC = TestCorner(p, a, c, ac, ab, d2, d1); // d6, d5, vb
+  if (atC.Nearest)
   {
-    return a + ab * (d1 / (d1 - d3));
+    return atC.Point;
   }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6)
-  {
-    return c;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-  {
-    return a + ac * (d2 / (d2 - d6));
-  }
+  const double d3 = atB.Dq, d4 = atB.Dr, d5 = atC.Dr, d6 = atC.Dq;
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
   {
     return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   }
+  const double vb = atC.Edge, vc = atB.Edge;
   const double denom = 1.0 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
