@@ -568,18 +568,6 @@ FaceTriangles TriangulateFaces(const SurfaceMesh& mesh, const std::vector<unsign
   return t;
 }
 
-std::array<Id, 3> TriangleGrid::CellOf(const Vec3& p) const
-{
-  std::array<Id, 3> c;
-  for (int k = 0; k < 3; ++k)
-  {
-    // Clamped below at 0 first, so truncation is floor.
-    const double x = std::max(0.0, (p[k] - this->Origin[k]) / this->Size);
-    c[k] = x >= this->Dims[k] - 1 ? this->Dims[k] - 1 : static_cast<Id>(x);
-  }
-  return c;
-}
-
 void TriangleGrid::Build(const SurfaceMesh& mesh, const FaceTriangles& triangles, double cellSize)
 {
   const Id n = static_cast<Id>(triangles.Vertices.size());
@@ -595,7 +583,10 @@ void TriangleGrid::Build(const SurfaceMesh& mesh, const FaceTriangles& triangles
     this->Hi[t] = a.cwiseMax(b).cwiseMax(c);
     lo = lo.cwiseMin(this->Lo[t]);
     hi = hi.cwiseMax(this->Hi[t]);
-    edgeSum += (b - a).norm() + (c - b).norm() + (a - c).norm();
+    if (cellSize <= 0.0)
+    {
+      edgeSum += (b - a).norm() + (c - b).norm() + (a - c).norm();
+    }
   }
   if (n == 0)
   {

@@ -132,7 +132,17 @@ public:
   const Vec3& BoxHi(Id t) const { return this->Hi[t]; }
 
 private:
-  std::array<Id, 3> CellOf(const Vec3& p) const;
+  std::array<Id, 3> CellOf(const Vec3& p) const
+  {
+    std::array<Id, 3> c;
+    for (int k = 0; k < 3; ++k)
+    {
+      // Clamped below at 0 first, so truncation is floor.
+      const double x = std::max(0.0, (p[k] - this->Origin[k]) / this->Size);
+      c[k] = x >= this->Dims[k] - 1 ? this->Dims[k] - 1 : static_cast<Id>(x);
+    }
+    return c;
+  }
   Id CellIndex(Id i, Id j, Id k) const { return (k * this->Dims[1] + j) * this->Dims[0] + i; }
 
   Vec3 Origin = Vec3::Zero();

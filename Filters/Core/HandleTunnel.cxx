@@ -201,6 +201,54 @@ std::vector<Cycle> ReferenceBasis(const SurfaceMesh& mesh)
   return cycles;
 }
 
+void ReferenceLinking::BuildCochainIndex()
+{
+  // Per edge, the entries (cycle, value) of every reference cycle's push-off cochain,
+  // ordered by (edge, cycle, value): a counting sort by edge keeps the cycles in order, and
+  // the few entries of one cycle on one edge are sorted by value.
+  const SurfaceMesh& mesh = *this->Mesh;
+  const Id ne = mesh.NumberOfEdges();
+  std::vector<PushOffCochain> cochains;
+  cochains.reserve(this->Cycles.size());
+  this->EdgeStart.assign(static_cast<size_t>(ne) + 1, 0);
+  for (const Cycle& cy : this->Cycles)
+  {
+    cochains.push_back(LeftPushOff(mesh, cy));
+    for (Id e : cochains.back().Edges)
+    {
+      ++this->EdgeStart[e + 1];
+    }
+  }
+  for (Id e = 0; e < ne; ++e)
+  {
+    this->EdgeStart[e + 1] += this->EdgeStart[e];
+  }
+  const size_t total = static_cast<size_t>(this->EdgeStart[ne]);
+  this->EntryCycle.assign(total, 0);
+  this->EntryValue.assign(total, 0);
+  std::vector<Id> fill(this->EdgeStart.begin(), this->EdgeStart.end() - 1);
+  for (size_t j = 0; j < cochains.size(); ++j)
+  {
+    const PushOffCochain& cochain = cochains[j];
+    for (size_t k = 0; k < cochain.Edges.size(); ++k)
+    {
+      const Id e = cochain.Edges[k];
+      const Id at = fill[e]++;
+      // Insertion by value among this cycle's earlier entries on e.
+      Id to = at;
+      while (to > this->EdgeStart[e] && this->EntryCycle[to - 1] == static_cast<Id>(j) &&
+        this->EntryValue[to - 1] > cochain.Values[k])
+      {
+        this->EntryCycle[to] = this->EntryCycle[to - 1];
+        this->EntryValue[to] = this->EntryValue[to - 1];
+        --to;
+      }
+      this->EntryCycle[to] = static_cast<Id>(j);
+      this->EntryValue[to] = cochain.Values[k];
+    }
+  }
+}
+
 ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
   const std::vector<Cycle>& reference, const NearbyTriangles* nearby)
 {
@@ -239,24 +287,13 @@ ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
     own = context.TrianglesNear(list);
     nearby = &own;
   }
-  r.Pushed.resize(n);
-  std::vector<std::string> why(n);
-  std::vector<unsigned char> pushed(n, 0);
-  const auto push = [&](Id begin, Id end)
+  std::vector<const Cycle*> list;
+  for (const Cycle& cy : r.Cycles)
   {
-    for (Id k = begin; k < end; ++k)
-    {
-      pushed[k] = context.PushOff(r.Cycles[k], r.Pushed[k], why[k], nearby);
-    }
-  };
-  if (context.Options().For)
-  {
-    context.Options().For(n, push);
+    list.push_back(&cy);
   }
-  else
-  {
-    push(0, n);
-  }
+  std::vector<std::string> why;
+  const std::vector<unsigned char> pushed = context.PushOffAll(list, r.Pushed, why, nearby);
   std::vector<const PushedCycle*> pointers;
   for (Id k = 0; k < n; ++k)
   {
@@ -282,7 +319,20 @@ ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
     return r;
   }
   r.Linking = ln.Matrix;
-  r.Intersection = IntersectionMatrix(mesh, r.Cycles);
+  r.BuildCochainIndex();
+  // I(r_i, r_j) = IntersectionsWith(r_j)[i], as IntersectionMatrix sums it (the same
+  // integers, without a second pass over the cochains): diagonal and pairs of cycles
+  // labelled with different components zero.
+  r.Intersection.assign(static_cast<size_t>(n) * n, 0);
+  for (Id j = 0; j < n; ++j)
+  {
+    const Vector w = r.IntersectionsWith(r.Cycles[j]);
+    for (Id i = 0; i < n; ++i)
+    {
+      r.Intersection[i * n + j] =
+        i == j || r.Cycles[i].Component != r.Cycles[j].Component ? 0 : static_cast<int>(w[i]);
+    }
+  }
   r.Problem = CheckSeifertIdentity(r.Linking, r.Intersection, n, r.Genus, context.OutwardSign(c));
   if (!r.Problem.empty())
   {
@@ -294,31 +344,6 @@ ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
     r.Problem = "the reference cycles of component " + std::to_string(c) +
       " are not a basis of its integer homology (intersection matrix not unimodular)";
     return r;
-  }
-  // Per edge, the cochain entries of every reference cycle.
-  std::vector<std::array<Id, 3>> entries; // edge, cycle, value
-  for (Id j = 0; j < n; ++j)
-  {
-    const PushOffCochain cochain = LeftPushOff(mesh, r.Cycles[j]);
-    for (size_t k = 0; k < cochain.Edges.size(); ++k)
-    {
-      entries.push_back({ cochain.Edges[k], j, cochain.Values[k] });
-    }
-  }
-  std::sort(entries.begin(), entries.end());
-  r.EdgeStart.assign(static_cast<size_t>(mesh.NumberOfEdges()) + 1, 0);
-  for (const auto& e : entries)
-  {
-    ++r.EdgeStart[e[0] + 1];
-  }
-  for (Id e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    r.EdgeStart[e + 1] += r.EdgeStart[e];
-  }
-  for (const auto& e : entries)
-  {
-    r.EntryCycle.push_back(e[1]);
-    r.EntryValue.push_back(e[2]);
   }
   r.Valid = true;
   return r;
@@ -451,28 +476,48 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
   std::vector<PushedCycle> own;
   own.reserve(which.size());
   std::vector<Id> labelled, slot;
-  for (Id k : which)
+  // The cycles that are not reference cycles are pushed off together (shared vertices and
+  // edges once), then taken in order.
+  std::vector<Id> refSlot(which.size(), NoId);
+  std::vector<const Cycle*> toPush;
+  for (size_t w = 0; w < which.size(); ++w)
   {
+    const Id k = which[w];
     const auto same = std::find_if(ref.Cycles.begin(), ref.Cycles.end(),
       [&](const Cycle& r)
       { return r.Edges == cycles[k].Edges && r.Vertices == cycles[k].Vertices; });
     if (same != ref.Cycles.end())
     {
+      refSlot[w] = static_cast<Id>(same - ref.Cycles.begin());
+    }
+    else
+    {
+      toPush.push_back(&cycles[k]);
+    }
+  }
+  std::vector<PushedCycle> pushedOwn;
+  std::vector<std::string> whyOwn;
+  const std::vector<unsigned char> ok = context.PushOffAll(toPush, pushedOwn, whyOwn, &nearby);
+  size_t next = 0;
+  for (size_t w = 0; w < which.size(); ++w)
+  {
+    const Id k = which[w];
+    if (refSlot[w] != NoId)
+    {
       labelled.push_back(k);
-      slot.push_back(static_cast<Id>(same - ref.Cycles.begin()));
+      slot.push_back(refSlot[w]);
       continue;
     }
-    PushedCycle p;
-    std::string why;
-    if (context.PushOff(cycles[k], p, why, &nearby))
+    const size_t q = next++;
+    if (ok[q])
     {
-      own.push_back(std::move(p));
+      own.push_back(std::move(pushedOwn[q]));
       labelled.push_back(k);
       slot.push_back(g2 + static_cast<Id>(own.size()) - 1);
     }
     else
     {
-      result.Problems[k] = "cycle " + std::to_string(k) + " cannot be pushed off: " + why;
+      result.Problems[k] = "cycle " + std::to_string(k) + " cannot be pushed off: " + whyOwn[q];
     }
   }
   // Geometric linking numbers of every slot pair: the reference block is known.

@@ -103,6 +103,8 @@ public:
 private:
   friend ReferenceLinking ComputeReferenceLinking(
     const LinkingContext&, Id, const std::vector<Cycle>&, const NearbyTriangles*);
+  /** EdgeStart, EntryCycle, EntryValue from the cochains of Cycles. */
+  void BuildCochainIndex();
   const SurfaceMesh* Mesh = nullptr;
   std::vector<std::int64_t> InverseIntersection; ///< integer inverse of Intersection
   /** Per edge (CSR), the entries (reference cycle, value) of the push-off cochains, value

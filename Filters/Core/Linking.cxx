@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -28,11 +29,25 @@ double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c)
   return 2.0 * std::atan2(numerator, denominator);
 }
 
+/** An axis-aligned box. */
+struct Box
+{
+  Vec3 Lo, Hi;
+  /** Is it disjoint from [lo, hi]? (Six comparisons, no early exit: cheaper than branches.) */
+  bool Disjoint(const Vec3& lo, const Vec3& hi) const
+  {
+    return (this->Lo[0] > hi[0]) | (this->Lo[1] > hi[1]) | (this->Lo[2] > hi[2]) |
+      (this->Hi[0] < lo[0]) | (this->Hi[1] < lo[1]) | (this->Hi[2] < lo[2]);
+  }
+};
+
 /**
  * Segments of closed polygons in a bounding-volume tree over runs of consecutive
- * segments (curves are coherent in space, so runs are compact): leaves of 4 segments, each
- * level pairs the nodes of the level below. Traversed with an explicit stack (one per
- * thread: curves are shortened in parallel).
+ * segments (curves are coherent in space, so runs are compact): leaves of 8 segments, each
+ * level pairs the nodes of the level below. A node is one box, a segment one record (its
+ * ends and box): a query reads them in few cache lines. Traversed with an explicit stack
+ * (one per thread: curves are shortened in parallel). Which segments are tested exactly
+ * does not depend on the layout: a query is true iff some segment is within the margin.
  */
 class SegmentTree
 {
@@ -44,50 +59,45 @@ public:
       const size_t n = c.size();
       for (size_t i = 0; i < n; ++i)
       {
-        this->P.push_back(c[i]);
-        this->Q.push_back(c[(i + 1) % n]);
-        this->SegmentLo.push_back(c[i].cwiseMin(c[(i + 1) % n]));
-        this->SegmentHi.push_back(c[i].cwiseMax(c[(i + 1) % n]));
+        const Vec3 &p = c[i], &q = c[(i + 1) % n];
+        this->Segments.push_back({ p, q, { p.cwiseMin(q), p.cwiseMax(q) } });
       }
     }
-    const size_t leaves = (this->P.size() + LeafSize - 1) / LeafSize;
-    this->Lo.emplace_back(leaves);
-    this->Hi.emplace_back(leaves);
+    DropRepeatedSegments();
+    const size_t count = this->Segments.size();
+    const size_t leaves = (count + LeafSize - 1) / LeafSize;
+    this->Nodes.emplace_back(leaves);
     for (size_t l = 0; l < leaves; ++l)
     {
-      Vec3 lo = this->P[l * LeafSize], hi = lo;
-      for (size_t s = l * LeafSize; s < std::min(this->P.size(), (l + 1) * LeafSize); ++s)
+      Box box = this->Segments[l * LeafSize].Bounds;
+      for (size_t s = l * LeafSize; s < std::min(count, (l + 1) * LeafSize); ++s)
       {
-        lo = lo.cwiseMin(this->P[s]).cwiseMin(this->Q[s]);
-        hi = hi.cwiseMax(this->P[s]).cwiseMax(this->Q[s]);
+        box.Lo = box.Lo.cwiseMin(this->Segments[s].Bounds.Lo);
+        box.Hi = box.Hi.cwiseMax(this->Segments[s].Bounds.Hi);
       }
-      this->Lo[0][l] = lo;
-      this->Hi[0][l] = hi;
+      this->Nodes[0][l] = box;
     }
-    while (this->Lo.back().size() > 1)
+    while (this->Nodes.back().size() > 1)
     {
-      const auto& lo = this->Lo.back();
-      const auto& hi = this->Hi.back();
-      std::vector<Vec3> nlo((lo.size() + 1) / 2), nhi(nlo.size());
-      for (size_t i = 0; i < nlo.size(); ++i)
+      const std::vector<Box>& below = this->Nodes.back();
+      std::vector<Box> level((below.size() + 1) / 2);
+      for (size_t i = 0; i < level.size(); ++i)
       {
-        nlo[i] = lo[2 * i];
-        nhi[i] = hi[2 * i];
-        if (2 * i + 1 < lo.size())
+        level[i] = below[2 * i];
+        if (2 * i + 1 < below.size())
         {
-          nlo[i] = nlo[i].cwiseMin(lo[2 * i + 1]);
-          nhi[i] = nhi[i].cwiseMax(hi[2 * i + 1]);
+          level[i].Lo = level[i].Lo.cwiseMin(below[2 * i + 1].Lo);
+          level[i].Hi = level[i].Hi.cwiseMax(below[2 * i + 1].Hi);
         }
       }
-      this->Lo.push_back(std::move(nlo));
-      this->Hi.push_back(std::move(nhi));
+      this->Nodes.push_back(std::move(level));
     }
   }
 
   /** Is some segment within margin of the closed triangle abc? */
   bool NearTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double margin) const
   {
-    if (this->P.empty())
+    if (this->Segments.empty())
     {
       return false;
     }
@@ -112,34 +122,33 @@ public:
     // Depth-first: at most one pending sibling per level, so the stack stays shallow.
     std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
     size_t top = 0;
-    stack[top++] = { static_cast<int>(this->Lo.size()) - 1, 0 };
+    stack[top++] = { static_cast<int>(this->Nodes.size()) - 1, 0 };
     while (top > 0)
     {
       const auto [level, i] = stack[--top];
-      if ((this->Lo[level][i].array() > hi.array()).any() ||
-        (this->Hi[level][i].array() < lo.array()).any())
+      if (this->Nodes[level][i].Disjoint(lo, hi))
       {
         continue;
       }
       if (level > 0)
       {
         stack[top++] = { level - 1, 2 * i };
-        if (2 * i + 1 < this->Lo[level - 1].size())
+        if (2 * i + 1 < this->Nodes[level - 1].size())
         {
           stack[top++] = { level - 1, 2 * i + 1 };
         }
         continue;
       }
-      for (size_t s = i * LeafSize; s < std::min(this->P.size(), (i + 1) * LeafSize); ++s)
+      for (size_t s = i * LeafSize; s < std::min(this->Segments.size(), (i + 1) * LeafSize); ++s)
       {
-        if ((this->SegmentLo[s].array() > hi.array()).any() ||
-          (this->SegmentHi[s].array() < lo.array()).any())
+        const Segment& g = this->Segments[s];
+        if (g.Bounds.Disjoint(lo, hi))
         {
           continue;
         }
         if (planar)
         {
-          const double dp = normal.dot(this->P[s] - a), dq = normal.dot(this->Q[s] - a);
+          const double dp = normal.dot(g.P - a), dq = normal.dot(g.Q - a);
           if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
           {
             continue;
@@ -147,15 +156,15 @@ public:
           bool outside = false;
           for (int k = 0; k < 3 && !outside; ++k)
           {
-            outside = edgeNormal[k].dot(this->P[s] - *edgeStart[k]) > slab &&
-              edgeNormal[k].dot(this->Q[s] - *edgeStart[k]) > slab;
+            outside = edgeNormal[k].dot(g.P - *edgeStart[k]) > slab &&
+              edgeNormal[k].dot(g.Q - *edgeStart[k]) > slab;
           }
           if (outside)
           {
             continue;
           }
         }
-        if (SegmentTriangleDistance(this->P[s], this->Q[s], a, b, c) <= margin)
+        if (SegmentTriangleDistance(g.P, g.Q, a, b, c) <= margin)
         {
           return true;
         }
@@ -165,12 +174,52 @@ public:
   }
 
 private:
-  static constexpr size_t LeafSize = 4;
+  struct Segment
+  {
+    Vec3 P, Q;
+    Box Bounds;
+  };
+
+  /**
+   * Drops repeated segments (the same two end points in the same order: the exact distance
+   * is not symmetric to the last bit), keeping the first of each: push-offs of cycles that
+   * share edges often coincide there, and a query asks only whether some segment is near.
+   */
+  void DropRepeatedSegments()
+  {
+    const size_t count = this->Segments.size();
+    const auto key = [&](size_t s)
+    {
+      const Segment& g = this->Segments[s];
+      return std::array<double, 6>{ g.P[0], g.P[1], g.P[2], g.Q[0], g.Q[1], g.Q[2] };
+    };
+    std::vector<std::pair<std::array<double, 6>, std::uint32_t>> keys(count);
+    for (size_t s = 0; s < count; ++s)
+    {
+      keys[s] = { key(s), static_cast<std::uint32_t>(s) };
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<unsigned char> repeated(count, 0);
+    for (size_t k = 1; k < count; ++k)
+    {
+      repeated[keys[k].second] = keys[k].first == keys[k - 1].first;
+    }
+    size_t kept = 0;
+    for (size_t s = 0; s < count; ++s)
+    {
+      if (!repeated[s])
+      {
+        this->Segments[kept++] = this->Segments[s];
+      }
+    }
+    this->Segments.resize(kept);
+  }
+
+  static constexpr size_t LeafSize = 8;
   /** Levels of a tree over 2^62 segments: more than memory holds. */
   static constexpr size_t MaximumLevels = 64;
-  std::vector<Vec3> P, Q;
-  std::vector<Vec3> SegmentLo, SegmentHi; ///< box of each segment
-  std::vector<std::vector<Vec3>> Lo, Hi;  ///< per level, level 0 = leaves
+  std::vector<Segment> Segments;
+  std::vector<std::vector<Box>> Nodes; ///< per level, level 0 = leaves
 };
 
 /**
@@ -383,6 +432,17 @@ double GatherStar(
 {
   // Cleared, not freed: the frames of PushOff are reused (thread_local), so after the
   // first cycles no allocation happens here.
+  if (star.Ids.capacity() == 0)
+  {
+    // A first use: room for a typical star at once (the frames are reused afterwards).
+    constexpr size_t Typical = 8;
+    star.Ids.reserve(Typical);
+    star.Points.reserve(Typical);
+    star.Normal.reserve(Typical);
+    star.Area.reserve(Typical);
+    star.Plane.reserve(Typical);
+    star.Face.reserve(Typical);
+  }
   star.Ids.clear();
   star.Points.clear();
   star.Normal.clear();
@@ -486,6 +546,13 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
   direction = best / bestNorm;
   kappa = margin(direction);
   return kappa >= 1e-3;
+}
+
+/** The directed edge a -> b as one sortable key. */
+std::uint64_t EdgeKey(Id a, Id b)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
 }
 
 bool Contains(const std::array<Id, 3>& ids, Id v)
@@ -891,15 +958,26 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
   {
     scan(0, this->M.NumberOfRealFaces);
   }
-  size_t triangles = 0;
-  for (Id f = 0; f < this->M.NumberOfRealFaces; ++f)
+  // Kept faces are few: skip eight flags at a time where none is set.
+  const Id faces = this->M.NumberOfRealFaces;
+  Id f = 0;
+  for (; f + 8 <= faces; f += 8)
   {
-    triangles += keep[f] ? this->M.FaceOffsets[f + 1] - this->M.FaceOffsets[f] - 2 : 0;
+    std::uint64_t word;
+    std::memcpy(&word, &keep[f], sizeof(word));
+    if (word == 0)
+    {
+      continue;
+    }
+    for (Id k = f; k < f + 8; ++k)
+    {
+      if (keep[k])
+      {
+        AppendFaceTriangles(this->M, k, near.Triangles);
+      }
+    }
   }
-  near.Triangles.Vertices.reserve(triangles);
-  near.Triangles.Face.reserve(triangles);
-  near.Triangles.WholeFace.reserve(triangles);
-  for (Id f = 0; f < this->M.NumberOfRealFaces; ++f)
+  for (; f < faces; ++f)
   {
     if (keep[f])
     {
@@ -911,95 +989,90 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
   return near;
 }
 
-bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::string& problem,
-  const NearbyTriangles* nearby) const
+namespace
 {
-  const Id n = static_cast<Id>(cycle.Vertices.size());
-  std::ostringstream why;
-  const Id c = n > 0 ? this->M.VertexComponent[cycle.Vertices[0]] : NoId;
-  if (c == NoId || !this->Classifiable(c))
-  {
-    problem = c == NoId ? "empty cycle" : this->Problems[c];
-    return false;
-  }
-  const NearbyTriangles& index = nearby ? *nearby : this->AllTriangles();
-  thread_local std::vector<PushFrame> frame;
-  if (static_cast<Id>(frame.size()) < n)
-  {
-    frame.resize(n);
-  }
-  thread_local std::vector<Id> starStart, starHalfEdges;
-  StarHalfEdges(this->M, cycle.Vertices, starStart, starHalfEdges);
-  for (Id i = 0; i < n; ++i)
-  {
-    const Id v = cycle.Vertices[i];
-    PushFrame& f = frame[i];
-    f.Point = PointOf(this->M, v);
-    const double shortest = std::sqrt(GatherStar(this->M, v, starHalfEdges.data() + starStart[i],
-      starHalfEdges.data() + starStart[i + 1], this->Outward[c], f.Around));
-    if (!PushDirection(f.Around, f.Direction, f.Kappa))
+
+/** The distance from edge ab (frames fa, fb) to the nearest triangle of a face touching
+ * neither end, searched as far as it can bound the offsets (infinity: none that near). */
+double EdgeClearance(const SurfaceMesh& m, const NearbyTriangles& index, Id a, Id b,
+  const PushFrame& fa, const PushFrame& fb, double clearanceFraction)
+{
+  const Vec3 &pa = fa.Point, &pb = fb.Point;
+  const double radius = std::max(fa.Want, fb.Want) / clearanceFraction;
+  double best = std::numeric_limits<double>::infinity();
+  const Vec3 segment = pb - pa;
+  index.Grid.ForEachInBox(pa.cwiseMin(pb).array() - radius, pa.cwiseMax(pb).array() + radius,
+    [&](Id t)
     {
-      why << "no direction at vertex " << v << " points out of all its faces (a fold)";
-      problem = why.str();
-      return false;
-    }
-    f.Want = this->Opt.OffsetFraction * shortest * f.Kappa;
-  }
-  // Clearance of each edge: the distance to the nearest triangle of a face touching neither
-  // end, searched as far as it can bound the offsets.
-  std::vector<double> clearance(n);
-  for (Id i = 0; i < n; ++i)
-  {
-    const Id j = (i + 1) % n;
-    const Id a = cycle.Vertices[i], b = cycle.Vertices[j];
-    const Vec3 &pa = frame[i].Point, &pb = frame[j].Point;
-    const double radius = std::max(frame[i].Want, frame[j].Want) / this->Opt.ClearanceFraction;
-    double best = std::numeric_limits<double>::infinity();
-    const Vec3 segment = pb - pa;
-    index.Grid.ForEachInBox(pa.cwiseMin(pb).array() - radius, pa.cwiseMax(pb).array() + radius,
-      [&](Id t)
+      const auto& tv = index.Triangles.Vertices[t];
+      if (Contains(tv, a) || Contains(tv, b) ||
+        (!index.Triangles.WholeFace[t] && FaceTouches(m, index.Triangles.Face[t], a, b)))
       {
-        const auto& tv = index.Triangles.Vertices[t];
-        if (Contains(tv, a) || Contains(tv, b) ||
-          (!index.Triangles.WholeFace[t] && FaceTouches(this->M, index.Triangles.Face[t], a, b)))
+        return; // adjacent: the ribbon test handles it
+      }
+      const Vec3 p0 = PointOf(m, tv[0]), p1 = PointOf(m, tv[1]), p2 = PointOf(m, tv[2]);
+      // The distance to the plane bounds the distance to the triangle from below.
+      const Vec3 nrm = (p1 - p0).cross(p2 - p0);
+      const double len = nrm.norm();
+      const double bound = std::min(best, radius);
+      if (len > 0.0)
+      {
+        const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
+        if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
         {
-          return; // adjacent: the ribbon test handles it
+          return;
         }
-        const Vec3 p0 = PointOf(this->M, tv[0]), p1 = PointOf(this->M, tv[1]),
-                   p2 = PointOf(this->M, tv[2]);
-        // The distance to the plane bounds the distance to the triangle from below.
-        const Vec3 nrm = (p1 - p0).cross(p2 - p0);
-        const double len = nrm.norm();
-        const double bound = std::min(best, radius);
-        if (len > 0.0)
+        // Nor can it be nearer than the plane through the segment's line across the
+        // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
+        // (with a margin far above rounding) put the triangle beyond `bound`.
+        const Vec3 across = segment.cross(nrm);
+        const double mlen = across.norm();
+        if (mlen > 0.0)
         {
-          const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
-          if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
+          const double reach = 1.000001 * bound * mlen;
+          const double d0 = across.dot(p0 - pa), d1 = across.dot(p1 - pa), d2 = across.dot(p2 - pa);
+          if ((d0 > reach && d1 > reach && d2 > reach) ||
+            (d0 < -reach && d1 < -reach && d2 < -reach))
           {
             return;
           }
-          // Nor can it be nearer than the plane through the segment's line across the
-          // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
-          // (with a margin far above rounding) put the triangle beyond `bound`.
-          const Vec3 m = segment.cross(nrm);
-          const double mlen = m.norm();
-          if (mlen > 0.0)
-          {
-            const double reach = 1.000001 * bound * mlen;
-            const double d0 = m.dot(p0 - pa), d1 = m.dot(p1 - pa), d2 = m.dot(p2 - pa);
-            if ((d0 > reach && d1 > reach && d2 > reach) ||
-              (d0 < -reach && d1 < -reach && d2 < -reach))
-            {
-              return;
-            }
-          }
         }
-        best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
-      });
-    clearance[i] = best;
-    if (best <= 0.0)
+      }
+      best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
+    });
+  return best;
+}
+
+/** Vertices (edges) per parallel block of PushOffAll. */
+constexpr size_t FrameBlock = 64;
+
+/** Runs body(begin, end) over [0, n) with pfor when given and n is worth it. */
+void RunBlocks(const ParallelFor& pfor, Id n, const std::function<void(Id, Id)>& body)
+{
+  if (pfor && n > 1)
+  {
+    pfor(n, body);
+  }
+  else if (n > 0)
+  {
+    body(0, n);
+  }
+}
+
+/** The offsets of a cycle from its vertices' frames and its edges' clearances, halved at
+ * the ends of ribbons that meet a face (PushOff). */
+bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
+  const std::vector<const PushFrame*>& frame, const std::vector<double>& clearance,
+  PushedCycle& pushed, std::string& problem)
+{
+  const Id n = static_cast<Id>(cycle.Vertices.size());
+  std::ostringstream why;
+  for (Id i = 0; i < n; ++i)
+  {
+    if (clearance[i] <= 0.0)
     {
-      why << "edge " << a << "-" << b << " touches a face that is not adjacent to it";
+      why << "edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
+          << " touches a face that is not adjacent to it";
       problem = why.str();
       return false;
     }
@@ -1007,8 +1080,8 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
   pushed.Offset.resize(n);
   for (Id i = 0; i < n; ++i)
   {
-    pushed.Offset[i] = std::min(frame[i].Want,
-      this->Opt.ClearanceFraction * std::min(clearance[i], clearance[(i + n - 1) % n]));
+    pushed.Offset[i] = std::min(frame[i]->Want,
+      options.ClearanceFraction * std::min(clearance[i], clearance[(i + n - 1) % n]));
   }
   // Ribbons on both sides; halve the offsets at both ends of one that meets a face.
   std::vector<unsigned char> pending(n, 1);
@@ -1020,10 +1093,10 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
     {
       const Id j = (i + 1) % n;
       if (pending[i] &&
-        (!RibbonIsClear(frame[i], cycle.Vertices[i], pushed.Offset[i], frame[j], cycle.Vertices[j],
-           pushed.Offset[j], 1.0) ||
-          !RibbonIsClear(frame[i], cycle.Vertices[i], pushed.Offset[i], frame[j], cycle.Vertices[j],
-            pushed.Offset[j], -1.0)))
+        (!RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
+           cycle.Vertices[j], pushed.Offset[j], 1.0) ||
+          !RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
+            cycle.Vertices[j], pushed.Offset[j], -1.0)))
       {
         bad[i] = 1;
         any = true;
@@ -1033,7 +1106,7 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
     {
       break;
     }
-    if (round >= this->Opt.MaximumOffsetHalvings)
+    if (round >= options.MaximumOffsetHalvings)
     {
       const Id i = static_cast<Id>(std::find(bad.begin(), bad.end(), 1) - bad.begin());
       why << "the push-off of edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
@@ -1057,10 +1130,218 @@ bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::strin
   pushed.Outer.resize(n);
   for (Id i = 0; i < n; ++i)
   {
-    pushed.Inner[i] = frame[i].Point - pushed.Offset[i] * frame[i].Direction;
-    pushed.Outer[i] = frame[i].Point + pushed.Offset[i] * frame[i].Direction;
+    pushed.Inner[i] = frame[i]->Point - pushed.Offset[i] * frame[i]->Direction;
+    pushed.Outer[i] = frame[i]->Point + pushed.Offset[i] * frame[i]->Direction;
   }
   return true;
+}
+
+/** Frames (star, direction, wanted offset) of the sorted distinct `vertices`; fold[i] = 1
+ * where no direction clears the star. Blocks of vertices in parallel with pfor. */
+void ComputeFrames(const SurfaceMesh& m, const std::vector<int>& outward, double offsetFraction,
+  const std::vector<Id>& vertices, PushFrame* frame, std::vector<unsigned char>& fold,
+  const ParallelFor& pfor)
+{
+  const Id blocks = static_cast<Id>((vertices.size() + FrameBlock - 1) / FrameBlock);
+  RunBlocks(pfor, blocks,
+    [&](Id begin, Id end)
+    {
+      thread_local std::vector<Id> starStart, starHalfEdges, block;
+      for (Id k = begin; k < end; ++k)
+      {
+        const size_t from = static_cast<size_t>(k) * FrameBlock;
+        const size_t to = std::min(vertices.size(), from + FrameBlock);
+        block.assign(vertices.begin() + from, vertices.begin() + to);
+        StarHalfEdges(m, block, starStart, starHalfEdges);
+        for (size_t i = from; i < to; ++i)
+        {
+          const Id v = vertices[i];
+          PushFrame& f = frame[i];
+          f.Point = PointOf(m, v);
+          const size_t local = i - from;
+          const double shortest = std::sqrt(GatherStar(m, v,
+            starHalfEdges.data() + starStart[local], starHalfEdges.data() + starStart[local + 1],
+            outward[m.VertexComponent[v]], f.Around));
+          if (!PushDirection(f.Around, f.Direction, f.Kappa))
+          {
+            fold[i] = 1;
+            continue;
+          }
+          f.Want = offsetFraction * shortest * f.Kappa;
+        }
+      }
+    });
+}
+
+/** EdgeClearance of each of the sorted distinct directed `edges` (EdgeKey), in parallel. */
+std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* index,
+  const std::vector<std::uint64_t>& edges, const std::vector<Id>& vertices, const PushFrame* frame,
+  double clearanceFraction, const ParallelFor& pfor)
+{
+  std::vector<double> clearance(edges.size());
+  const auto frameOf = [&](Id v)
+  { return frame[std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()]; };
+  const Id blocks = static_cast<Id>((edges.size() + FrameBlock - 1) / FrameBlock);
+  RunBlocks(pfor, blocks,
+    [&](Id begin, Id end)
+    {
+      for (size_t e = static_cast<size_t>(begin) * FrameBlock;
+           e < std::min(edges.size(), static_cast<size_t>(end) * FrameBlock); ++e)
+      {
+        const Id a = static_cast<Id>(edges[e] >> 32), b = static_cast<Id>(edges[e] & 0xffffffffu);
+        clearance[e] = EdgeClearance(m, *index, a, b, frameOf(a), frameOf(b), clearanceFraction);
+      }
+    });
+  return clearance;
+}
+
+} // namespace
+
+bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::string& problem,
+  const NearbyTriangles* nearby) const
+{
+  std::vector<PushedCycle> out(1);
+  std::vector<std::string> problems(1);
+  const std::vector<unsigned char> ok = this->PushOffAll({ &cycle }, out, problems, nearby, false);
+  pushed = std::move(out[0]);
+  problem = std::move(problems[0]);
+  return ok[0] != 0;
+}
+
+std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cycle*>& cycles,
+  std::vector<PushedCycle>& pushed, std::vector<std::string>& problems,
+  const NearbyTriangles* nearby, bool parallel) const
+{
+  const size_t count = cycles.size();
+  pushed.resize(count);
+  problems.assign(count, "");
+  std::vector<unsigned char> ok(count, 0), eligible(count, 0);
+  const ParallelFor none;
+  const ParallelFor& pfor = parallel ? this->Opt.For : none;
+  // The frames of the distinct vertices, in mesh order (their stars are read in turn).
+  std::vector<Id> vertices;
+  for (size_t k = 0; k < count; ++k)
+  {
+    const Cycle& cycle = *cycles[k];
+    const Id c = cycle.Vertices.empty() ? NoId : this->M.VertexComponent[cycle.Vertices[0]];
+    if (c == NoId || !this->Classifiable(c))
+    {
+      problems[k] = c == NoId ? "empty cycle" : this->Problems[c];
+      continue;
+    }
+    eligible[k] = 1;
+    vertices.insert(vertices.end(), cycle.Vertices.begin(), cycle.Vertices.end());
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  const auto vertexIndex = [&](Id v)
+  {
+    return static_cast<size_t>(
+      std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
+  };
+  // Reused (cleared, not freed) by the next call on this thread: no allocation per star.
+  // A call that starts on this thread while one is running here (a parallel loop's thread
+  // may take up other work while it waits) uses frames of its own.
+  thread_local std::vector<PushFrame> pool;
+  thread_local bool poolBusy = false;
+  std::vector<PushFrame> own;
+  struct Claim
+  {
+    bool& Busy;
+    const bool Owner;
+    explicit Claim(bool& busy)
+      : Busy(busy)
+      , Owner(!busy)
+    {
+      busy = true;
+    }
+    ~Claim()
+    {
+      if (this->Owner)
+      {
+        this->Busy = false;
+      }
+    }
+  } claim(poolBusy);
+  std::vector<PushFrame>& frames = claim.Owner ? pool : own;
+  if (frames.size() < vertices.size())
+  {
+    frames.resize(vertices.size());
+  }
+  PushFrame* frame = frames.data();
+  std::vector<unsigned char> fold(vertices.size(), 0);
+  ComputeFrames(this->M, this->Outward, this->Opt.OffsetFraction, vertices, frame, fold, pfor);
+  // A fold refuses the cycle at its first folded vertex; the others need their edges'
+  // clearances: of each distinct directed edge once.
+  std::vector<std::vector<size_t>> at(count);
+  std::vector<std::uint64_t> edges;
+  for (size_t k = 0; k < count; ++k)
+  {
+    if (!eligible[k])
+    {
+      continue;
+    }
+    const Cycle& cycle = *cycles[k];
+    at[k].resize(cycle.Vertices.size());
+    bool folded = false;
+    for (size_t i = 0; i < cycle.Vertices.size() && !folded; ++i)
+    {
+      at[k][i] = vertexIndex(cycle.Vertices[i]);
+      if (fold[at[k][i]])
+      {
+        std::ostringstream why;
+        why << "no direction at vertex " << cycle.Vertices[i]
+            << " points out of all its faces (a fold)";
+        problems[k] = why.str();
+        folded = true;
+      }
+    }
+    if (folded)
+    {
+      eligible[k] = 0;
+      continue;
+    }
+    const size_t n = cycle.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      edges.push_back(EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const NearbyTriangles* index = nearby;
+  if (index == nullptr && !edges.empty())
+  {
+    index = &this->AllTriangles();
+  }
+  const std::vector<double> clearance =
+    EdgeClearances(this->M, index, edges, vertices, frame, this->Opt.ClearanceFraction, pfor);
+  RunBlocks(pfor, static_cast<Id>(count),
+    [&](Id begin, Id end)
+    {
+      for (Id k = begin; k < end; ++k)
+      {
+        if (!eligible[k])
+        {
+          continue;
+        }
+        const Cycle& cycle = *cycles[k];
+        std::vector<const PushFrame*> frameOf(cycle.Vertices.size());
+        for (size_t i = 0; i < frameOf.size(); ++i)
+        {
+          frameOf[i] = &frame[at[k][i]];
+        }
+        std::vector<double> clear(cycle.Vertices.size());
+        for (size_t i = 0; i < clear.size(); ++i)
+        {
+          const std::uint64_t key =
+            EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % clear.size()]);
+          clear[i] = clearance[std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()];
+        }
+        ok[k] = PushFromFrames(this->Opt, cycle, frameOf, clear, pushed[k], problems[k]);
+      }
+    });
+  return ok;
 }
 
 } // namespace curvaturecycles

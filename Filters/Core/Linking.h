@@ -132,6 +132,16 @@ public:
   bool PushOff(const Cycle& cycle, PushedCycle& pushed, std::string& problem,
     const NearbyTriangles* nearby = nullptr) const;
 
+  /**
+   * PushOff of each of `cycles` (ok[k], pushed[k], problems[k]: the same results), with the
+   * frame of a vertex (star, direction, wanted offset) and the clearance of an edge that
+   * several cycles share computed once; parallel: over vertices, edges and cycles with
+   * Options().For.
+   */
+  std::vector<unsigned char> PushOffAll(const std::vector<const Cycle*>& cycles,
+    std::vector<PushedCycle>& pushed, std::vector<std::string>& problems,
+    const NearbyTriangles* nearby = nullptr, bool parallel = true) const;
+
 private:
   const NearbyTriangles& AllTriangles() const;
 
