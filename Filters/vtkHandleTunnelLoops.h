@@ -18,10 +18,12 @@
  * a short handle-and-tunnel basis, g handle loops and g tunnel loops per closed component
  * (curvaturecycles::ComputeHandleTunnelLoops, Surgery.h: the typed greedy over the sigma(x,
  * e) loops of the reference basis' vertices, classified shortest first, equal in total
- * length to an independent typed greedy over every vertex's loops on the test surfaces;
- * where that stream is too large, more than about 8 million vertex visits, or has no loop
- * of a type, the shortest basis filtered by type with the missing types searched
- * directly), output as
+ * length to an independent typed greedy over every vertex's loops on the test surfaces,
+ * each root keeping only its own typed greedy basis; where that stream is too large, more
+ * than about 8 million vertex visits, the same greedy from a net of roots along the
+ * shortest basis cycles when it is shorter than the fallback; the fallback, also where no
+ * stream has a loop of a type, is the shortest basis filtered by type with the missing
+ * types searched directly), output as
  * polylines with point data vtkOriginalPointIds and cell data LoopType, Component, Length.
  * Field data: LinkingMatrix (lk(c_i-, c_j+) of the output loops, n tuples of n values) and
  * LoopProblems (one string per component that got no labels: bounded, self-intersecting,

@@ -219,6 +219,10 @@ struct SigmaSearch::Scratch
   std::vector<Id> Pending;
   bool Track = false;
   int Words = 1;
+  /** A typed reduction (SigmaLabels): its labels, and their sums per settled vertex. */
+  const SigmaLabels* Labels = nullptr;
+  std::vector<std::int32_t> Sums;
+  std::vector<std::int64_t> CandidateSums;
 
   void Begin(Id n, int words)
   {
@@ -246,6 +250,8 @@ struct SigmaSearch::Scratch
     this->RawClasses.clear();
     this->Pending.clear();
     this->Track = false;
+    this->Labels = nullptr;
+    this->Sums.clear();
   }
   /** The greedy's order of Raws (Select's sort): shorter first, then by edge. */
   bool Before(Id x, Id y) const
@@ -471,13 +477,35 @@ bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) cons
     const Id i = s.Pending.front();
     std::pop_heap(s.Pending.begin(), s.Pending.end(), after);
     s.Pending.pop_back();
-    if (flushed.Insert(s.RawClasses.data() + static_cast<size_t>(i) * s.Words) &&
-      flushed.Rank() == flushed.BitCount())
+    const Word* cls = s.RawClasses.data() + static_cast<size_t>(i) * s.Words;
+    const bool kept = s.Labels ? !flushed.InSpan(cls) && this->Accepted(s, i) && flushed.Insert(cls)
+                               : flushed.Insert(cls);
+    if (kept && flushed.Rank() == flushed.BitCount())
     {
       return true;
     }
   }
   return false;
+}
+
+/** Whether the typed reduction's filter takes candidate `raw` (both ends are settled). */
+bool SigmaSearch::Accepted(Scratch& s, Id raw) const
+{
+  const SigmaLabels& l = *s.Labels;
+  const Id e = s.Raws[raw].Edge;
+  const Id a = this->MeshRef.EdgeVertices[e][0], b = this->MeshRef.EdgeVertices[e][1];
+  const std::int32_t* sa = s.Sums.data() + static_cast<size_t>(s.Nodes[a].Local) * l.Count;
+  const std::int32_t* sb = s.Sums.data() + static_cast<size_t>(s.Nodes[b].Local) * l.Count;
+  s.CandidateSums.resize(l.Count);
+  for (int k = 0; k < l.Count; ++k)
+  {
+    s.CandidateSums[k] = static_cast<std::int64_t>(sa[k]) - sb[k];
+  }
+  for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+  {
+    s.CandidateSums[l.EntryLabel[k]] += l.EntryValue[k];
+  }
+  return l.Accept(s.CandidateSums.data());
 }
 
 /**
@@ -487,11 +515,12 @@ bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) cons
  * root's greedy has that rank among the candidates it is sure to have (Complete): the
  * greedy keeps nothing after, so Select returns what the whole search would.
  */
-void SigmaSearch::Run(
-  Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank) const
+void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB,
+  int stopRank, const SigmaLabels* labels) const
 {
   const Id c = this->MeshRef.VertexComponent[root];
   s.Begin(this->MeshRef.NumberOfPoints, this->AnnotationRef.Words(c));
+  s.Labels = labels;
   const int words = s.Words;
   s.Nodes[root] = Scratch::Node{ 0.0, s.Base, NoId, NoId, 0, 0 };
   s.Heap.Push(0.0, root);
@@ -528,6 +557,10 @@ void SigmaSearch::Run(
         std::copy(pp, pp + words, s.Prefix.data() + at);
         this->AnnotationRef.XorInto(node.ParentEdge, s.Prefix.data() + at);
       }
+    }
+    if (labels)
+    {
+      this->SettleSums(s, v);
     }
     this->SettleCandidates(s, v, d, maxLength);
     if (pending > 0 && (v == stopA || v == stopB) && --pending == 0)
@@ -580,7 +613,31 @@ Cycle SigmaSearch::ExtractWalk(Scratch& s, Id edge) const
   return c;
 }
 
-/** Sorts the search's candidates, keeps the root's greedy basis when reduce. */
+/** S(v) = S(parent) + l(parent -> v) of a vertex being settled (SigmaLabels). */
+void SigmaSearch::SettleSums(Scratch& s, Id v) const
+{
+  const SigmaLabels& l = *s.Labels;
+  const Scratch::Node& node = s.Nodes[v];
+  const size_t at = s.Sums.size();
+  s.Sums.resize(at + l.Count, 0);
+  if (node.Parent == NoId)
+  {
+    return;
+  }
+  const std::int32_t* parent =
+    s.Sums.data() + static_cast<size_t>(s.Nodes[node.Parent].Local) * l.Count;
+  std::int32_t* mine = s.Sums.data() + at;
+  std::copy(parent, parent + l.Count, mine);
+  const Id e = node.ParentEdge;
+  const int sign = this->MeshRef.EdgeVertices[e][0] == node.Parent ? 1 : -1;
+  for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+  {
+    mine[l.EntryLabel[k]] += sign * l.EntryValue[k];
+  }
+}
+
+/** Sorts the search's candidates, keeps the root's greedy basis when reduce (of the
+ * accepted candidates only, with a typed reduction). */
 std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bool withWalks) const
 {
   const int words = s.Words;
@@ -599,7 +656,10 @@ std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bo
   for (Id i : s.Sorted)
   {
     const Word* cls = s.RawClasses.data() + static_cast<size_t>(i) * words;
-    if (reduce && !elimination.Insert(cls))
+    const bool kept = !reduce ||
+      (s.Labels ? !elimination.InSpan(cls) && this->Accepted(s, i) && elimination.Insert(cls)
+                : elimination.Insert(cls));
+    if (!kept)
     {
       if (elimination.Rank() == bits)
       {
@@ -665,11 +725,60 @@ SigmaCandidates SigmaSearch::Collect(
   {
     return out;
   }
-  out.Component = this->MeshRef.VertexComponent[roots[0]];
-  out.Bits = this->AnnotationRef.Generators[out.Component];
-  out.Words = this->AnnotationRef.Words(out.Component);
   const std::vector<double> limits(roots.size(), maxLength);
   std::vector<std::vector<SigmaFound>> found = this->FromRoots(roots, limits, reduce, false, pfor);
+  return this->Merge(this->MeshRef.VertexComponent[roots[0]], found);
+}
+
+std::vector<SigmaFound> SigmaSearch::FromRootTyped(
+  Id root, double maxLength, const SigmaLabels& labels) const
+{
+  const Id c = this->MeshRef.VertexComponent[root];
+  if (c == NoId || !this->MeshRef.Components[c].Valid() || this->AnnotationRef.Generators[c] == 0)
+  {
+    return {};
+  }
+  std::unique_ptr<Scratch> s = this->Acquire();
+  this->Run(
+    *s, root, 0.5 * maxLength, maxLength, NoId, NoId, this->AnnotationRef.Generators[c], &labels);
+  std::vector<SigmaFound> out = this->Select(*s, root, true, false);
+  this->Release(std::move(s));
+  return out;
+}
+
+SigmaCandidates SigmaSearch::CollectTyped(const std::vector<Id>& roots, double maxLength,
+  const SigmaLabels& labels, const ParallelFor& pfor) const
+{
+  if (roots.empty())
+  {
+    return SigmaCandidates();
+  }
+  std::vector<std::vector<SigmaFound>> found(roots.size());
+  auto body = [&](Id begin, Id end)
+  {
+    for (Id i = begin; i < end; ++i)
+    {
+      found[i] = this->FromRootTyped(roots[i], maxLength, labels);
+    }
+  };
+  if (pfor)
+  {
+    pfor(static_cast<Id>(roots.size()), body);
+  }
+  else
+  {
+    body(0, static_cast<Id>(roots.size()));
+  }
+  return this->Merge(this->MeshRef.VertexComponent[roots[0]], found);
+}
+
+/** The roots' lists merged into one stream sorted by the greedy's order. */
+SigmaCandidates SigmaSearch::Merge(Id component, std::vector<std::vector<SigmaFound>>& found) const
+{
+  SigmaCandidates out;
+  out.Component = component;
+  out.Bits = this->AnnotationRef.Generators[out.Component];
+  out.Words = this->AnnotationRef.Words(out.Component);
   std::vector<std::pair<SigmaCandidate, const Word*>> all;
   for (const auto& list : found)
   {

@@ -42,6 +42,8 @@
 #include "SurfaceMesh.h"
 
 #include <atomic>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -109,6 +111,26 @@ struct SigmaCandidates
 };
 
 /**
+ * A typed per-root reduction (issue 13, Surgery.h): integer labels summed along the search
+ * tree and a filter on each candidate's sum. Per edge e, in CSR form, the entries (label,
+ * value) for the direction EdgeVertices[e][0] -> [1]. With S(v) the sum along the tree path
+ * root -> v, the candidate sigma(root, e), e from a to b, gets S(a) + l(a -> b) - S(b): the
+ * sum of l over its closed walk (the stem cancels), an exact integer. A reduced search
+ * keeps the root's greedy basis among the candidates Accept takes (shortest first, class
+ * independent of those kept) and stops at rank 2g (SigmaSearch.h's cut, the same argument
+ * over the accepted candidates only).
+ */
+struct SigmaLabels
+{
+  int Count = 0;               ///< labels per vertex
+  std::vector<Id> EdgeStart;   ///< NumberOfEdges() + 1 offsets into the entries
+  std::vector<int> EntryLabel; ///< label index in [0, Count)
+  std::vector<int> EntryValue;
+  /** Called concurrently from the searches with Count sums; must not keep state. */
+  std::function<bool(const std::int64_t* sums)> Accept;
+};
+
+/**
  * The searches of one mesh: adjacency with the metric's costs, the annotation, and scratch
  * memory per concurrent search. Const member functions may run concurrently.
  */
@@ -137,6 +159,11 @@ public:
   /** The merged, sorted stream of FromRoots (without walks) for the roots of one component. */
   SigmaCandidates Collect(
     const std::vector<Id>& roots, double maxLength, bool reduce, const ParallelFor& pfor) const;
+
+  /** The typed reduction of SigmaLabels: per root the greedy basis among the accepted
+   * candidates of length <= maxLength, merged and sorted as Collect does. */
+  SigmaCandidates CollectTyped(const std::vector<Id>& roots, double maxLength,
+    const SigmaLabels& labels, const ParallelFor& pfor) const;
 
   /** The walk of sigma(root, edge) without its stem (a search from root until both ends of
    * edge are reached); empty if root and edge lie in different components. */
@@ -171,11 +198,15 @@ private:
   };
   std::unique_ptr<Scratch> Acquire() const;
   void Release(std::unique_ptr<Scratch> s) const;
-  void Run(
-    Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank) const;
+  void Run(Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank,
+    const SigmaLabels* labels = nullptr) const;
   bool Complete(Scratch& s, ClassElimination& flushed, double d) const;
+  bool Accepted(Scratch& s, Id raw) const;
   void SettleCandidates(Scratch& s, Id v, double d, double maxLength) const;
+  void SettleSums(Scratch& s, Id v) const;
   std::vector<SigmaFound> Select(Scratch& s, Id root, bool reduce, bool withWalks) const;
+  std::vector<SigmaFound> FromRootTyped(Id root, double maxLength, const SigmaLabels& labels) const;
+  SigmaCandidates Merge(Id component, std::vector<std::vector<SigmaFound>>& found) const;
   Cycle ExtractWalk(Scratch& s, Id edge) const;
 
   const SurfaceMesh& MeshRef;

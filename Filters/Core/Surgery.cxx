@@ -320,6 +320,8 @@ struct ShortLoopCandidates::Impl
   ShortestBasisSeed Seed;
   std::unique_ptr<SigmaSearch> Search;
   SigmaCandidates Items;
+  const ReferenceLinking* Typed = nullptr;
+  SigmaLabels Labels;
 };
 
 namespace
@@ -370,10 +372,68 @@ size_t BallSize(
   return settled;
 }
 
+/**
+ * The labels of the typed reduction: per edge the push-off cochain entries of the reference
+ * cycles (their sum over a closed walk is w = (I(r_j, c))_j), and a filter that takes a
+ * candidate iff it is a handle or a tunnel: x = I^-1 w its coordinates (exact integers), the
+ * row L^T x zero and the column L x not (handle), or the reverse (tunnel), as TypeOf.
+ */
+SigmaLabels TypeLabels(const ReferenceLinking& ref)
+{
+  const SurfaceMesh& mesh = ref.Surface();
+  const Id ne = mesh.NumberOfEdges();
+  const int n = static_cast<int>(ref.Cycles.size());
+  SigmaLabels l;
+  l.Count = n;
+  l.EdgeStart.assign(static_cast<size_t>(ne) + 1, 0);
+  for (Id e = 0; e < ne; ++e)
+  {
+    ref.ForEachCochainEntry(e,
+      [&](Id cycle, int value)
+      {
+        l.EntryLabel.push_back(static_cast<int>(cycle));
+        l.EntryValue.push_back(value);
+      });
+    l.EdgeStart[e + 1] = static_cast<Id>(l.EntryLabel.size());
+  }
+  // Row(x) = L^T I^-1 w and Column(x) = L I^-1 w as integer matrices of w.
+  const std::vector<std::int64_t>& inv = ref.InverseIntersectionMatrix();
+  std::vector<std::int64_t> row(static_cast<size_t>(n) * n, 0), column(row.size(), 0);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int m = 0; m < n; ++m)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        row[j * n + m] += ref.Linking[k * n + j] * inv[k * n + m];
+        column[j * n + m] += ref.Linking[j * n + k] * inv[k * n + m];
+      }
+    }
+  }
+  l.Accept = [n, row = std::move(row), column = std::move(column)](const std::int64_t* w)
+  {
+    bool rowZero = true, columnZero = true;
+    for (int j = 0; j < n && (rowZero || columnZero); ++j)
+    {
+      std::int64_t r = 0, c = 0;
+      for (int m = 0; m < n; ++m)
+      {
+        r += row[j * n + m] * w[m];
+        c += column[j * n + m] * w[m];
+      }
+      rowZero = rowZero && r == 0;
+      columnZero = columnZero && c == 0;
+    }
+    return rowZero != columnZero; // a handle or a tunnel, not mixed (or trivial)
+  };
+  return l;
+}
+
 } // namespace
 
 ShortLoopCandidates::ShortLoopCandidates(const SurfaceMesh& mesh, Id c,
-  const std::vector<Id>& roots, double maxLength, size_t maxCount, const ParallelFor& pfor)
+  const std::vector<Id>& roots, double maxLength, size_t maxCount, const ParallelFor& pfor,
+  const ReferenceLinking* typed)
   : P(std::make_unique<Impl>())
 {
   P->Mesh = &mesh;
@@ -381,6 +441,11 @@ ShortLoopCandidates::ShortLoopCandidates(const SurfaceMesh& mesh, Id c,
   P->Roots = roots;
   P->MaxCount = maxCount;
   P->For = pfor;
+  P->Typed = typed;
+  if (typed)
+  {
+    P->Labels = TypeLabels(*typed);
+  }
   this->Collect(maxLength);
 }
 
@@ -425,7 +490,8 @@ void ShortLoopCandidates::Collect(double maxLength)
     p.Seed = BuildShortestBasisSeed(mesh, p.Metric.Cost);
     p.Search = std::make_unique<SigmaSearch>(mesh, p.Metric.Cost, p.Seed.Annotation);
   }
-  p.Items = p.Search->Collect(p.Roots, maxLength, false, p.For);
+  p.Items = p.Typed ? p.Search->CollectTyped(p.Roots, maxLength, p.Labels, p.For)
+                    : p.Search->Collect(p.Roots, maxLength, false, p.For);
   if (p.MaxCount > 0 && p.Items.Items.size() > p.MaxCount)
   {
     p.Items = SigmaCandidates();
@@ -441,6 +507,11 @@ bool ShortLoopCandidates::Exceeded() const
 size_t ShortLoopCandidates::Size() const
 {
   return P->Items.Items.size();
+}
+
+long long ShortLoopCandidates::SettledVertices() const
+{
+  return P->Search ? P->Search->SettledVertices() : 0;
 }
 
 ClassedCandidates ShortLoopCandidates::View() const
@@ -1001,27 +1072,53 @@ std::vector<Id> RootsOf(const ReferenceLinking& ref)
   return roots;
 }
 
-/** The typed greedy over the classified stream, its length bound doubled until complete. */
-HandleTunnelBasis StreamBasis(const ReferenceLinking& ref, const std::vector<Cycle>& shortest,
-  const HandleTunnelLoopsOptions& options, const ParallelFor& pfor)
+double TotalLength(const std::vector<Cycle>& cycles)
+{
+  double total = 0.0;
+  for (const Cycle& cy : cycles)
+  {
+    total += cy.Length;
+  }
+  return total;
+}
+
+/** The longest cycle: the stream's first length bound. */
+double LongestCycle(const std::vector<Cycle>& cycles)
 {
   double bound = 0.0;
-  for (const Cycle& cy : shortest)
+  for (const Cycle& cy : cycles)
   {
     bound = std::max(bound, cy.Length);
   }
+  return bound;
+}
+
+/** The typed greedy over the classified stream of `roots`, its length bound doubled until
+ * complete (or over budget). */
+HandleTunnelBasis StreamBasis(const ReferenceLinking& ref, const std::vector<Id>& roots,
+  double bound, const HandleTunnelLoopsOptions& options, const ParallelFor& pfor,
+  HandleTunnelStreamStats& stats)
+{
   HandleTunnelBasis basis;
-  const std::vector<Id> roots = RootsOf(ref);
   if (!(bound > 0.0) || roots.empty())
   {
     return basis;
   }
   HandleTunnelBasisOptions bo;
   bo.SearchCover = false; // the fallback searches the cover
-  ShortLoopCandidates candidates(
-    ref.Surface(), ref.Component, roots, bound, options.MaximumCandidates, pfor);
-  for (int round = 0; !candidates.Exceeded(); ++round)
+  ShortLoopCandidates candidates(ref.Surface(), ref.Component, roots, bound,
+    options.MaximumCandidates, pfor, options.ReducePerRoot ? &ref : nullptr);
+  stats.Roots = static_cast<Id>(roots.size());
+  for (int round = 0;; ++round)
   {
+    stats.Collects = round + 1;
+    stats.Bound = bound;
+    stats.Candidates = candidates.Size();
+    stats.OverBudget = candidates.Exceeded();
+    if (candidates.Exceeded())
+    {
+      break;
+    }
     basis = ComputeHandleTunnelBasis(ref, candidates.View(), bo);
     if (basis.Complete || round >= options.LengthDoublings)
     {
@@ -1030,7 +1127,71 @@ HandleTunnelBasis StreamBasis(const ReferenceLinking& ref, const std::vector<Cyc
     bound *= 2.0;
     candidates.Collect(bound);
   }
+  stats.Settled = candidates.SettledVertices();
+  stats.Total = basis.Complete ? TotalLength(basis.Loops) : 0.0;
   return basis;
+}
+
+/** Vertices every `spacing` of arc length along each cycle, from its first one; sorted,
+ * once each. */
+std::vector<Id> NetAlongCycles(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& cycles, double spacing)
+{
+  std::vector<Id> roots;
+  for (const Cycle& c : cycles)
+  {
+    double since = spacing;
+    for (size_t i = 0; i < c.Vertices.size() && i < c.Edges.size(); ++i)
+    {
+      if (since >= spacing)
+      {
+        roots.push_back(c.Vertices[i]);
+        since = 0.0;
+      }
+      since += mesh.EdgeLength(c.Edges[i]);
+    }
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  return roots;
+}
+
+/**
+ * The net tier (FromStream 2) when the exact stream is over budget: roots on a net along
+ * the component's shortest basis cycles (a basis too: every non-trivial loop meets it),
+ * as dense as the budget allows. Its per-root search cost is estimated from up to 4 roots
+ * (BallSize), the spacing set so that the searches settle about 3/4 of the budget. Empty
+ * when even 2 roots per cycle would not fit.
+ */
+std::vector<Id> NetRoots(
+  const SurfaceMesh& mesh, const std::vector<Cycle>& mine, double bound, size_t budget)
+{
+  double total = 0.0;
+  std::vector<Id> all;
+  for (const Cycle& c : mine)
+  {
+    total += c.Length;
+    all.insert(all.end(), c.Vertices.begin(), c.Vertices.end());
+  }
+  if (all.empty() || !(total > 0.0))
+  {
+    return {};
+  }
+  const size_t samples = std::min<size_t>(4, mine.size());
+  std::vector<double> distance(mesh.NumberOfPoints, std::numeric_limits<double>::infinity());
+  size_t settled = 0;
+  for (size_t k = 0; k < samples; ++k)
+  {
+    const Cycle& c = mine[k * mine.size() / samples];
+    settled += BallSize(mesh, c.Vertices[c.Vertices.size() / 2], 0.5 * bound, budget, distance);
+  }
+  const double perRoot = std::max<double>(1.0, static_cast<double>(settled) / samples);
+  const double allowed = 0.75 * static_cast<double>(budget) / perRoot;
+  if (allowed < 2.0 * static_cast<double>(mine.size()))
+  {
+    return {};
+  }
+  return NetAlongCycles(mesh, mine, total / allowed);
 }
 
 /** The loops of the component's shortest basis of the right types, then the cover. */
@@ -1057,6 +1218,9 @@ HandleTunnelLoopsResult ComputeHandleTunnelLoops(
   const SurfaceMesh& mesh = context.Mesh();
   HandleTunnelLoopsResult result;
   result.FromStream.assign(mesh.Components.size(), 0);
+  result.Streams.assign(mesh.Components.size(), HandleTunnelStreamStats());
+  result.NetStreams = result.Streams;
+  result.FallbackTotal.assign(mesh.Components.size(), 0.0);
   const std::vector<Cycle> reference = ReferenceBasis(mesh);
   ShortestBasisOptions so;
   so.For = context.Options().For;
@@ -1087,11 +1251,27 @@ HandleTunnelLoopsResult ComputeHandleTunnelLoops(
         mine.push_back(cy);
       }
     }
-    HandleTunnelBasis basis = StreamBasis(ref, mine, options, context.Options().For);
+    const ParallelFor& pfor = context.Options().For;
+    const double bound = LongestCycle(mine);
+    HandleTunnelBasis basis =
+      StreamBasis(ref, RootsOf(ref), bound, options, pfor, result.Streams[c]);
     result.FromStream[c] = basis.Complete ? 1 : 0;
     if (!basis.Complete)
     {
+      HandleTunnelBasis net;
+      if (options.NetStream && result.Streams[c].OverBudget)
+      {
+        const std::vector<Id> roots =
+          NetRoots(mesh, mine, bound, 8 * std::max<size_t>(1, options.MaximumCandidates));
+        net = StreamBasis(ref, roots, bound, options, pfor, result.NetStreams[c]);
+      }
       basis = ShortestBasisByType(ref, mine);
+      result.FallbackTotal[c] = basis.Complete ? TotalLength(basis.Loops) : 0.0;
+      if (net.Complete && (!basis.Complete || TotalLength(net.Loops) < result.FallbackTotal[c]))
+      {
+        basis = std::move(net);
+        result.FromStream[c] = 2;
+      }
     }
     if (!basis.Complete)
     {

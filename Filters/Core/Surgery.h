@@ -106,6 +106,25 @@ HandleRemovalResult RemoveSmallHandles(
  * (vertices of a basis: a non-trivial loop crosses some basis cycle oddly, so it meets its
  * vertices), shortest first, from SigmaSearch (ShortestBasis.h) with their Z/2 classes;
  * walks extracted only for the candidates the greedy looks at.
+ *
+ * Typed (a ReferenceLinking given): per root only its typed greedy basis, the candidates a
+ * typed greedy (ComputeHandleTunnelBasis) over that root's stream alone would keep: shortest
+ * first, of handle or tunnel type, class independent mod 2 of those kept. The others can
+ * never be kept by the greedy over the union of all roots, so its result is the same:
+ * - the greedy keeps a candidate iff it is a handle or a tunnel, its class is outside the
+ *   span of the loops kept so far, and its type still lacks loops; a type lacks none only
+ *   when its g kept loops span all its classes mod 2 (handle and tunnel classes are
+ *   complementary, HandleTunnel.h), so the third condition follows from the second;
+ * - hence, when a candidate c of root x comes, every earlier handle or tunnel candidate is
+ *   in the span of the kept loops (it was kept, or rejected for lying in it), and the
+ *   order (length, root, edge) keeps the order of each root's own stream;
+ * - so a c that is mixed, or whose class the root's earlier kept candidates span, is
+ *   rejected by the global greedy; dropping candidates it rejects changes nothing else
+ *   (each decision depends only on the loops kept before).
+ * Types come without walks: the integer intersections with the reference cycles (their
+ * push-off cochains) summed along each root's tree (SigmaLabels), exactly the coordinates
+ * the greedy computes from the walk. A root's search stops once it keeps 2g (SigmaSearch's
+ * cut over the typed candidates). The stream then holds at most 2g per root.
  */
 class ShortLoopCandidates
 {
@@ -115,7 +134,7 @@ public:
    * plain searches from 4 roots, before anything is built); pfor runs the searches (the
    * stream does not depend on it). */
   ShortLoopCandidates(const SurfaceMesh& mesh, Id c, const std::vector<Id>& roots, double maxLength,
-    size_t maxCount = 0, const ParallelFor& pfor = {});
+    size_t maxCount = 0, const ParallelFor& pfor = {}, const ReferenceLinking* typed = nullptr);
   ~ShortLoopCandidates();
   /** The stream again, up to a new maxLength (the search structures are kept). */
   void Collect(double maxLength);
@@ -123,6 +142,8 @@ public:
   bool Exceeded() const;
   ClassedCandidates View() const;
   size_t Size() const;
+  /** Vertices settled by the searches so far (all Collects). */
+  long long SettledVertices() const;
 
 private:
   struct Impl;
@@ -139,6 +160,26 @@ struct HandleTunnelLoopsOptions
   /** The stream starts at the longest cycle of the component's shortest basis and doubles
    * its length bound at most this many times before giving up. */
   int LengthDoublings = 2;
+  /** Keep only each root's typed greedy basis (ShortLoopCandidates): the same loops, with
+   * memory for 2g candidates per root; false: every candidate (for the tests). */
+  bool ReducePerRoot = true;
+  /** When the exact stream is over budget: also the stream of a net of roots along the
+   * shortest basis cycles, as dense as the budget allows (8 MaximumCandidates settled
+   * vertices, estimated), and keep it when it is complete and shorter in total than the
+   * fallback (FromStream 2). A heuristic: no bound against the exact stream is known. */
+  bool NetStream = true;
+};
+
+/** What the classified stream of one component cost (HandleTunnelLoopsResult::Streams). */
+struct HandleTunnelStreamStats
+{
+  Id Roots = 0;
+  size_t Candidates = 0;   ///< in the last stream read
+  double Bound = 0.0;      ///< its length bound
+  int Collects = 0;        ///< streams collected (1 + doublings used)
+  long long Settled = 0;   ///< vertices settled by its searches
+  bool OverBudget = false; ///< refused by MaximumCandidates (estimated or counted)
+  double Total = 0.0;      ///< total length of its basis when complete, else 0
 };
 
 /** The loops of vtkHandleTunnelLoops without given cycles. */
@@ -148,8 +189,12 @@ struct HandleTunnelLoopsResult
   std::vector<LoopType> Types;
   /** Components refused (invalid, bounded, not embedded, no volume) or left incomplete. */
   std::vector<std::string> Problems;
-  /** Per component: 1 when its loops come from the classified stream, 0 otherwise. */
+  /** Per component: 1 when its loops come from the classified stream of the reference
+   * basis' vertices (the exact typed greedy over it), 2 from the net stream (NetStream),
+   * 0 from the fallback. */
   std::vector<unsigned char> FromStream;
+  std::vector<HandleTunnelStreamStats> Streams, NetStreams; ///< per component
+  std::vector<double> FallbackTotal; ///< per component: the fallback's total, 0 if not run
 };
 
 /**
@@ -158,9 +203,13 @@ struct HandleTunnelLoopsResult
  * over ShortLoopCandidates, the sigma(x, e) of the reference basis' vertices x, classified
  * without their walks. Per type this greedy is the matroid greedy over the handle (tunnel)
  * classes, so among loops of the stream it is the shortest: TestHandleTunnel compares its
- * total length with an independent typed greedy over the loops of every vertex. A
- * component whose stream is too large or does not complete falls back to the shortest
- * basis filtered by type and the cover search (FromStream 0).
+ * total length with an independent typed greedy over the loops of every vertex. The stream
+ * is reduced per root (ShortLoopCandidates): the same loops, at most 2g candidates per root.
+ * A component whose searches would settle more than 8 MaximumCandidates vertices (estimated)
+ * also runs the stream of a net of roots along its shortest basis cycles, as dense as that
+ * budget allows (FromStream 2 when it is kept: complete and shorter in total than the
+ * fallback); otherwise, or when no stream completes, the shortest basis filtered by type
+ * and the cover search (FromStream 0).
  */
 HandleTunnelLoopsResult ComputeHandleTunnelLoops(
   const LinkingContext& context, const HandleTunnelLoopsOptions& options = {});

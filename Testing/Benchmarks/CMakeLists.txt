@@ -107,3 +107,13 @@ target_link_libraries(BenchCurvatureBasis PRIVATE CurvatureCycles::Filters Curva
   CurvatureCyclesTestMeshes VTK::CommonCore VTK::CommonDataModel)
 target_compile_options(BenchCurvatureBasis PRIVATE ${curvaturecycles_warning_flags})
 add_test(NAME Benchmark-CurvatureBasisSmoke COMMAND BenchCurvatureBasis --smoke)
+# Issue 13: where the g + g handle-and-tunnel loops come from (the typed stream or its
+# fallback), the stream's size and the loops' lengths, on OFF files or genus4. Run by hand
+# for README.md ("Handles, tunnels and disks"); the CTest run checks on the tiny mesh that
+# the per-root typed reduction gives the unreduced stream's loops (no time asserted).
+add_executable(BenchTypedBasis BenchTypedBasis.cxx)
+target_include_directories(BenchTypedBasis PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Core")
+target_link_libraries(BenchTypedBasis PRIVATE CurvatureCycles::Core CurvatureCyclesTestMeshes
+  VTK::CommonCore)
+target_compile_options(BenchTypedBasis PRIVATE ${curvaturecycles_warning_flags})
+add_test(NAME Benchmark-TypedBasisSmoke COMMAND BenchTypedBasis --smoke)

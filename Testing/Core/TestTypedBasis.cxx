@@ -11,7 +11,15 @@
 // equality. The trefoil's Seifert longitude is no sigma(x, e) (TestHandleTunnel), so there
 // neither stream completes the tunnels: the fast path falls back to the cover search and
 // only the handle loops are compared.
+//
+// The per-root typed reduction (ShortLoopCandidates with a ReferenceLinking) against the
+// unreduced stream: the typed greedy over both, at length bounds where it completes and
+// where it does not, on jittered surfaces (random metrics) and generated shapes, must keep
+// the same loops in the same order; and the net stream (over budget) must give 2g loops, g of
+// each type by their own push-offs, full rank mod 2, no longer than the fallback.
+#include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
+#include "Intersection.h"
 #include "LoopTestMeshes.h"
 #include "Surgery.h"
 #include "TestChecker.h"
@@ -19,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 
 using namespace curvaturecycles;
@@ -169,6 +178,182 @@ void Compare(Checker& check, const SpaceSurface& s, bool tunnelsBySigma = true)
     o.Tunnel, o.Read, ratio, tunnelsBySigma ? "" : " (handles only)");
 }
 
+/** The soup with every point moved by up to `fraction` of the mean edge length per axis
+ * (a random metric on the same connectivity). */
+PolygonSoup Jittered(const PolygonSoup& soup, double fraction, unsigned seed)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(soup);
+  double mean = 0.0;
+  for (Id e = 0; e < m.NumberOfEdges(); ++e)
+  {
+    mean += m.EdgeLength(e) / static_cast<double>(m.NumberOfEdges());
+  }
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> move(-fraction * mean, fraction * mean);
+  PolygonSoup out = soup;
+  for (double& x : out.Points)
+  {
+    x += move(random);
+  }
+  return out;
+}
+
+bool SameLoops(const HandleTunnelBasis& a, const HandleTunnelBasis& b)
+{
+  if (a.Loops.size() != b.Loops.size() || a.Types != b.Types || a.Complete != b.Complete)
+  {
+    return false;
+  }
+  for (size_t k = 0; k < a.Loops.size(); ++k)
+  {
+    if (a.Loops[k].Edges != b.Loops[k].Edges || a.Loops[k].Vertices != b.Loops[k].Vertices)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+struct ReductionCounts
+{
+  int Compared = 0, Complete = 0, Incomplete = 0;
+};
+
+/**
+ * On every classifiable component: the typed greedy over the reduced and the unreduced
+ * stream of the reference basis' vertices at 0.3, 0.6, 1 and 1.5 times the longest
+ * reference cycle (incomplete below, complete above, on most shapes) keeps the same loops;
+ * the reduced stream holds at most 2g candidates per root.
+ */
+void CheckReduction(
+  Checker& check, const std::string& name, const PolygonSoup& soup, ReductionCounts& counts)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(soup);
+  const LinkingContext context(m, LinkingOptions());
+  const std::vector<Cycle> reference = ReferenceBasis(m);
+  for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
+  {
+    if (!context.Classifiable(c) || m.Components[c].Genus == 0)
+    {
+      continue;
+    }
+    const ReferenceLinking ref = ComputeReferenceLinking(context, c, reference);
+    if (!ref.Valid)
+    {
+      continue;
+    }
+    std::vector<Id> roots;
+    double longest = 0.0;
+    for (const Cycle& r : ref.Cycles)
+    {
+      roots.insert(roots.end(), r.Vertices.begin(), r.Vertices.end());
+      longest = std::max(longest, r.Length);
+    }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    HandleTunnelBasisOptions bo;
+    bo.SearchCover = false;
+    for (double f : { 0.3, 0.6, 1.0, 1.5 })
+    {
+      const ShortLoopCandidates all(m, c, roots, f * longest);
+      const ShortLoopCandidates reduced(m, c, roots, f * longest, 0, {}, &ref);
+      const HandleTunnelBasis a = ComputeHandleTunnelBasis(ref, all.View(), bo);
+      const HandleTunnelBasis b = ComputeHandleTunnelBasis(ref, reduced.View(), bo);
+      check(SameLoops(a, b) && reduced.Size() <= all.Size() &&
+          reduced.Size() <= static_cast<size_t>(2 * m.Components[c].Genus) * roots.size(),
+        name + " component " + std::to_string(c) + " at " + std::to_string(f) +
+          " x the longest reference cycle: the reduced stream (" + std::to_string(reduced.Size()) +
+          " of " + std::to_string(all.Size()) + " candidates) keeps the unreduced stream's " +
+          std::to_string(a.Loops.size()) + " loops");
+      ++counts.Compared;
+      ++(a.Complete ? counts.Complete : counts.Incomplete);
+    }
+    // One root alone: the global greedy is that root's own, so a reduction that drops a
+    // candidate its own typed greedy keeps shows here even where other roots cover for it.
+    int singleSame = 0, singles = 0;
+    for (size_t k = 0; k < roots.size(); k += std::max<size_t>(1, roots.size() / 24))
+    {
+      const std::vector<Id> one{ roots[k] };
+      const ShortLoopCandidates all(m, c, one, 1.5 * longest);
+      const ShortLoopCandidates reduced(m, c, one, 1.5 * longest, 0, {}, &ref);
+      singleSame += SameLoops(ComputeHandleTunnelBasis(ref, all.View(), bo),
+        ComputeHandleTunnelBasis(ref, reduced.View(), bo));
+      ++singles;
+    }
+    check(singleSame == singles,
+      name + " component " + std::to_string(c) + ": " + std::to_string(singleSame) + " of " +
+        std::to_string(singles) + " single roots keep the unreduced stream's loops");
+    HandleTunnelLoopsOptions on, off;
+    off.ReducePerRoot = false;
+    on.NetStream = off.NetStream = false;
+    const HandleTunnelLoopsResult x = ComputeHandleTunnelLoops(context, on);
+    const HandleTunnelLoopsResult y = ComputeHandleTunnelLoops(context, off);
+    bool same =
+      x.Loops.size() == y.Loops.size() && x.Types == y.Types && x.FromStream == y.FromStream;
+    for (size_t k = 0; same && k < x.Loops.size(); ++k)
+    {
+      same = x.Loops[k].Edges == y.Loops[k].Edges;
+    }
+    check(same,
+      name +
+        ": ComputeHandleTunnelLoops gives the same loops with and without the "
+        "per-root reduction");
+  }
+}
+
+/**
+ * Over budget (MaximumCandidates small enough that the exact stream is refused but a net
+ * fits): 2g loops per component, g handles and g tunnels by their own push-offs
+ * (ClassifyLoops), full rank mod 2, total no longer than the fallback's.
+ */
+void CheckNetStream(Checker& check, const std::string& name, const PolygonSoup& soup, size_t budget)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(soup);
+  const LinkingContext context(m, LinkingOptions());
+  HandleTunnelLoopsOptions o;
+  o.MaximumCandidates = budget;
+  const HandleTunnelLoopsResult r = ComputeHandleTunnelLoops(context, o);
+  const LoopClassification types = ClassifyLoops(context, r.Loops);
+  for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
+  {
+    const Id g = m.Components[c].Genus;
+    if (g == 0 || !context.Classifiable(c))
+    {
+      continue;
+    }
+    std::vector<Cycle> mine;
+    Id handles = 0, tunnels = 0;
+    double total = 0.0;
+    for (size_t k = 0; k < r.Loops.size(); ++k)
+    {
+      if (r.Loops[k].Component == c)
+      {
+        mine.push_back(r.Loops[k]);
+        handles += types.Types[k] == LoopType::Handle && r.Types[k] == LoopType::Handle;
+        tunnels += types.Types[k] == LoopType::Tunnel && r.Types[k] == LoopType::Tunnel;
+        total += r.Loops[k].Length;
+      }
+    }
+    const int n = static_cast<int>(mine.size());
+    const bool rank = RankMod2(IntersectionMatrix(m, mine), n) == n;
+    check(r.Streams[c].OverBudget && r.FromStream[c] != 1,
+      name + ": the exact stream is over a budget of " + std::to_string(budget));
+    check(r.NetStreams[c].Roots > 0 && r.NetStreams[c].Roots < r.Streams[c].Roots,
+      name + ": the net has fewer roots (" + std::to_string(r.NetStreams[c].Roots) +
+        ") than the reference basis (" + std::to_string(r.Streams[c].Roots) + ")");
+    check(n == 2 * g && handles == g && tunnels == g && rank,
+      name + ": 2g loops, g of each type by their push-offs, full rank mod 2");
+    check(total <= r.FallbackTotal[c] && r.FallbackTotal[c] > 0.0,
+      name + ": total " + std::to_string(total) + " <= the fallback's " +
+        std::to_string(r.FallbackTotal[c]) + " (from " +
+        (r.FromStream[c] == 2 ? "the net stream)" : "the fallback)"));
+    std::printf("  %-22s over budget %zu: net %lld roots of %lld, total %.6f, fallback %.6f, "
+                "FromStream %d\n",
+      name.c_str(), budget, static_cast<long long>(r.NetStreams[c].Roots),
+      static_cast<long long>(r.Streams[c].Roots), total, r.FallbackTotal[c], r.FromStream[c]);
+  }
+}
+
 } // namespace
 
 int main()
@@ -186,5 +371,30 @@ int main()
   Compare(check, inSphere);
   SpaceSurface trefoil = TrefoilWithCurves(60, 6, 0.35);
   Compare(check, trefoil, false);
+
+  ReductionCounts counts;
+  CheckReduction(check, "jittered torus", Jittered(TorusWithCurves(16, 10).Soup, 0.2, 1), counts);
+  CheckReduction(
+    check, "jittered genus-2 plate", Jittered(PlateWithCurves(2).Soup, 0.2, 2), counts);
+  CheckReduction(
+    check, "jittered genus-3 plate", Jittered(PlateWithCurves(3, true, 4).Soup, 0.2, 3), counts);
+  CheckReduction(
+    check, "jittered trefoil", Jittered(TrefoilWithCurves(60, 6, 0.35).Soup, 0.1, 4), counts);
+  // Budgets (MaximumCandidates) under the exact streams' estimated cost, over a net's.
+  const std::pair<const char*, size_t> shapes[] = { { "pretzel2-3k-noise", 4000 },
+    { "torus-bumps", 0 }, { "pretzel3-bent-6k", 20000 } };
+  for (const auto& [name, budget] : shapes)
+  {
+    const GeneratedMesh g = MakeGeneratedMesh(*FindMeshCase(name));
+    CheckReduction(check, name, g.Soup, counts);
+    if (budget > 0)
+    {
+      CheckNetStream(check, name, g.Soup, budget);
+    }
+  }
+  std::printf("  reduction: %d streams compared, %d complete, %d incomplete\n", counts.Compared,
+    counts.Complete, counts.Incomplete);
+  check(counts.Complete > 0 && counts.Incomplete > 0,
+    "the comparison covers complete and incomplete streams");
   return check.Result("TestTypedBasis");
 }
