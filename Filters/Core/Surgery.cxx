@@ -1160,7 +1160,7 @@ std::vector<Id> NetAlongCycles(
  * The net tier (FromStream 2) when the exact stream is over budget: roots on a net along
  * the component's shortest basis cycles (a basis too: every non-trivial loop meets it),
  * as dense as the budget allows. Its per-root search cost is estimated from up to 4 roots
- * (BallSize), the spacing set so that the searches settle about 3/4 of the budget. Empty
+ * (BallSize), the spacing set so that the searches settle about `budget` vertices. Empty
  * when even 2 roots per cycle would not fit.
  */
 std::vector<Id> NetRoots(
@@ -1186,7 +1186,7 @@ std::vector<Id> NetRoots(
     settled += BallSize(mesh, c.Vertices[c.Vertices.size() / 2], 0.5 * bound, budget, distance);
   }
   const double perRoot = std::max<double>(1.0, static_cast<double>(settled) / samples);
-  const double allowed = 0.75 * static_cast<double>(budget) / perRoot;
+  const double allowed = static_cast<double>(budget) / perRoot;
   if (allowed < 2.0 * static_cast<double>(mine.size()))
   {
     return {};
@@ -1261,9 +1261,10 @@ HandleTunnelLoopsResult ComputeHandleTunnelLoops(
       HandleTunnelBasis net;
       if (options.NetStream && result.Streams[c].OverBudget)
       {
-        const std::vector<Id> roots =
-          NetRoots(mesh, mine, bound, 8 * std::max<size_t>(1, options.MaximumCandidates));
-        net = StreamBasis(ref, roots, bound, options, pfor, result.NetStreams[c]);
+        HandleTunnelLoopsOptions netOptions = options;
+        netOptions.MaximumCandidates = std::max<size_t>(1, options.NetSettledVertices / 6);
+        const std::vector<Id> roots = NetRoots(mesh, mine, bound, options.NetSettledVertices);
+        net = StreamBasis(ref, roots, bound, netOptions, pfor, result.NetStreams[c]);
       }
       basis = ShortestBasisByType(ref, mine);
       result.FallbackTotal[c] = basis.Complete ? TotalLength(basis.Loops) : 0.0;

@@ -164,10 +164,14 @@ struct HandleTunnelLoopsOptions
    * memory for 2g candidates per root; false: every candidate (for the tests). */
   bool ReducePerRoot = true;
   /** When the exact stream is over budget: also the stream of a net of roots along the
-   * shortest basis cycles, as dense as the budget allows (8 MaximumCandidates settled
-   * vertices, estimated), and keep it when it is complete and shorter in total than the
-   * fallback (FromStream 2). A heuristic: no bound against the exact stream is known. */
+   * shortest basis cycles, as dense as NetSettledVertices allows (estimated), and keep it
+   * when it is complete and shorter in total than the fallback (FromStream 2). A
+   * heuristic: no bound against the exact stream is known. */
   bool NetStream = true;
+  /** Vertices the net stream's searches may settle, about 0.2 us each (estimated by
+   * BallSize before they run). On the 100k-500k-face meshes of Testing/Benchmarks/README.md
+   * 2M gave the loops of 4M and 6M to within 0.04% in total, at a third of the cost. */
+  size_t NetSettledVertices = 2000000;
 };
 
 /** What the classified stream of one component cost (HandleTunnelLoopsResult::Streams). */
@@ -206,8 +210,8 @@ struct HandleTunnelLoopsResult
  * total length with an independent typed greedy over the loops of every vertex. The stream
  * is reduced per root (ShortLoopCandidates): the same loops, at most 2g candidates per root.
  * A component whose searches would settle more than 8 MaximumCandidates vertices (estimated)
- * also runs the stream of a net of roots along its shortest basis cycles, as dense as that
- * budget allows (FromStream 2 when it is kept: complete and shorter in total than the
+ * also runs the stream of a net of roots along its shortest basis cycles, as dense as
+ * NetSettledVertices allows (FromStream 2 when it is kept: complete and shorter in total than the
  * fallback); otherwise, or when no stream completes, the shortest basis filtered by type
  * and the cover search (FromStream 0).
  */

@@ -4,12 +4,14 @@
 // shortest basis filtered by type, then the cover search), the stream's size and searches,
 // the loops' lengths and the time of the computation (the LinkingContext excluded).
 //
-// Usage: BenchTypedBasis [--budget N] [--unreduced] [--fallback] [--no-net] [--threads 1|all]
+// Usage: BenchTypedBasis [--budget N] [--unreduced] [--fallback] [--no-net] [--net-settles N]
+//                        [--threads 1|all]
 //                        [--write-genus4 FILE] MESH.off|genus4 ...
 // --budget N: HandleTunnelLoopsOptions::MaximumCandidates (default: the option's default);
+// --net-settles N: HandleTunnelLoopsOptions::NetSettledVertices;
 // --unreduced: every candidate of every root (ReducePerRoot false);
-// --fallback: the fallback's loops (budget 1, so the stream is always over it, and no net
-//   fits); --no-net: NetStream false;
+// --fallback: the fallback's loops (budget 1, so the stream is always over it, no net);
+// --no-net: NetStream false;
 // --smoke (the CTest run): the tiny benchmark mesh, reduced against unreduced, no time asserted.
 #include "BenchCommon.h"
 #include "BenchMeshes.h"
@@ -57,7 +59,8 @@ Run Compute(const LinkingContext& context, const HandleTunnelLoopsOptions& optio
   const double cpu0 = bench::ProcessCpuMs();
   const auto t0 = std::chrono::steady_clock::now();
   r.Result = ComputeHandleTunnelLoops(context, options);
-  r.WallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.WallMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.CpuMs = bench::ProcessCpuMs() - cpu0;
   return r;
 }
@@ -89,8 +92,9 @@ void Print(const std::string& name, const SurfaceMesh& mesh, const Run& run)
       continue;
     }
     const HandleTunnelStreamStats& s = r.Streams[c];
-    std::printf("| %s | %zu | %lld | %d | %lld | %zu | %.4g | %d | %lld | %s | %d+%d | %.6f | %.6f | "
-                "%.6f | %.0f | %.0f |\n",
+    std::printf(
+      "| %s | %zu | %lld | %d | %lld | %zu | %.4g | %d | %lld | %s | %d+%d | %.6f | %.6f | "
+      "%.6f | %.0f | %.0f |\n",
       name.c_str(), c, static_cast<long long>(mesh.Components[c].Genus), r.FromStream[c],
       static_cast<long long>(s.Roots), s.Candidates, s.Bound, s.Collects, s.Settled,
       s.OverBudget ? "yes" : "no", nh, nt, handles, tunnels, handles + tunnels, run.WallMs,
@@ -126,12 +130,14 @@ int main(int argc, char* argv[])
 {
   std::vector<std::string> meshes;
   HandleTunnelLoopsOptions options;
-  int budget = -1;
+  int budget = -1, netSettles = -1;
   bool unreduced = false, fallback = false, smoke = false, noNet = false;
   std::string threads = "all", writeGenus4;
-  bench::CommandLine cl("BenchTypedBasis [--budget N] [--unreduced] [--fallback] [--no-net] "
-                        "[--threads 1|all] [--write-genus4 FILE] [--smoke] MESH.off|genus4 ...");
+  bench::CommandLine cl(
+    "BenchTypedBasis [--budget N] [--unreduced] [--fallback] [--no-net] [--net-settles N] "
+    "[--threads 1|all] [--write-genus4 FILE] [--smoke] MESH.off|genus4 ...");
   cl.Int("--budget", budget);
+  cl.Int("--net-settles", netSettles);
   cl.Flag("--unreduced", unreduced);
   cl.Flag("--fallback", fallback);
   cl.Flag("--no-net", noNet);
@@ -154,9 +160,14 @@ int main(int argc, char* argv[])
   if (fallback)
   {
     options.MaximumCandidates = 1;
+    options.NetStream = false;
   }
   options.ReducePerRoot = !unreduced;
   options.NetStream = !noNet;
+  if (netSettles >= 0)
+  {
+    options.NetSettledVertices = static_cast<size_t>(netSettles);
+  }
   testing::Checker check;
   if (smoke)
   {

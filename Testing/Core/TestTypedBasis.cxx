@@ -312,6 +312,7 @@ void CheckNetStream(Checker& check, const std::string& name, const PolygonSoup& 
   const LinkingContext context(m, LinkingOptions());
   HandleTunnelLoopsOptions o;
   o.MaximumCandidates = budget;
+  o.NetSettledVertices = 6 * budget; // a net of fewer roots than the reference basis
   const HandleTunnelLoopsResult r = ComputeHandleTunnelLoops(context, o);
   const LoopClassification types = ClassifyLoops(context, r.Loops);
   for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
