@@ -129,6 +129,41 @@ CURVATURECYCLESFILTERS_EXPORT std::string DescribeBasisError(
 CURVATURECYCLESFILTERS_EXPORT CycleBasisOptions BasisOptionsOf(
   int method, double shortestTolerance);
 
+/**
+ * The defaults of the parameters vtkFundamentalCycles and vtkCurvatureCycles share (the
+ * basis, the tree, tightening, the root, the repairs), from the core structs where they are
+ * written once: both constructors call it, so the all-in-one filter's cycles default as the
+ * cycle filter's do. Through the public setters: the members must be initialised first.
+ */
+template<typename Filter>
+void SetSharedCycleDefaults(Filter* filter)
+{
+  const FundamentalCycleOptions cycles;
+  const CycleBasisOptions basis;
+  const ShortestBasisOptions shortest; // CycleBasisOptions::Shortest, as constructed
+  const PrepareOptions prepare;
+  filter->SetBasisMethod(static_cast<int>(basis.Method));
+  filter->SetShortestBasisTolerance(shortest.Tolerance);
+  filter->SetTreeType(static_cast<int>(cycles.Tree));
+  filter->SetTighten(cycles.Tighten);
+  filter->SetRootPointId(cycles.RootPoint);
+  filter->SetMergeDuplicatePoints(prepare.MergePoints);
+  filter->SetMergeTolerance(prepare.MergeTolerance);
+  filter->SetSplitNonManifold(prepare.SplitNonManifold);
+}
+
+/** The repairs a filter's MergeDuplicatePoints, MergeTolerance and SplitNonManifold ask for
+ * (vtkFundamentalCycles, vtkCurvatureCycles). */
+template<typename Filter>
+PrepareOptions RepairsOf(Filter* filter)
+{
+  PrepareOptions repairs;
+  repairs.MergePoints = filter->GetMergeDuplicatePoints();
+  repairs.MergeTolerance = filter->GetMergeTolerance();
+  repairs.SplitNonManifold = filter->GetSplitNonManifold();
+  return repairs;
+}
+
 /** The core's RootPoint of a front end's root id (-1: none; beyond the core's ids: NoId). */
 CURVATURECYCLESFILTERS_EXPORT Id RootPointOf(long long root);
 
@@ -167,6 +202,17 @@ CURVATURECYCLESFILTERS_EXPORT void WriteCycleOutputs(const PreparedInput& prepar
   const CycleSet& set, const FundamentalCycleOptions& options, vtkPolyData* cycles,
   vtkPolyData* decomposition, vtkPolyData* pointData = nullptr,
   const CycleBasisReport* basis = nullptr);
+
+/**
+ * One closed polyline per cycle (its own points, the first repeated at the end), the cycle
+ * outputs' common part: point data vtkOriginalPointIds and the point data of `pointData` (a
+ * polydata with the input's points), with `meshPointIds` also MeshPointIds when splitting
+ * made copies; cell data CycleId, Component, EdgeCount and Length, in this order (a caller
+ * adds its own cell arrays after them). vtkFundamentalCycles' cycles and the loop filters'
+ * loops are written by it.
+ */
+CURVATURECYCLESFILTERS_EXPORT void WriteCyclePolylines(const PreparedSurface& pm,
+  const std::vector<Cycle>& cycles, vtkPolyData* pointData, bool meshPointIds, vtkPolyData* out);
 
 /** The repairs a vtkFundamentalCycles output was computed with (its field and point data). */
 CURVATURECYCLESFILTERS_EXPORT PrepareOptions RepairsOfCycles(vtkPolyData* cycles);
