@@ -232,16 +232,33 @@ HermitianRows Galerkin(const HermitianRows& a, const Level& level, int nc)
 
 using CoarseMatrix = Eigen::SparseMatrix<Complex, Eigen::ColMajor, int>;
 
-/** The coarsest matrix for Eigen: column j of a Hermitian matrix is row j conjugated. */
+/**
+ * The coarsest matrix for Eigen: column j of a Hermitian matrix is row j conjugated. Eigen's
+ * compressed storage requires each column's row indices in increasing order (its ordering and
+ * factorization assume it); Galerkin rows are sorted, but the finest level's may not be (the
+ * field assembles them unsorted for the smoother), and it is the coarsest level of a small
+ * mesh.
+ */
 CoarseMatrix ToEigen(const HermitianRows& a)
 {
   CoarseMatrix m(a.Size(), a.Size());
   m.resizeNonZeros(static_cast<Eigen::Index>(a.Columns.size()));
   std::copy(a.Offsets.begin(), a.Offsets.end(), m.outerIndexPtr());
-  std::copy(a.Columns.begin(), a.Columns.end(), m.innerIndexPtr());
-  for (size_t k = 0; k < a.Values.size(); ++k)
+  std::vector<std::pair<int, FloatComplex>> column;
+  for (Id j = 0; j < a.Size(); ++j)
   {
-    m.valuePtr()[k] = std::conj(Complex(a.Values[k]));
+    column.clear();
+    for (int k = a.Offsets[j]; k < a.Offsets[j + 1]; ++k)
+    {
+      column.emplace_back(a.Columns[k], a.Values[k]);
+    }
+    std::sort(
+      column.begin(), column.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (size_t t = 0; t < column.size(); ++t)
+    {
+      m.innerIndexPtr()[a.Offsets[j] + t] = column[t].first;
+      m.valuePtr()[a.Offsets[j] + t] = std::conj(Complex(column[t].second));
+    }
   }
   return m;
 }

@@ -202,10 +202,51 @@ void TestFlat(Checker& check)
 }
 } // namespace
 
+/**
+ * A mesh of at most CoarsestSize points is one level, solved by the direct factorization of
+ * the matrix as given. The cross field assembles its rows unsorted (the smoother does not
+ * care), Eigen's factorization needs them sorted: the same rows in any order must give the
+ * same (bitwise) V-cycle, and it must be the direct solve.
+ */
+void TestUnsortedRows(Checker& check)
+{
+  std::vector<double> phi;
+  const HermitianRows sorted = GridLaplacian(30, 20, false, 1e-2, phi);
+  HermitianRows shuffled = sorted;
+  std::mt19937 rng(11);
+  for (Id i = 0; i < shuffled.Size(); ++i)
+  {
+    std::vector<std::pair<int, std::complex<float>>> row;
+    for (int k = shuffled.Offsets[i]; k < shuffled.Offsets[i + 1]; ++k)
+    {
+      row.emplace_back(shuffled.Columns[k], shuffled.Values[k]);
+    }
+    std::shuffle(row.begin(), row.end(), rng);
+    for (size_t t = 0; t < row.size(); ++t)
+    {
+      shuffled.Columns[shuffled.Offsets[i] + t] = row[t].first;
+      shuffled.Values[shuffled.Offsets[i] + t] = row[t].second;
+    }
+  }
+  check(shuffled.Columns != sorted.Columns, "unsorted: the shuffled rows differ in order");
+  const ConnectionMultigrid a(sorted, MultigridOptions()), b(shuffled, MultigridOptions());
+  check(a.NumberOfLevels() == 1 && b.NumberOfLevels() == 1 && b.CoarsestFactored(),
+    "unsorted: one level, factored", b.NumberOfLevels());
+  const std::vector<Complex> r = Random(sorted.Size(), 5);
+  std::vector<Complex> za(sorted.Size()), zb(sorted.Size());
+  a.Apply(r.data(), za.data());
+  b.Apply(r.data(), zb.data());
+  check(za == zb, "unsorted: the same V-cycle as with sorted rows", RelativeDifference(zb, za));
+  check(RelativeDifference(zb, DirectSolve(sorted, r)) < 1e-6,
+    "unsorted: the one-level V-cycle is the direct solve",
+    RelativeDifference(zb, DirectSolve(sorted, r)));
+}
+
 int main()
 {
   Checker check;
   TestCurved(check);
   TestFlat(check);
+  TestUnsortedRows(check);
   return check.Result("TestConnectionMultigrid");
 }
