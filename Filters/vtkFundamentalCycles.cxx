@@ -83,7 +83,6 @@ vtkFundamentalCycles::vtkFundamentalCycles()
   this->WeightedLengthEpsilon = cycles.WeightEpsilon;
   this->WeightTolerance = cycles.WeightTolerance;
   this->SelectionMethod = static_cast<int>(cycles.Selection);
-  this->Tighten = cycles.Tighten;
   this->WiderTightening = cycles.WiderTightening;
   this->BoundaryGenerators = cycles.BoundaryGenerators;
   this->SetNumberOfOutputPorts(2);
