@@ -36,8 +36,11 @@ struct Box
   /** Is it disjoint from [lo, hi]? (Six comparisons, no early exit: cheaper than branches.) */
   bool Disjoint(const Vec3& lo, const Vec3& hi) const
   {
-    return (this->Lo[0] > hi[0]) | (this->Lo[1] > hi[1]) | (this->Lo[2] > hi[2]) |
-      (this->Hi[0] < lo[0]) | (this->Hi[1] < lo[1]) | (this->Hi[2] < lo[2]);
+    // int, not bool, operands: '|' on bools is what clang's -Wbitwise-instead-of-logical flags.
+    const int apart = int(this->Lo[0] > hi[0]) | int(this->Lo[1] > hi[1]) |
+      int(this->Lo[2] > hi[2]) | int(this->Hi[0] < lo[0]) | int(this->Hi[1] < lo[1]) |
+      int(this->Hi[2] < lo[2]);
+    return apart != 0;
   }
 };
 
