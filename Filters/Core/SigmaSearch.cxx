@@ -464,9 +464,9 @@ void SigmaSearch::SettleCandidates(Scratch& s, Id v, double d, double maxLength)
 /**
  * Whether the root's greedy is complete before a vertex at distance d is settled: the
  * candidates shorter than 2d (all found by now, SigmaSearch.h) go into `flushed` in the
- * greedy's order, and the rank reached `flushed`'s bits.
+ * greedy's order, and the rank reached `rank` (flushed's bits, or SigmaLabels::Rank).
  */
-bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) const
+bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, int rank, double d) const
 {
   // A candidate found later closes at a vertex settled at D >= d, and is at least 2D long
   // up to three roundings (D <= d(a) + c(e) as relaxed): 1e-9 is far above them.
@@ -480,7 +480,7 @@ bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) cons
     const Word* cls = s.RawClasses.data() + static_cast<size_t>(i) * s.Words;
     const bool kept = s.Labels ? !flushed.InSpan(cls) && this->Accepted(s, i) && flushed.Insert(cls)
                                : flushed.Insert(cls);
-    if (kept && flushed.Rank() == flushed.BitCount())
+    if (kept && flushed.Rank() == rank)
     {
       return true;
     }
@@ -525,6 +525,7 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
   s.Nodes[root] = Scratch::Node{ 0.0, s.Base, NoId, NoId, 0, 0 };
   s.Heap.Push(0.0, root);
   ClassElimination flushed(stopRank > 0 ? stopRank : 0);
+  const int rank = labels && labels->Rank > 0 ? std::min(labels->Rank, stopRank) : stopRank;
   s.Track = stopRank > 0;
   Id pending = stopA == NoId ? 0 : (stopA == stopB ? 1 : 2);
   while (!s.Heap.Empty())
@@ -541,7 +542,7 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
     {
       break;
     }
-    if (!s.Pending.empty() && this->Complete(s, flushed, d))
+    if (!s.Pending.empty() && this->Complete(s, flushed, rank, d))
     {
       break;
     }
@@ -651,6 +652,7 @@ std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bo
       return p.Length < q.Length || (p.Length == q.Length && p.Edge < q.Edge);
     });
   const int bits = this->AnnotationRef.Generators[this->MeshRef.VertexComponent[root]];
+  const int rank = s.Labels && s.Labels->Rank > 0 ? std::min(s.Labels->Rank, bits) : bits;
   ClassElimination elimination(reduce ? bits : 0);
   std::vector<SigmaFound> out;
   for (Id i : s.Sorted)
@@ -661,7 +663,7 @@ std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bo
                 : elimination.Insert(cls));
     if (!kept)
     {
-      if (elimination.Rank() == bits)
+      if (elimination.Rank() == rank)
       {
         break;
       }

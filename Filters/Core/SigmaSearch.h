@@ -117,8 +117,8 @@ struct SigmaCandidates
  * root -> v, the candidate sigma(root, e), e from a to b, gets S(a) + l(a -> b) - S(b): the
  * sum of l over its closed walk (the stem cancels), an exact integer. A reduced search
  * keeps the root's greedy basis among the candidates Accept takes (shortest first, class
- * independent of those kept) and stops at rank 2g (SigmaSearch.h's cut, the same argument
- * over the accepted candidates only).
+ * independent of those kept) and stops at rank Rank (SigmaSearch.h's cut, the same argument
+ * over the accepted candidates only), 2g when Rank is 0.
  */
 struct SigmaLabels
 {
@@ -128,6 +128,9 @@ struct SigmaLabels
   std::vector<int> EntryValue;
   /** Called concurrently from the searches with Count sums; must not keep state. */
   std::function<bool(const std::int64_t* sums)> Accept;
+  /** The rank of the accepted candidates' classes once complete (0: the component's 2g).
+   * Smaller when Accept takes classes of a subspace only (Surgery.h: handles only, g). */
+  int Rank = 0;
 };
 
 /**
@@ -200,7 +203,7 @@ private:
   void Release(std::unique_ptr<Scratch> s) const;
   void Run(Scratch& s, Id root, double radius, double maxLength, Id stopA, Id stopB, int stopRank,
     const SigmaLabels* labels = nullptr) const;
-  bool Complete(Scratch& s, ClassElimination& flushed, double d) const;
+  bool Complete(Scratch& s, ClassElimination& flushed, int rank, double d) const;
   bool Accepted(Scratch& s, Id raw) const;
   void SettleCandidates(Scratch& s, Id v, double d, double maxLength) const;
   void SettleSums(Scratch& s, Id v) const;

@@ -243,7 +243,10 @@ std::vector<RoundLoop> ShortLoops(const SurfaceMesh& mesh, const HandleRemovalOp
     roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
     HandleTunnelBasisOptions basisOptions;
     basisOptions.SearchCover = false; // loops longer than the limit are of no use here
-    const ShortLoopCandidates candidates(mesh, c, roots, options.MaximumLoopLength);
+    // Per root only its typed greedy basis of the wanted kinds: the same loops (Surgery.h).
+    // The searches run through the filters' parallel hook; the stream does not depend on it.
+    const ShortLoopCandidates candidates(mesh, c, roots, options.MaximumLoopLength, 0,
+      options.Linking.For, options.ReducePerRoot ? &ref : nullptr, options.Kinds);
     const HandleTunnelBasis basis = ComputeHandleTunnelBasis(ref, candidates.View(), basisOptions);
     for (size_t k = 0; k < basis.Loops.size(); ++k)
     {
@@ -375,10 +378,11 @@ size_t BallSize(
 /**
  * The labels of the typed reduction: per edge the push-off cochain entries of the reference
  * cycles (their sum over a closed walk is w = (I(r_j, c))_j), and a filter that takes a
- * candidate iff it is a handle or a tunnel: x = I^-1 w its coordinates (exact integers), the
- * row L^T x zero and the column L x not (handle), or the reverse (tunnel), as TypeOf.
+ * candidate iff it is of the wanted kinds: x = I^-1 w its coordinates (exact integers), the
+ * row L^T x zero and the column L x not (handle), or the reverse (tunnel), as TypeOf. One
+ * kind alone: its classes span g dimensions mod 2, the rank where a root's search stops.
  */
-SigmaLabels TypeLabels(const ReferenceLinking& ref)
+SigmaLabels TypeLabels(const ReferenceLinking& ref, LoopKinds kinds)
 {
   const SurfaceMesh& mesh = ref.Surface();
   const Id ne = mesh.NumberOfEdges();
@@ -410,7 +414,8 @@ SigmaLabels TypeLabels(const ReferenceLinking& ref)
       }
     }
   }
-  l.Accept = [n, row = std::move(row), column = std::move(column)](const std::int64_t* w)
+  l.Rank = kinds == LoopKinds::HandlesAndTunnels ? 0 : static_cast<int>(ref.Genus);
+  l.Accept = [n, kinds, row = std::move(row), column = std::move(column)](const std::int64_t* w)
   {
     bool rowZero = true, columnZero = true;
     for (int j = 0; j < n && (rowZero || columnZero); ++j)
@@ -424,7 +429,15 @@ SigmaLabels TypeLabels(const ReferenceLinking& ref)
       rowZero = rowZero && r == 0;
       columnZero = columnZero && c == 0;
     }
-    return rowZero != columnZero; // a handle or a tunnel, not mixed (or trivial)
+    switch (kinds)
+    {
+      case LoopKinds::Handles:
+        return rowZero && !columnZero; // trivial inside only
+      case LoopKinds::Tunnels:
+        return columnZero && !rowZero; // trivial outside only
+      default:
+        return rowZero != columnZero; // a handle or a tunnel, not mixed (or trivial)
+    }
   };
   return l;
 }
@@ -433,7 +446,7 @@ SigmaLabels TypeLabels(const ReferenceLinking& ref)
 
 ShortLoopCandidates::ShortLoopCandidates(const SurfaceMesh& mesh, Id c,
   const std::vector<Id>& roots, double maxLength, size_t maxCount, const ParallelFor& pfor,
-  const ReferenceLinking* typed)
+  const ReferenceLinking* typed, LoopKinds kinds)
   : P(std::make_unique<Impl>())
 {
   P->Mesh = &mesh;
@@ -444,7 +457,7 @@ ShortLoopCandidates::ShortLoopCandidates(const SurfaceMesh& mesh, Id c,
   P->Typed = typed;
   if (typed)
   {
-    P->Labels = TypeLabels(*typed);
+    P->Labels = TypeLabels(*typed, kinds);
   }
   this->Collect(maxLength);
 }

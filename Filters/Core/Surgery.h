@@ -73,6 +73,9 @@ struct HandleRemovalOptions
   double Separation = 0.25;
   /** Rounds of find-and-cut at most (each lowers the genus by at least one). */
   Id MaximumRounds = 1000;
+  /** Keep only each root's typed greedy basis of the wanted kinds (ShortLoopCandidates):
+   * the same cuts (RemoveSmallHandles), less memory; false: every candidate (for tests). */
+  bool ReducePerRoot = true;
   LinkingOptions Linking;
 };
 
@@ -97,7 +100,29 @@ struct HandleRemovalResult
   std::vector<std::string> Problems;
 };
 
-/** Small-handle removal as described above. */
+/**
+ * Small-handle removal as described above. Per round and component, the loops cut are
+ * those the typed greedy (ComputeHandleTunnelBasis without the cover) keeps over the
+ * candidates no longer than the size, of the wanted kinds and shorter than the size, then
+ * shortest first and vertex-disjoint; so the cuts depend only on the kept loops of the
+ * wanted kinds. The stream is reduced per root (ReducePerRoot, ShortLoopCandidates) to the
+ * root's typed greedy basis of those kinds only, and that keeps the same loops:
+ * - both kinds: the greedy keeps the same loops (ShortLoopCandidates' argument);
+ * - one kind, say handles: K_I and K_O, the classes mod 2 trivial in the inside I and in
+ *   the outside O, are complementary, g dimensions each (Mayer-Vietoris for M in S^3:
+ *   H1(M) = H1(I) + H1(O) with any coefficients). A handle loop's class lies in K_I (it
+ *   bounds in I over Z, so mod 2), a tunnel's in K_O. With handles A and tunnels B kept,
+ *   span(A + B) = span(A) + span(B) directly, so a handle lies in it iff it lies in
+ *   span(A): the greedy's decisions on handles depend on the earlier handles only, and the
+ *   handles it keeps are the greedy over the handle candidates alone (its limit of g
+ *   handles is implied: g independent handles span K_I). Over that stream the matroid
+ *   argument applies: every earlier handle candidate lies in the span of those kept, so a
+ *   candidate in the span of its own root's earlier kept ones is never kept, and dropping
+ *   it changes no later decision (the order (length, root, edge) keeps each root's order).
+ *   Each root's search stops at rank g (SigmaLabels::Rank), the dimension of K_I.
+ * Mixed, trivial and unwanted candidates are never among the loops cut, so dropping them is
+ * safe. TestSurgery compares the reduced and unreduced removal (loops, lengths, types, output).
+ */
 HandleRemovalResult RemoveSmallHandles(
   const PolygonSoup& soup, const HandleRemovalOptions& options);
 
@@ -125,6 +150,10 @@ HandleRemovalResult RemoveSmallHandles(
  * push-off cochains) summed along each root's tree (SigmaLabels), exactly the coordinates
  * the greedy computes from the walk. A root's search stops once it keeps 2g (SigmaSearch's
  * cut over the typed candidates). The stream then holds at most 2g per root.
+ *
+ * kinds (with a ReferenceLinking): Handles or Tunnels keeps per root only the typed greedy
+ * basis among the candidates of that one type, at most g (RemoveSmallHandles says why that
+ * keeps the loops of that type which the greedy over every candidate keeps).
  */
 class ShortLoopCandidates
 {
@@ -134,7 +163,8 @@ public:
    * plain searches from 4 roots, before anything is built); pfor runs the searches (the
    * stream does not depend on it). */
   ShortLoopCandidates(const SurfaceMesh& mesh, Id c, const std::vector<Id>& roots, double maxLength,
-    size_t maxCount = 0, const ParallelFor& pfor = {}, const ReferenceLinking* typed = nullptr);
+    size_t maxCount = 0, const ParallelFor& pfor = {}, const ReferenceLinking* typed = nullptr,
+    LoopKinds kinds = LoopKinds::HandlesAndTunnels);
   ~ShortLoopCandidates();
   /** The stream again, up to a new maxLength (the search structures are kept). */
   void Collect(double maxLength);

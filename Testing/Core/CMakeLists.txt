@@ -47,6 +47,7 @@ foreach (test IN ITEMS TestHandleTunnel TestSurgery TestTypedBasis)
   target_compile_options(${test} PRIVATE ${curvaturecycles_warning_flags})
   add_test(NAME Core-${test} COMMAND ${test})
 endforeach ()
+target_link_libraries(TestSurgery PRIVATE Threads::Threads)
 
 # The executable's operator new of Filters/Core/HugePageNew.cxx (issue 16), linked into
 # this test as it is into curvature-cycles.

@@ -3,13 +3,17 @@
 // leaves everything away from the cut as it was; small-handle removal on a torus with a tiny
 // handle and a tiny tunnel (genus 3 -> 1 with both kinds, 2 with one), the genus drop and
 // manifoldness on every test mesh; cutting to disks on every test mesh (bounded,
-// multi-component, spheres included), with the seams of three cut graphs compared.
+// multi-component, spheres included), with the seams of three cut graphs compared. The
+// per-root reduced candidate stream of the removal (ReducePerRoot, on 2 threads) against the
+// unreduced one (serial): the same loops cut, lengths, types, rounds and output surface, on
+// meshes with several small handles and tunnels, for each of the three kinds.
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
 #include "LoopTestMeshes.h"
 #include "ShortestBasis.h"
 #include "Surgery.h"
 #include "TestChecker.h"
+#include "TestThreads.h"
 
 #include <cmath>
 #include <cstdio>
@@ -231,6 +235,114 @@ void TestRemovalEverywhere(Checker& check)
   check(!refused.Problems.empty() && refused.Removed.empty(), "a size of 0 is refused");
 }
 
+/** Everything RemoveSmallHandles returns, compared field by field (lengths exactly). */
+bool SameRemoval(const HandleRemovalResult& a, const HandleRemovalResult& b)
+{
+  bool same = a.Removed.size() == b.Removed.size() && a.GenusBefore == b.GenusBefore &&
+    a.GenusAfter == b.GenusAfter && a.Verified == b.Verified && a.Problems == b.Problems &&
+    a.Surface.Soup.Points == b.Surface.Soup.Points &&
+    a.Surface.Soup.Offsets == b.Surface.Soup.Offsets &&
+    a.Surface.Soup.Connectivity == b.Surface.Soup.Connectivity &&
+    a.Surface.PointSource == b.Surface.PointSource && a.Surface.FaceSource == b.Surface.FaceSource;
+  for (size_t k = 0; same && k < a.Removed.size(); ++k)
+  {
+    const RemovedLoop &x = a.Removed[k], &y = b.Removed[k];
+    same = x.Type == y.Type && x.Length == y.Length && x.Round == y.Round &&
+      x.InputPoints == y.InputPoints;
+  }
+  return same;
+}
+
+/**
+ * The reduced stream (per root the typed greedy basis of the wanted kinds only, Surgery.h)
+ * cuts what the unreduced one cuts: at sizes that take some, all or none of the small
+ * features, with each kind; and one kind's stream holds at most g candidates per root.
+ */
+void TestReducedRemoval(Checker& check)
+{
+  struct Input
+  {
+    std::string Name;
+    PolygonSoup Soup;
+    std::vector<double> Sizes;
+  };
+  MeshRequest coarse;
+  coarse.Faces = 10000;
+  std::vector<Input> inputs;
+  inputs.push_back({ "torus-small-features 10k",
+    MakeGeneratedMesh(*FindMeshCase("torus-small-features"), coarse).Soup,
+    { 0.5, 0.7, 0.95, 4.0 } });
+  inputs.push_back({ "torus-tiny-features 10k",
+    MakeGeneratedMesh(*FindMeshCase("torus-tiny-features"), coarse).Soup, { 0.85, 1.5 } });
+  inputs.push_back({ "genus-3 plate", PlateWithCurves(3, true, 4).Soup, { 2.0, 5.0 } });
+  inputs.push_back(
+    { "pretzel3-3k", MakeGeneratedMesh(*FindMeshCase("pretzel3-3k")).Soup, { 2.0, 5.0 } });
+  inputs.push_back({ "coupling", MakeGeneratedMesh(*FindMeshCase("coupling")).Soup, { 1.0, 2.0 } });
+  inputs.push_back(
+    { "multi-tuning", MakeGeneratedMesh(*FindMeshCase("multi-tuning")).Soup, { 2.0, 5.0 } });
+  int compared = 0, cutting = 0, several = 0, handles = 0, tunnels = 0;
+  for (const Input& in : inputs)
+  {
+    for (double size : in.Sizes)
+    {
+      for (LoopKinds kinds :
+        { LoopKinds::HandlesAndTunnels, LoopKinds::Handles, LoopKinds::Tunnels })
+      {
+        HandleRemovalOptions reduced, all;
+        reduced.MaximumLoopLength = all.MaximumLoopLength = size;
+        reduced.Kinds = all.Kinds = kinds;
+        reduced.Linking.For = ThreadedFor(2);
+        all.ReducePerRoot = false;
+        const HandleRemovalResult a = RemoveSmallHandles(in.Soup, reduced);
+        const HandleRemovalResult b = RemoveSmallHandles(in.Soup, all);
+        check(SameRemoval(a, b),
+          in.Name + ", size " + std::to_string(size) + ", kinds " +
+            std::to_string(static_cast<int>(kinds)) + ": the reduced stream cuts the " +
+            std::to_string(b.Removed.size()) + " loops of the unreduced one (cut " +
+            std::to_string(a.Removed.size()) + "), the same surface");
+        ++compared;
+        cutting += !b.Removed.empty();
+        several += b.Removed.size() > 1;
+        for (const RemovedLoop& l : b.Removed)
+        {
+          handles += l.Type == LoopType::Handle;
+          tunnels += l.Type == LoopType::Tunnel;
+        }
+      }
+    }
+  }
+  std::printf("  reduced removal: %d runs compared, %d cut loops, %d several; %d handle and %d "
+              "tunnel loops cut\n",
+    compared, cutting, several, handles, tunnels);
+  check(cutting > compared / 2 && several > 0 && handles > 0 && tunnels > 0 && cutting < compared,
+    "the comparison covers runs that cut none, one and several loops of both types");
+
+  // One kind's stream: at most g per root, fewer than both kinds'.
+  const SurfaceMesh m = BuildSurfaceMesh(inputs[0].Soup);
+  const LinkingContext context(m, LinkingOptions());
+  const ReferenceLinking ref = ComputeReferenceLinking(context, 0, ReferenceBasis(m));
+  std::vector<Id> roots;
+  for (const Cycle& r : ref.Cycles)
+  {
+    roots.insert(roots.end(), r.Vertices.begin(), r.Vertices.end());
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  const ShortLoopCandidates none(m, 0, roots, 1.5);
+  const ShortLoopCandidates both(m, 0, roots, 1.5, 0, {}, &ref);
+  const ShortLoopCandidates onlyHandles(m, 0, roots, 1.5, 0, {}, &ref, LoopKinds::Handles);
+  const ShortLoopCandidates onlyTunnels(m, 0, roots, 1.5, 0, {}, &ref, LoopKinds::Tunnels);
+  const size_t g = static_cast<size_t>(ref.Genus);
+  check(ref.Valid && onlyHandles.Size() <= g * roots.size() &&
+      onlyTunnels.Size() <= g * roots.size() && onlyHandles.Size() + onlyTunnels.Size() > 0 &&
+      onlyHandles.Size() < both.Size() && onlyTunnels.Size() < both.Size() &&
+      both.Size() < none.Size(),
+    "torus-small-features: candidates of one kind at most g per root (" +
+      std::to_string(onlyHandles.Size()) + " handles, " + std::to_string(onlyTunnels.Size()) +
+      " tunnels, " + std::to_string(both.Size()) + " both, " + std::to_string(none.Size()) +
+      " unreduced, " + std::to_string(roots.size()) + " roots)");
+}
+
 /** Cut to disk on every mesh with three cut graphs; returns nothing, prints seam lengths. */
 void TestCutToDisk(Checker& check)
 {
@@ -294,6 +406,7 @@ int main()
   TestCutAndCap(check);
   TestTinyFeatures(check);
   TestRemovalEverywhere(check);
+  TestReducedRemoval(check);
   TestCutToDisk(check);
   return check.Result("TestSurgery");
 }

@@ -15,8 +15,9 @@
 // The per-root typed reduction (ShortLoopCandidates with a ReferenceLinking) against the
 // unreduced stream: the typed greedy over both, at length bounds where it completes and
 // where it does not, on jittered surfaces (random metrics) and generated shapes, must keep
-// the same loops in the same order; and the net stream (over budget) must give 2g loops, g of
-// each type by their own push-offs, full rank mod 2, no longer than the fallback.
+// the same loops in the same order, and its one-kind variants (RemoveSmallHandles with
+// handles or tunnels only) the loops of their type; and the net stream (over budget) must give 2g
+// loops, g of each type by their own push-offs, full rank mod 2, no longer than the fallback.
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
 #include "Intersection.h"
@@ -214,6 +215,45 @@ bool SameLoops(const HandleTunnelBasis& a, const HandleTunnelBasis& b)
   return true;
 }
 
+/** The loops of one type of a basis, in its order: what RemoveSmallHandles cuts of it. */
+bool SameLoopsOfType(const HandleTunnelBasis& all, const HandleTunnelBasis& one, LoopType type)
+{
+  std::vector<const Cycle*> mine;
+  for (size_t k = 0; k < all.Loops.size(); ++k)
+  {
+    if (all.Types[k] == type)
+    {
+      mine.push_back(&all.Loops[k]);
+    }
+  }
+  bool same = mine.size() == one.Loops.size();
+  for (size_t k = 0; same && k < mine.size(); ++k)
+  {
+    same = one.Types[k] == type && mine[k]->Edges == one.Loops[k].Edges &&
+      mine[k]->Vertices == one.Loops[k].Vertices;
+  }
+  return same;
+}
+
+/** The one-kind reductions of ShortLoopCandidates (RemoveSmallHandles with one kind) keep
+ * the loops of that type that the greedy over the unreduced stream keeps, and at most g
+ * candidates per root. */
+bool OneKindSame(const SurfaceMesh& m, Id c, const std::vector<Id>& roots, double bound,
+  const ReferenceLinking& ref, const HandleTunnelBasis& unreduced)
+{
+  HandleTunnelBasisOptions bo;
+  bo.SearchCover = false;
+  bool same = true;
+  for (LoopKinds kinds : { LoopKinds::Handles, LoopKinds::Tunnels })
+  {
+    const ShortLoopCandidates one(m, c, roots, bound, 0, {}, &ref, kinds);
+    same = same && one.Size() <= static_cast<size_t>(m.Components[c].Genus) * roots.size() &&
+      SameLoopsOfType(unreduced, ComputeHandleTunnelBasis(ref, one.View(), bo),
+        kinds == LoopKinds::Handles ? LoopType::Handle : LoopType::Tunnel);
+  }
+  return same;
+}
+
 struct ReductionCounts
 {
   int Compared = 0, Complete = 0, Incomplete = 0;
@@ -259,12 +299,15 @@ void CheckReduction(
       const ShortLoopCandidates reduced(m, c, roots, f * longest, 0, {}, &ref);
       const HandleTunnelBasis a = ComputeHandleTunnelBasis(ref, all.View(), bo);
       const HandleTunnelBasis b = ComputeHandleTunnelBasis(ref, reduced.View(), bo);
-      check(SameLoops(a, b) && reduced.Size() <= all.Size() &&
+      check(SameLoops(a, b) && OneKindSame(m, c, roots, f * longest, ref, a) &&
+          reduced.Size() <= all.Size() &&
           reduced.Size() <= static_cast<size_t>(2 * m.Components[c].Genus) * roots.size(),
         name + " component " + std::to_string(c) + " at " + std::to_string(f) +
           " x the longest reference cycle: the reduced stream (" + std::to_string(reduced.Size()) +
           " of " + std::to_string(all.Size()) + " candidates) keeps the unreduced stream's " +
-          std::to_string(a.Loops.size()) + " loops");
+          std::to_string(a.Loops.size()) +
+          " loops, and so do the handles-only and "
+          "tunnels-only streams of theirs");
       ++counts.Compared;
       ++(a.Complete ? counts.Complete : counts.Incomplete);
     }
@@ -276,13 +319,16 @@ void CheckReduction(
       const std::vector<Id> one{ roots[k] };
       const ShortLoopCandidates all(m, c, one, 1.5 * longest);
       const ShortLoopCandidates reduced(m, c, one, 1.5 * longest, 0, {}, &ref);
-      singleSame += SameLoops(ComputeHandleTunnelBasis(ref, all.View(), bo),
-        ComputeHandleTunnelBasis(ref, reduced.View(), bo));
+      const HandleTunnelBasis unreduced = ComputeHandleTunnelBasis(ref, all.View(), bo);
+      singleSame += SameLoops(unreduced, ComputeHandleTunnelBasis(ref, reduced.View(), bo)) &&
+        OneKindSame(m, c, one, 1.5 * longest, ref, unreduced);
       ++singles;
     }
     check(singleSame == singles,
       name + " component " + std::to_string(c) + ": " + std::to_string(singleSame) + " of " +
-        std::to_string(singles) + " single roots keep the unreduced stream's loops");
+        std::to_string(singles) +
+        " single roots keep the unreduced stream's loops (both "
+        "kinds, handles only, tunnels only)");
     HandleTunnelLoopsOptions on, off;
     off.ReducePerRoot = false;
     on.NetStream = off.NetStream = false;

@@ -318,6 +318,9 @@ std::vector<MeshCase> BuildCatalog()
   c.push_back(Case("torus-tiny-features", T,
     "large torus with a tiny handle (arch) and a tiny tunnel (drilled hole)", 30000, 0.0, 1,
     TorusTinyFeatures));
+  c.push_back(Case("torus-small-features", T,
+    "large torus with two small handles and two small tunnels of different sizes", 30000, 0.0, 1,
+    TorusSmallFeatures));
   c.push_back(Case("mug", T,
     "mug (cup with a handle, genus 1), handle core and meridian given: loops, not tuned on", 6000,
     0.0, 1, Mug));

@@ -14,6 +14,7 @@
  * are different shapes, seeds and resolutions, for final measurements only:
  *   - tuning: pretzel2 and pretzel3 (3k, 12k, 50k faces, with and without 10% noise,
  *     seed 1), trefoil, torus-bumps, ellipsoid, animal, torus-tiny-features,
+ *     torus-small-features,
  *     torus-in-sphere, bracket, bracket-486k (the bracket Loop-subdivided 3 times),
  *     coupling, the bounded variants pretzel2-bounded, trefoil-bounded, animal-bounded,
  *     bracket-bounded, and multi-tuning;

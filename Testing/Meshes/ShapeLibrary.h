@@ -36,6 +36,7 @@ ImplicitShape TwoTrefoils();
 ImplicitShape TorusBumps();
 ImplicitShape Ellipsoid(double a, double b, double c);
 ImplicitShape TorusTinyFeatures();
+ImplicitShape TorusSmallFeatures();
 ImplicitShape TorusInSphere();
 ImplicitShape Mug();
 

@@ -258,6 +258,44 @@ ImplicitShape TorusTinyFeatures()
   return shape;
 }
 
+/**
+ * The large torus of TorusTinyFeatures (R = 1.5, r = 0.6) with two small handles and two
+ * small tunnels of different sizes, for removal at several sizes (issue 13): arches of tube
+ * radius 0.10 and 0.14 (meridians 0.63 and 0.88, handle loops; each also opens a tunnel
+ * under it) on top of the tube at angles 0 and pi, and holes of radius 0.10 and 0.14 (rims
+ * 0.63 and 0.88, tunnel loops) drilled vertically through it at pi / 2 and 3 pi / 2.
+ * Genus 5. The grid resolves the thinnest feature as TorusTinyFeatures does its own.
+ */
+ImplicitShape TorusSmallFeatures()
+{
+  ImplicitShape shape;
+  const double R = 1.5, r = 0.6, archR = 0.3;
+  const double arches[2][2] = { { 0.0, 0.10 }, { Pi, 0.14 } }; // angle, tube radius
+  const double holes[2][2] = { { 0.5 * Pi, 0.10 }, { 1.5 * Pi, 0.14 } };
+  shape.Surface.Value = [=](const Point3& p)
+  {
+    double solid = SdTorusZ(p, Point3::Zero(), R, r);
+    for (const auto& a : arches)
+    {
+      // Rotated to angle 0, the arch's ring lies in the yz-plane about (R, 0, r).
+      const double c = std::cos(a[0]), s = std::sin(a[0]);
+      const Point3 q =
+        Point3(c * p.x() + s * p.y(), -s * p.x() + c * p.y(), p.z()) - Point3(R, 0, r);
+      solid = std::min(solid, Norm2(Norm2(q.y(), q.z()) - archR, q.x()) - a[1]);
+    }
+    for (const auto& h : holes)
+    {
+      const Point3 axis(R * std::cos(h[0]), R * std::sin(h[0]), 0);
+      solid = std::max(solid, -SdCylinder(p, axis, 2, h[1], 2.0));
+    }
+    return solid;
+  };
+  SetBounds(shape.Surface, Point3(-R - r, -R - r, -r), Point3(R + r, R + r, r + archR + 0.14));
+  shape.Genus = { 5 };
+  shape.Surface.FeatureSize = 0.075; // 0.75 x the thinnest radius, as TorusTinyFeatures
+  return shape;
+}
+
 /** A torus (R = 1.8, r = 0.6) inside a sphere (radius 3): the solid is the ball minus the
  * solid torus, so the sphere's normals point out and the torus's point into its tube.
  * Two components, the sphere first. */
