@@ -10,9 +10,15 @@
 //   statements this parser skips but VTK parses ("l", "p", "usemtl", "mtllib": VTK errors
 //   there), faces VTK drops with a "Skipping poly" warning, coordinates beyond float range
 //   (VTK's float stream fails), comments after a statement or on a line that continues one
-//   (VTK reads '#' as a value), CRLF continuation lines (VTK knows "\\\n" only), NUL bytes
-//   (VTK's C strings end there). Inputs with "usemtl" are not given to VTK: it copies the
-//   name into a 100-byte stack buffer.
+//   (VTK reads '#' as a value), CRLF continuation lines (VTK knows "\\\n" only). Inputs
+//   with "usemtl" are not given to VTK: it copies the name into a 100-byte stack buffer.
+//   Nor are inputs with NUL bytes (VTK's C strings end there): for a line that starts
+//   with one, VTK 9.1 tests the byte before its line buffer for '\n' (its "Line longer"
+//   check reads rawLine[-1]), so what it does next depends on stack garbage. When that byte
+//   is '\n', "l 1 2 \\" + "\0 \\" + "f 1/1/1 2/1/1 3/1/1" ends the 'l' for VTK but
+//   continues it for this parser (which never sees the face), and VTK indexes its empty
+//   texture-coordinate list: the SEGV CI's fuzz run met on 2026-12-18 (reproduced under gdb
+//   by setting that byte; seed nul-line-after-continuation.obj).
 // - The soup written back as OBJ (17 digits) reads back identical.
 // Built by Utilities/fuzz.sh.
 #include "FuzzReaderSupport.h"
@@ -47,8 +53,7 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
       return true;
     }
   }
-  if (text.find("\\\r") != std::string_view::npos || text.find('\0') != std::string_view::npos ||
-    vtk.Warnings > 0)
+  if (text.find("\\\r") != std::string_view::npos || vtk.Warnings > 0)
   {
     return true;
   }
@@ -76,9 +81,11 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
 
 void CompareWithVtk(std::string_view text, const PolygonSoup& soup, const std::string& path)
 {
-  if (text.find("usemtl") != std::string_view::npos)
+  if (text.find("usemtl") != std::string_view::npos || text.find('\0') != std::string_view::npos)
   {
-    return; // vtkOBJReader copies the material name into a 100-byte buffer (sscanf %s)
+    // vtkOBJReader copies the material name into a 100-byte buffer (sscanf %s), and reads
+    // before its line buffer on a line that starts with NUL (see the file comment).
+    return;
   }
   vtkNew<vtkOBJReader> reader;
   Messages vtk;
