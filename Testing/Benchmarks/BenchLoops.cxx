@@ -2,7 +2,9 @@
 // Issue 13: handle / tunnel classification, small-handle removal and cutting to disks.
 //  1. On a benchmark mesh (BenchMeshes.h, default genus4, ~500k faces): the cycle stage
 //     (Sec. 3, min-curvature weights, the defaults) and what classifying its cycles adds:
-//     the context (one pass for the signed volume), the push-offs and linking numbers; the
+//     the context (one pass for the signed volume), the push-offs and linking numbers
+//     (ClassifyLoops, and its parts timed on their own: near triangles, push-offs, linking
+//     numbers, the rest by difference; shares of the cycle stage by wall and by CPU); the
 //     self-intersection search (CheckEmbedding) on its own; each filter (vtkHandleTunnelLoops
 //     on given cycles and computing the basis, vtkRemoveSmallHandles, vtkCutToDisk) through
 //     VTK as a user runs it, 2 threads.
@@ -117,12 +119,59 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
 
-void Row(const char* what, const Timing& t, double reference)
+/** A table row; with a reference, the shares of its wall and of its CPU time. */
+void Row(const char* what, const Timing& t, const Timing* reference = nullptr)
 {
-  std::printf("| %s | %.1f | %.1f | %s |\n", what, t.Wall, t.Cpu,
-    reference > 0
-      ? (std::to_string(static_cast<int>(100.0 * t.Wall / reference + 0.5)) + "%").c_str()
-      : "");
+  const auto share = [](double x, double of)
+  { return std::to_string(static_cast<int>(100.0 * x / of + 0.5)) + "%"; };
+  std::printf("| %s | %.1f | %.1f | %s | %s |\n", what, t.Wall, t.Cpu,
+    reference ? share(t.Wall, reference->Wall).c_str() : "",
+    reference ? share(t.Cpu, reference->Cpu).c_str() : "");
+}
+
+/** The parts of ClassifyLoops(ctx, cycles, cycles) on a one-component mesh, each called as
+ * ClassifyComponent and ComputeReferenceLinking call it: the near triangles (of the cycles
+ * and the reference, here the same cycles twice), the push-offs, the linking numbers. */
+struct ClassificationParts
+{
+  Timing Near, Push, Linking;
+};
+ClassificationParts TimeClassificationParts(
+  int repeat, const LinkingContext& ctx, const std::vector<Cycle>& cycles)
+{
+  std::vector<const Cycle*> list, twice;
+  for (const Cycle& c : cycles)
+  {
+    list.push_back(&c);
+  }
+  twice = list;
+  twice.insert(twice.end(), list.begin(), list.end());
+  ClassificationParts parts;
+  NearbyTriangles nearby;
+  parts.Near = Best(repeat, [&] { nearby = ctx.TrianglesNear(twice); });
+  std::vector<PushedCycle> pushed;
+  std::vector<std::string> why;
+  parts.Push = Best(repeat,
+    [&]
+    {
+      pushed.clear();
+      why.clear();
+      ctx.PushOffAll(list, pushed, why, &nearby);
+    });
+  std::vector<std::vector<Vec3>> inner, outer;
+  double offset = 1e300;
+  for (const PushedCycle& p : pushed)
+  {
+    inner.push_back(p.Inner);
+    outer.push_back(p.Outer);
+    for (double d : p.Offset)
+    {
+      offset = std::min(offset, d);
+    }
+  }
+  parts.Linking =
+    Best(repeat, [&] { ComputeLinkingNumbers(inner, outer, 0.25 * offset, ctx.Options()); });
+  return parts;
 }
 
 /** Part 1 on one mesh. */
@@ -165,17 +214,28 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
   Check(counts[0] == 0 && labels.ComponentProblems[0].empty(),
     name + ": every cycle labelled (" + labels.ComponentProblems[0] + ")");
   Check(embedded, name + ": the benchmark surface is embedded");
+  Check(bm.Soup.NumberOfFaces() == 0 || mesh.Components.size() == 1,
+    name + ": one component (the parts below are timed as for one)");
+  const ClassificationParts parts = TimeClassificationParts(repeat, ctx, set.Cycles);
+  const Timing rest{ classify.Wall - parts.Near.Wall - parts.Push.Wall - parts.Linking.Wall,
+    classify.Cpu - parts.Near.Cpu - parts.Push.Cpu - parts.Linking.Cpu };
   const Timing sum{ context.Wall + classify.Wall, context.Cpu + classify.Cpu };
   std::printf("\n%s: %d faces, genus %d, %zu cycles of %zu edges (min weights): %d handle, %d "
               "tunnel, %d mixed; %lld Gauss terms, rounding error %.1e\n\n",
     name.c_str(), mesh.NumberOfRealFaces, bm.Genus, set.Cycles.size(), edges, counts[1], counts[2],
     counts[3], static_cast<long long>(labels.SegmentPairs), labels.MaximumRoundingError);
-  std::printf("| stage | wall ms | CPU ms | of the cycle stage |\n|---|---:|---:|---:|\n");
-  Row("cycle stage (Sec. 3, min weights)", cycles, 0);
-  Row("classification: context (signed volume, one pass)", context, cycles.Wall);
-  Row("classification: push-offs, linking numbers, checks", classify, cycles.Wall);
-  Row("classification, total", sum, cycles.Wall);
-  Row("self-intersection search (CheckEmbedding), alone", embedding, cycles.Wall);
+  std::printf("| stage | wall ms | CPU ms | of the cycle stage (wall) | (CPU) |\n"
+              "|---|---:|---:|---:|---:|\n");
+  Row("cycle stage (Sec. 3, min weights)", cycles);
+  Row("classification: context (LinkingContext: signed volume, one pass)", context, &cycles);
+  Row("classification: ClassifyLoops (near triangles, push-offs, linking numbers, checks)",
+    classify, &cycles);
+  Row("  of it: near triangles (TrianglesNear)", parts.Near, &cycles);
+  Row("  of it: push-offs (PushOffAll)", parts.Push, &cycles);
+  Row("  of it: linking numbers (ComputeLinkingNumbers)", parts.Linking, &cycles);
+  Row("  of it: checks and the rest (ClassifyLoops minus the three above)", rest, &cycles);
+  Row("classification, total (context + ClassifyLoops)", sum, &cycles);
+  Row("self-intersection search (CheckEmbedding), alone", embedding, &cycles);
   if (smoke || !filters)
   {
     return;
@@ -193,7 +253,7 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
       f->SetInputData(1, fundamental->GetOutput(0));
       f->Update();
     });
-  Row("vtkHandleTunnelLoops, the cycles of vtkFundamentalCycles", labelled, cycles.Wall);
+  Row("vtkHandleTunnelLoops, the cycles of vtkFundamentalCycles", labelled, &cycles);
   const Timing basis = Best(repeat,
     [&]
     {
@@ -201,7 +261,7 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
       f->SetInputData(surface);
       f->Update();
     });
-  Row("vtkHandleTunnelLoops, g + g basis (shortest basis by type)", basis, cycles.Wall);
+  Row("vtkHandleTunnelLoops, g + g basis (shortest basis by type)", basis, &cycles);
   const Timing removal = Best(repeat,
     [&]
     {
@@ -210,7 +270,7 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
       f->SetMaximumLoopLength(5.0); // in cells: nothing that short, the search still runs
       f->Update();
     });
-  Row("vtkRemoveSmallHandles, MaximumLoopLength 5 (nothing to cut)", removal, cycles.Wall);
+  Row("vtkRemoveSmallHandles, MaximumLoopLength 5 (nothing to cut)", removal, &cycles);
   for (int mode : { vtkCutToDisk::SHORTEST_BASIS, vtkCutToDisk::TREE_COTREE })
   {
     double seam = 0.0;
@@ -227,8 +287,8 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
       });
     Row(mode == vtkCutToDisk::SHORTEST_BASIS ? "vtkCutToDisk, shortest basis seams"
                                              : "vtkCutToDisk, tree-cotree seams",
-      cut, cycles.Wall);
-    std::printf("|   seam length %.1f | | | |\n", seam);
+      cut, &cycles);
+    std::printf("|   seam length %.1f | | | | |\n", seam);
   }
 }
 
