@@ -19,9 +19,14 @@
 //
 // Usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] [--workdir DIR]
 //                   [--no-seams] [--classification] [--smoke]
+//        BenchLoops --digest|--digest-no-typed [MAXFACES]
 // --classification: part 1's cycle stage and classification rows only (for profiling).
 // --smoke (the CTest run): the tiny mesh, asserts labels on every cycle, the checks passed,
 // one disk per component for every cut graph; no time is asserted.
+// --digest (for changes that must keep every result): one line of fingerprints per surface
+// (test meshes, the loop tests' space surfaces and their reverses, catalog cases up to
+// MAXFACES faces, default 12000): diff the output of two builds. --digest-no-typed leaves
+// out ComputeHandleTunnelLoops (the slow part).
 #include "BenchCommon.h"
 #include "BenchMeshes.h"
 
@@ -31,6 +36,7 @@
 #include "GeneratedMeshes.h"
 #include "HandleTunnel.h"
 #include "Linking.h"
+#include "LoopTestMeshes.h"
 #include "MeshFiles.h"
 #include "ShortestBasis.h"
 #include "Surgery.h"
@@ -118,6 +124,49 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 }
 
 testing::Checker Check; // the tests' one checker (Testing/Core/TestChecker.h)
+
+/** FNV-1a over bytes: the digest mode's fingerprints. */
+struct Fingerprint
+{
+  std::uint64_t H = 1469598103934665603ull;
+  void Bytes(const void* p, size_t n)
+  {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->H = (this->H ^ b[i]) * 1099511628211ull;
+    }
+  }
+  template<typename T>
+  void Add(const T& x)
+  {
+    this->Bytes(&x, sizeof(T));
+  }
+  void Add(const std::string& x)
+  {
+    this->Add(x.size());
+    this->Bytes(x.data(), x.size());
+  }
+  template<typename T>
+  void Add(const std::vector<T>& v)
+  {
+    this->Add(v.size());
+    for (const T& x : v)
+    {
+      this->Add(x);
+    }
+  }
+  void Add(const Vec3& v) { this->Bytes(v.data(), 3 * sizeof(double)); }
+  void Add(const LoopClassification& l)
+  {
+    this->Add(l.Types);
+    this->Add(l.Problems);
+    this->Add(l.LinkingMatrix);
+    this->Add(l.ComponentProblems);
+    this->Add(l.MaximumRoundingError);
+    this->Add(l.SegmentPairs);
+  }
+};
 
 /** A table row; with a reference, the shares of its wall and of its CPU time. */
 void Row(const char* what, const Timing& t, const Timing* reference = nullptr)
@@ -220,10 +269,15 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
   const Timing rest{ classify.Wall - parts.Near.Wall - parts.Push.Wall - parts.Linking.Wall,
     classify.Cpu - parts.Near.Cpu - parts.Push.Cpu - parts.Linking.Cpu };
   const Timing sum{ context.Wall + classify.Wall, context.Cpu + classify.Cpu };
+  Fingerprint labelPrint;
+  labelPrint.Add(labels);
   std::printf("\n%s: %d faces, genus %d, %zu cycles of %zu edges (min weights): %d handle, %d "
-              "tunnel, %d mixed; %lld Gauss terms, rounding error %.1e\n\n",
+              "tunnel, %d mixed; %lld Gauss terms, rounding error %.1e\n",
     name.c_str(), mesh.NumberOfRealFaces, bm.Genus, set.Cycles.size(), edges, counts[1], counts[2],
     counts[3], static_cast<long long>(labels.SegmentPairs), labels.MaximumRoundingError);
+  std::printf("fingerprint of ClassifyLoops(ctx, cycles, cycles) (types, matrix, problems, "
+              "rounding error, Gauss terms): %016llx\n\n",
+    static_cast<unsigned long long>(labelPrint.H));
   std::printf("| stage | wall ms | CPU ms | of the cycle stage (wall) | (CPU) |\n"
               "|---|---:|---:|---:|---:|\n");
   Row("cycle stage (Sec. 3, min weights)", cycles);
@@ -289,6 +343,121 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
                                              : "vtkCutToDisk, tree-cotree seams",
       cut, &cycles);
     std::printf("|   seam length %.1f | | | | |\n", seam);
+  }
+}
+
+/** One line of the digest: one fingerprint per result, in a fixed order. */
+void DigestSurface(const std::string& name, const PolygonSoup& soup, bool typed)
+{
+  const SurfaceMesh mesh = BuildSurfaceMesh(soup);
+  const CycleSet fundamental = ComputeFundamentalCycles(mesh, {}, FundamentalCycleOptions());
+  const std::vector<Cycle>& cycles = fundamental.Cycles;
+  std::vector<const Cycle*> list;
+  for (const Cycle& c : cycles)
+  {
+    list.push_back(&c);
+  }
+  std::printf("%s: %d faces", name.c_str(), mesh.NumberOfRealFaces);
+  for (bool checked : { true, false })
+  {
+    LinkingOptions lo;
+    lo.CheckEmbedding = checked;
+    lo.For = bench::SMPFor;
+    const LinkingContext ctx(mesh, lo);
+    Fingerprint context, own, self, pushNear, pushAll, loops;
+    for (size_t c = 0; c < mesh.Components.size(); ++c)
+    {
+      context.Add(ctx.Problem(static_cast<Id>(c)));
+      context.Add(ctx.OutwardSign(static_cast<Id>(c)));
+    }
+    own.Add(ClassifyLoops(ctx, cycles));
+    self.Add(ClassifyLoops(ctx, cycles, cycles));
+    const NearbyTriangles near = ctx.TrianglesNear(list);
+    for (const NearbyTriangles* index : { &near, static_cast<const NearbyTriangles*>(nullptr) })
+    {
+      std::vector<PushedCycle> pushed;
+      std::vector<std::string> why;
+      const std::vector<unsigned char> ok = ctx.PushOffAll(list, pushed, why, index);
+      Fingerprint& f = index ? pushNear : pushAll;
+      f.Add(ok);
+      f.Add(why);
+      for (const PushedCycle& p : pushed)
+      {
+        f.Add(p.Inner);
+        f.Add(p.Outer);
+        f.Add(p.Offset);
+      }
+    }
+    std::printf(" | %s: context %016llx own %016llx self %016llx push %016llx/%016llx near %zu",
+      checked ? "checked" : "trusted", static_cast<unsigned long long>(context.H),
+      static_cast<unsigned long long>(own.H), static_cast<unsigned long long>(self.H),
+      static_cast<unsigned long long>(pushNear.H), static_cast<unsigned long long>(pushAll.H),
+      near.Triangles.Vertices.size());
+    if (typed && checked)
+    {
+      const HandleTunnelLoopsResult r = ComputeHandleTunnelLoops(ctx);
+      loops.Add(r.Types);
+      loops.Add(r.Problems);
+      loops.Add(r.FromStream);
+      for (const Cycle& c : r.Loops)
+      {
+        loops.Add(c.Vertices);
+        loops.Add(c.Edges);
+      }
+      std::printf(" typed %016llx", static_cast<unsigned long long>(loops.H));
+    }
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+/**
+ * --digest: fingerprints of everything the classification computes (context problems and
+ * orientation, ClassifyLoops against the reference basis and against the cycles themselves,
+ * every push-off's bits with the near set and with all triangles, the typed loops of
+ * ComputeHandleTunnelLoops), with and without the embedding check, on the test meshes, the
+ * loop tests' space surfaces (each also reversed) and the catalog cases up to maxFaces.
+ * Two builds agree iff their outputs are the same text (the near-set size is printed too).
+ */
+void Digest(Id maxFaces, bool typed)
+{
+  for (const testing::TestMesh& t : testing::ValidTestMeshes())
+  {
+    DigestSurface(t.Name, t.Soup, typed);
+  }
+  std::vector<testing::SpaceSurface> space = { testing::TorusWithCurves(16, 10),
+    testing::TorusWithCurves(20, 6, 2.0, 0.5), testing::TrefoilWithCurves(60, 6, 0.35),
+    testing::TrefoilWithCurves(90, 8, 0.35), testing::TrefoilWithCurves(120, 8, 0.35),
+    testing::TrefoilWithCurves(180, 10, 0.35) };
+  const char* names[] = { "torus 16x10", "thin torus 20x6", "trefoil 60x6", "trefoil 90x8",
+    "trefoil 120x8", "trefoil 180x10" };
+  for (size_t k = 0; k < space.size(); ++k)
+  {
+    space[k].Name = names[k];
+  }
+  for (int g : { 2, 3 })
+  {
+    for (unsigned seed = 0; seed < 9; ++seed)
+    {
+      space.push_back(testing::PlateWithCurves(g, true, seed));
+      space.back().Name += " seed " + std::to_string(seed);
+    }
+  }
+  testing::SpaceSurface inSphere = testing::TorusWithCurves(16, 10);
+  inSphere.Name = "torus in a sphere";
+  inSphere.Soup = testing::Concatenate({ inSphere.Soup, testing::UvSphere(4.0) });
+  space.push_back(inSphere);
+  for (const testing::SpaceSurface& sp : space)
+  {
+    DigestSurface(sp.Name, sp.Soup, typed);
+    DigestSurface(sp.Name + " reversed", testing::Reversed(sp.Soup), typed);
+  }
+  for (const testing::MeshCase& c : testing::MeshCatalog())
+  {
+    if (c.Defaults.Faces <= maxFaces)
+    {
+      DigestSurface(c.Name, testing::MakeGeneratedMesh(c).Soup, typed);
+    }
   }
 }
 
@@ -465,7 +634,8 @@ int main(int argc, char* argv[])
 {
   std::string mesh = "genus4", cli = CURVATURECYCLES_CLI_PATH, dir = "/tmp/curvaturecycles-loops";
   int repeat = 3;
-  bool smoke = false, seams = true, filters = true;
+  bool smoke = false, seams = true, filters = true, digest = false, typed = true;
+  Id digestFaces = 12000;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -476,6 +646,15 @@ int main(int argc, char* argv[])
     else if (a == "--no-seams")
     {
       seams = false;
+    }
+    else if (a == "--digest" || a == "--digest-no-typed")
+    {
+      digest = true;
+      typed = a == "--digest";
+      if (i + 1 < argc && argv[i + 1][0] != '-')
+      {
+        digestFaces = std::atoi(argv[++i]);
+      }
     }
     else if (a == "--classification")
     {
@@ -502,7 +681,8 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] "
-        "[--workdir DIR] [--no-seams] [--classification] [--smoke]\n");
+        "[--workdir DIR] [--no-seams] [--classification] [--smoke]\n"
+        "       BenchLoops --digest|--digest-no-typed [MAXFACES]\n");
       return 2;
     }
   }
@@ -510,6 +690,11 @@ int main(int argc, char* argv[])
   {
     mesh = "tiny";
     repeat = 1;
+  }
+  if (digest)
+  {
+    Digest(digestFaces, typed);
+    return 0;
   }
   std::printf("threads: %d\n", vtkSMPTools::GetEstimatedNumberOfThreads());
   BenchmarkClassification(mesh, repeat, smoke, filters);
