@@ -219,9 +219,12 @@ struct SigmaSearch::Scratch
   std::vector<Id> Pending;
   bool Track = false;
   int Words = 1;
-  /** A typed reduction (SigmaLabels): its labels, and their sums per settled vertex. */
+  /** A typed reduction (SigmaLabels): its labels, and their sums per settled vertex,
+   * computed on demand (HasSum per settle index). */
   const SigmaLabels* Labels = nullptr;
   std::vector<std::int32_t> Sums;
+  std::vector<unsigned char> HasSum;
+  std::vector<Id> SumPath;
   std::vector<std::int64_t> CandidateSums;
 
   void Begin(Id n, int words)
@@ -252,6 +255,7 @@ struct SigmaSearch::Scratch
     this->Track = false;
     this->Labels = nullptr;
     this->Sums.clear();
+    this->HasSum.clear();
   }
   /** The greedy's order of Raws (Select's sort): shorter first, then by edge. */
   bool Before(Id x, Id y) const
@@ -494,8 +498,9 @@ bool SigmaSearch::Accepted(Scratch& s, Id raw) const
   const SigmaLabels& l = *s.Labels;
   const Id e = s.Raws[raw].Edge;
   const Id a = this->MeshRef.EdgeVertices[e][0], b = this->MeshRef.EdgeVertices[e][1];
-  const std::int32_t* sa = s.Sums.data() + static_cast<size_t>(s.Nodes[a].Local) * l.Count;
-  const std::int32_t* sb = s.Sums.data() + static_cast<size_t>(s.Nodes[b].Local) * l.Count;
+  const size_t ia = this->SumAt(s, a), ib = this->SumAt(s, b); // may grow Sums: offsets
+  const std::int32_t* sa = s.Sums.data() + ia;
+  const std::int32_t* sb = s.Sums.data() + ib;
   s.CandidateSums.resize(l.Count);
   for (int k = 0; k < l.Count; ++k)
   {
@@ -559,10 +564,6 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
         this->AnnotationRef.XorInto(node.ParentEdge, s.Prefix.data() + at);
       }
     }
-    if (labels)
-    {
-      this->SettleSums(s, v);
-    }
     this->SettleCandidates(s, v, d, maxLength);
     if (pending > 0 && (v == stopA || v == stopB) && --pending == 0)
     {
@@ -614,27 +615,45 @@ Cycle SigmaSearch::ExtractWalk(Scratch& s, Id edge) const
   return c;
 }
 
-/** S(v) = S(parent) + l(parent -> v) of a vertex being settled (SigmaLabels). */
-void SigmaSearch::SettleSums(Scratch& s, Id v) const
+/**
+ * Offset in Sums of S(v) for a settled vertex v (SigmaLabels): S(root) = 0 and S(u) =
+ * S(parent) + l(parent -> u), computed for v and its tree ancestors that lack it, top down.
+ * Only candidates the filter is asked about need sums (a few thousand per search at most,
+ * against every settled vertex when summed while settling).
+ */
+size_t SigmaSearch::SumAt(Scratch& s, Id v) const
 {
   const SigmaLabels& l = *s.Labels;
-  const Scratch::Node& node = s.Nodes[v];
-  const size_t at = s.Sums.size();
-  s.Sums.resize(at + l.Count, 0);
-  if (node.Parent == NoId)
+  const size_t n = static_cast<size_t>(l.Count);
+  if (s.HasSum.size() < static_cast<size_t>(s.Count))
   {
-    return;
+    s.HasSum.resize(s.Count, 0);
+    s.Sums.resize(static_cast<size_t>(s.Count) * n, 0);
   }
-  const std::int32_t* parent =
-    s.Sums.data() + static_cast<size_t>(s.Nodes[node.Parent].Local) * l.Count;
-  std::int32_t* mine = s.Sums.data() + at;
-  std::copy(parent, parent + l.Count, mine);
-  const Id e = node.ParentEdge;
-  const int sign = this->MeshRef.EdgeVertices[e][0] == node.Parent ? 1 : -1;
-  for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+  s.SumPath.clear();
+  for (Id u = v; u != NoId && !s.HasSum[s.Nodes[u].Local]; u = s.Nodes[u].Parent)
   {
-    mine[l.EntryLabel[k]] += sign * l.EntryValue[k];
+    s.SumPath.push_back(u);
   }
+  for (auto it = s.SumPath.rbegin(); it != s.SumPath.rend(); ++it)
+  {
+    const Scratch::Node& node = s.Nodes[*it];
+    std::int32_t* mine = s.Sums.data() + static_cast<size_t>(node.Local) * n;
+    if (node.Parent != NoId)
+    {
+      const std::int32_t* parent =
+        s.Sums.data() + static_cast<size_t>(s.Nodes[node.Parent].Local) * n;
+      std::copy(parent, parent + n, mine);
+      const Id e = node.ParentEdge;
+      const int sign = this->MeshRef.EdgeVertices[e][0] == node.Parent ? 1 : -1;
+      for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+      {
+        mine[l.EntryLabel[k]] += sign * l.EntryValue[k];
+      }
+    }
+    s.HasSum[node.Local] = 1; // the root's stays 0
+  }
+  return static_cast<size_t>(s.Nodes[v].Local) * n;
 }
 
 /** Sorts the search's candidates, keeps the root's greedy basis when reduce (of the

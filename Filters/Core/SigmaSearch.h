@@ -206,7 +206,7 @@ private:
   bool Complete(Scratch& s, ClassElimination& flushed, int rank, double d) const;
   bool Accepted(Scratch& s, Id raw) const;
   void SettleCandidates(Scratch& s, Id v, double d, double maxLength) const;
-  void SettleSums(Scratch& s, Id v) const;
+  size_t SumAt(Scratch& s, Id v) const;
   std::vector<SigmaFound> Select(Scratch& s, Id root, bool reduce, bool withWalks) const;
   std::vector<SigmaFound> FromRootTyped(Id root, double maxLength, const SigmaLabels& labels) const;
   SigmaCandidates Merge(Id component, std::vector<std::vector<SigmaFound>>& found) const;
