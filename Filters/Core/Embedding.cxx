@@ -413,30 +413,80 @@ struct VolumeBlock
   double Longest = 0.0; ///< squared
 };
 
-/** The box of three corners and the longest squared edge of the triangle they make. */
-inline void AddCorners(const Vec3& a, const Vec3& b, const Vec3& d, VolumeBlock& block)
+/** The running sums of one component (SumVolumes keeps them in registers). */
+struct RunningSums
 {
-  block.Lo = block.Lo.cwiseMin(a).cwiseMin(b).cwiseMin(d);
-  block.Hi = block.Hi.cwiseMax(a).cwiseMax(b).cwiseMax(d);
-  block.Longest = std::max(
-    { block.Longest, (a - d).squaredNorm(), (b - a).squaredNorm(), (d - b).squaredNorm() });
+  double Volume = 0.0, Area = 0.0, Squares = 0.0; ///< Squares: sum of squared edges
+};
+
+/** 1 / (4 sqrt 3): Weitzenboeck's factor from squared edges to an area bound. */
+const double SquaresToArea = 1.0 / (4.0 * std::sqrt(3.0));
+
+/**
+ * Fan triangle (p, q, r) into the sums (the volume relative to the component's origin o);
+ * with the box of its corners and its longest squared edge when Extent (a triangular face).
+ */
+template<bool Extent, bool Area>
+inline void AddTriangle(
+  const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& o, RunningSums& sums, VolumeBlock& block)
+{
+  const Vec3 a = p - o, b = q - o, d = r - o;
+  sums.Volume += a.dot(b.cross(d)) / 6.0;
+  if (Area)
+  {
+    sums.Area += 0.5 * (b - a).cross(d - a).norm();
+  }
+  const double pr = (p - r).squaredNorm(), qp = (q - p).squaredNorm(), rq = (r - q).squaredNorm();
+  sums.Squares += pr + qp + rq;
+  if (Extent)
+  {
+    block.Lo = block.Lo.cwiseMin(p).cwiseMin(q).cwiseMin(r);
+    block.Hi = block.Hi.cwiseMax(p).cwiseMax(q).cwiseMax(r);
+    block.Longest = std::max({ block.Longest, pr, qp, rq });
+  }
+}
+
+/** The box of a polygon's corners and its longest squared boundary edge. */
+void AddPolygonExtent(const SurfaceMesh& mesh, Id first, Id last, VolumeBlock& block)
+{
+  const Id* corners = mesh.FaceVertices.data();
+  Vec3 prev = PointOf(mesh, corners[last - 1]);
+  for (Id h = first; h < last; ++h)
+  {
+    const Vec3 p = PointOf(mesh, corners[h]);
+    block.Lo = block.Lo.cwiseMin(p);
+    block.Hi = block.Hi.cwiseMax(p);
+    block.Longest = std::max(block.Longest, (p - prev).squaredNorm());
+    prev = p;
+  }
+}
+
+/** Stores the running sums of component c into block. */
+inline void StoreSums(const RunningSums& sums, Id c, VolumeBlock& block)
+{
+  ComponentVolume& v = block.Volumes[c];
+  v.SignedVolume = sums.Volume;
+  v.Area = sums.Area;
+  v.AreaBound = sums.Squares * SquaresToArea;
 }
 
 /**
  * Faces [begin, end) into block: per component the sums of the fan triangles' signed
- * volumes a . (b x d) / 6 and areas (relative to the component's origin), in face order;
- * the box of the corners and the longest boundary edge when extent. The running sums of
- * the current component stay in registers (consecutive faces are nearly always of one
- * component): the same additions in the same order as one sum per component in memory.
- * Triangles, nearly every face, read their corners once.
+ * volumes a . (b x d) / 6, squared edges and (when Area) areas, relative to the component's
+ * origin, in face order; the box of the corners and the longest boundary edge when Extent.
+ * The running sums of the current component stay in registers (consecutive faces are nearly
+ * always of one component): the same additions in the same order as one sum per component
+ * in memory. Triangles, nearly every face, read their corners once. Each sum is the same
+ * whichever others are taken.
  */
-void SumVolumes(const SurfaceMesh& mesh, const std::vector<Vec3>& origin, Id begin, Id end,
-  bool extent, VolumeBlock& block)
+template<bool Extent, bool Area>
+void SumVolumes(
+  const SurfaceMesh& mesh, const std::vector<Vec3>& origin, Id begin, Id end, VolumeBlock& block)
 {
   const Id* offsets = mesh.FaceOffsets.data();
   const Id* corners = mesh.FaceVertices.data();
   Id current = NoId;
-  double volume = 0.0, area = 0.0;
+  RunningSums sums;
   Vec3 o = Vec3::Zero();
   for (Id f = begin; f < end; ++f)
   {
@@ -445,61 +495,41 @@ void SumVolumes(const SurfaceMesh& mesh, const std::vector<Vec3>& origin, Id beg
     {
       if (current != NoId)
       {
-        block.Volumes[current].SignedVolume = volume;
-        block.Volumes[current].Area = area;
+        StoreSums(sums, current, block);
       }
       current = c;
-      volume = block.Volumes[c].SignedVolume;
-      area = block.Volumes[c].Area;
+      sums = RunningSums();
       o = origin[c];
     }
     const Id first = offsets[f], last = offsets[f + 1];
     const Vec3 p0 = PointOf(mesh, corners[first]), p1 = PointOf(mesh, corners[first + 1]);
     if (last - first == 3)
     {
-      const Vec3 p2 = PointOf(mesh, corners[first + 2]);
-      if (extent)
-      {
-        AddCorners(p0, p1, p2, block);
-      }
-      const Vec3 a = p0 - o, b = p1 - o, d = p2 - o;
-      volume += a.dot(b.cross(d)) / 6.0;
-      area += 0.5 * (b - a).cross(d - a).norm();
+      AddTriangle<Extent, Area>(p0, p1, PointOf(mesh, corners[first + 2]), o, sums, block);
       continue;
     }
-    if (extent)
+    if (Extent)
     {
-      Vec3 prev = PointOf(mesh, corners[last - 1]);
-      for (Id h = first; h < last; ++h)
-      {
-        const Vec3 p = PointOf(mesh, corners[h]);
-        block.Lo = block.Lo.cwiseMin(p);
-        block.Hi = block.Hi.cwiseMax(p);
-        block.Longest = std::max(block.Longest, (p - prev).squaredNorm());
-        prev = p;
-      }
+      AddPolygonExtent(mesh, first, last, block);
     }
-    const Vec3 a = p0 - o;
-    Vec3 b = p1 - o;
+    Vec3 q = p1;
     for (Id h = first + 2; h < last; ++h)
     {
-      const Vec3 d = PointOf(mesh, corners[h]) - o;
-      volume += a.dot(b.cross(d)) / 6.0;
-      area += 0.5 * (b - a).cross(d - a).norm();
-      b = d;
+      const Vec3 r = PointOf(mesh, corners[h]);
+      AddTriangle<false, Area>(p0, q, r, o, sums, block);
+      q = r;
     }
   }
   if (current != NoId)
   {
-    block.Volumes[current].SignedVolume = volume;
-    block.Volumes[current].Area = area;
+    StoreSums(sums, current, block);
   }
 }
 
 } // namespace
 
 std::vector<ComponentVolume> ComponentVolumes(
-  const SurfaceMesh& mesh, MeshExtent* extent, const ParallelFor& pfor)
+  const SurfaceMesh& mesh, MeshExtent* extent, const ParallelFor& pfor, bool area)
 {
   const size_t nc = mesh.Components.size();
   std::vector<Vec3> origin(nc, Vec3::Zero());
@@ -516,6 +546,9 @@ std::vector<ComponentVolume> ComponentVolumes(
   constexpr Id BlockSize = 16384;
   const Id blocks = nc <= 64 ? std::max<Id>(1, (faces + BlockSize - 1) / BlockSize) : 1;
   std::vector<VolumeBlock> partial(blocks);
+  const auto sum = extent != nullptr
+    ? (area ? &SumVolumes<true, true> : &SumVolumes<true, false>)
+    : (area ? &SumVolumes<false, true> : &SumVolumes<false, false>);
   const auto body = [&](Id begin, Id end)
   {
     for (Id k = begin; k < end; ++k)
@@ -523,7 +556,7 @@ std::vector<ComponentVolume> ComponentVolumes(
       partial[k].Volumes.assign(nc, ComponentVolume());
       const Id from = blocks == 1 ? 0 : k * BlockSize;
       const Id to = blocks == 1 ? faces : std::min(faces, from + BlockSize);
-      SumVolumes(mesh, origin, from, to, extent != nullptr, partial[k]);
+      sum(mesh, origin, from, to, partial[k]);
     }
   };
   if (pfor && blocks > 1)
@@ -541,6 +574,7 @@ std::vector<ComponentVolume> ComponentVolumes(
     {
       total.Volumes[c].SignedVolume += partial[k].Volumes[c].SignedVolume;
       total.Volumes[c].Area += partial[k].Volumes[c].Area;
+      total.Volumes[c].AreaBound += partial[k].Volumes[c].AreaBound;
     }
     total.Lo = total.Lo.cwiseMin(partial[k].Lo);
     total.Hi = total.Hi.cwiseMax(partial[k].Hi);
@@ -680,7 +714,7 @@ std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
 {
   const size_t nc = mesh.Components.size();
   std::vector<ComponentEmbedding> result(nc);
-  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, nullptr, For);
+  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, nullptr, For, false);
   for (size_t c = 0; c < nc; ++c)
   {
     result[c].Checked = check[c] != 0;

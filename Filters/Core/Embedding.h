@@ -62,7 +62,11 @@ void AppendFaceTriangles(const SurfaceMesh& mesh, Id f, FaceTriangles& triangles
 struct ComponentVolume
 {
   double SignedVolume = 0.0;
-  double Area = 0.0;
+  double Area = 0.0; ///< 0 when not asked for
+  /** Sum over the fan triangles of (|ab|^2 + |bc|^2 + |ca|^2) / (4 sqrt 3), at least the
+   * area (Weitzenboeck's inequality) and within 1.2x of it for well-shaped triangles: a
+   * bound without a square root per face. */
+  double AreaBound = 0.0;
 };
 /** Box of the points of real faces and their longest edge. */
 struct MeshExtent
@@ -70,11 +74,12 @@ struct MeshExtent
   Vec3 Lo = Vec3::Zero(), Hi = Vec3::Zero();
   double LongestEdge = 0.0;
 };
-/** Signed volume and area per component, in one pass over the faces (which also gives the
- * extent, when asked for). pfor: a parallel loop over fixed blocks of faces, summed in block
- * order, so the sums are the same for any number of threads (empty: serial). */
-std::vector<ComponentVolume> ComponentVolumes(
-  const SurfaceMesh& mesh, MeshExtent* extent = nullptr, const ParallelFor& pfor = {});
+/** Signed volume, area bound and (when area) area per component, in one pass over the faces
+ * (which also gives the extent, when asked for). pfor: a parallel loop over fixed blocks of
+ * faces, summed in block order, so the sums are the same for any number of threads (empty:
+ * serial); the volume and the area do not depend on whether the others are asked for. */
+std::vector<ComponentVolume> ComponentVolumes(const SurfaceMesh& mesh, MeshExtent* extent = nullptr,
+  const ParallelFor& pfor = {}, bool area = true);
 
 /**
  * Uniform grid over the bounding boxes of triangles. Each triangle is listed in every cell

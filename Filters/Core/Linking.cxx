@@ -742,7 +742,7 @@ LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& op
     const ComponentInfo& ci = mesh.Components[c];
     this->Closed[c] = ci.Valid() && ci.BoundaryLoops == 0 && ci.Faces > 0;
   }
-  const std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, &this->Extent, options.For);
+  std::vector<ComponentVolume> volumes = ComponentVolumes(mesh, &this->Extent, options.For, false);
   if (options.CheckEmbedding)
   {
     // The embedding check needs every triangle in a grid: keep it for the push-offs.
@@ -763,6 +763,25 @@ LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& op
       this->Geometry[c].SignedVolume = volumes[c].SignedVolume;
     }
   }
+  // "Encloses no volume" compares |V| with the area A (of closed, embedded components):
+  // where the area bound clears it (with room for rounding: the bound is >= A, both summed
+  // to 1e-10) A cannot fail it either; otherwise A itself, summed as always, decides.
+  bool areas = false;
+  for (size_t c = 0; c < nc && !areas; ++c)
+  {
+    areas = this->Closed[c] && this->Geometry[c].Embedded &&
+      std::abs(this->Geometry[c].SignedVolume) <=
+        1e-9 * std::pow(1.001 * volumes[c].AreaBound, 1.5);
+  }
+  if (areas)
+  {
+    volumes = ComponentVolumes(mesh, nullptr, options.For, true);
+  }
+  const auto noVolume = [&](size_t c)
+  {
+    return areas &&
+      std::abs(this->Geometry[c].SignedVolume) <= 1e-9 * std::pow(volumes[c].Area, 1.5);
+  };
   this->Outward.assign(nc, 1);
   this->Problems.assign(nc, "");
   for (size_t c = 0; c < nc; ++c)
@@ -786,7 +805,7 @@ LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& op
           << ge.FirstIntersection[1] << " meet, " << ge.IntersectingPairs
           << " triangle pairs in all): it has no inside, so handles and tunnels are undefined";
     }
-    else if (std::abs(ge.SignedVolume) <= 1e-9 * std::pow(volumes[c].Area, 1.5))
+    else if (noVolume(c))
     {
       why << "component " << c << " encloses no volume (signed volume " << ge.SignedVolume
           << "): its inside is undefined";

@@ -20,9 +20,12 @@
 // Usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] [--workdir DIR]
 //                   [--no-seams] [--classification] [--smoke]
 //        BenchLoops --digest|--digest-no-typed [MAXFACES]
+//        BenchLoops [--mesh NAME] --profile N
 // --classification: part 1's cycle stage and classification rows only (for profiling).
 // --smoke (the CTest run): the tiny mesh, asserts labels on every cycle, the checks passed,
 // one disk per component for every cut graph; no time is asserted.
+// --profile N: the cycle stage once, then only N x (LinkingContext + ClassifyLoops), for
+// a profiler (valgrind --tool=callgrind, perf record); prints the mean time of one.
 // --digest (for changes that must keep every result): one line of fingerprints per surface
 // (test meshes, the loop tests' space surfaces and their reverses, catalog cases up to
 // MAXFACES faces, default 12000): diff the output of two builds. --digest-no-typed leaves
@@ -224,7 +227,8 @@ ClassificationParts TimeClassificationParts(
 }
 
 /** Part 1 on one mesh. */
-void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bool filters)
+void BenchmarkClassification(
+  const std::string& name, int repeat, bool smoke, bool filters, int profile = 0)
 {
   const bench::BenchMesh bm = bench::MakeBenchMesh(name);
   const SurfaceMesh mesh = BuildSurfaceMesh(bm.Soup);
@@ -241,6 +245,22 @@ void BenchmarkClassification(const std::string& name, int repeat, bool smoke, bo
   LinkingOptions lo;
   lo.CheckEmbedding = false;
   lo.For = bench::SMPFor;
+  if (profile > 0)
+  {
+    // Nothing but the classification, for a profiler: context + ClassifyLoops, N times.
+    const double c0 = bench::ProcessCpuMs();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < profile; ++k)
+    {
+      const LinkingContext ctx(mesh, lo);
+      ClassifyLoops(ctx, set.Cycles, set.Cycles);
+    }
+    const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%s: %d x (context + ClassifyLoops): %.2f ms wall, %.2f ms CPU each\n",
+      name.c_str(), profile, wall / profile, (bench::ProcessCpuMs() - c0) / profile);
+    return;
+  }
   const Timing context = Best(repeat, [&] { LinkingContext ctx(mesh, lo); });
   const LinkingContext ctx(mesh, lo);
   LoopClassification labels;
@@ -636,6 +656,7 @@ int main(int argc, char* argv[])
   int repeat = 3;
   bool smoke = false, seams = true, filters = true, digest = false, typed = true;
   Id digestFaces = 12000;
+  int profile = 0;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -655,6 +676,13 @@ int main(int argc, char* argv[])
       {
         digestFaces = std::atoi(argv[++i]);
       }
+    }
+    else if (i + 1 < argc && a == "--profile")
+    {
+      profile = std::max(1, std::atoi(argv[++i]));
+      seams = filters = false;
+      cli = "none";
+      repeat = 1;
     }
     else if (a == "--classification")
     {
@@ -682,7 +710,8 @@ int main(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: BenchLoops [--mesh NAME] [--repeat N] [--cli PATH|none] "
         "[--workdir DIR] [--no-seams] [--classification] [--smoke]\n"
-        "       BenchLoops --digest|--digest-no-typed [MAXFACES]\n");
+        "       BenchLoops --digest|--digest-no-typed [MAXFACES]\n"
+        "       BenchLoops [--mesh NAME] --profile N\n");
       return 2;
     }
   }
@@ -697,7 +726,7 @@ int main(int argc, char* argv[])
     return 0;
   }
   std::printf("threads: %d\n", vtkSMPTools::GetEstimatedNumberOfThreads());
-  BenchmarkClassification(mesh, repeat, smoke, filters);
+  BenchmarkClassification(mesh, repeat, smoke, filters, profile);
   if (seams)
   {
     BenchmarkSeams(smoke);

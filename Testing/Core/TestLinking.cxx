@@ -321,6 +321,46 @@ void TestVolumeBlocks(Checker& check)
     "ComponentVolumes: volume, area, box and longest edge as a plain sum over the faces gives");
 }
 
+/**
+ * "Encloses no volume" (|V| <= 1e-9 A^1.5) on tori flattened in z by factors from 1e-10 to
+ * 1e-6: the context decides it from an area bound without square roots and sums the areas
+ * only when the bound cannot clear a component. Its verdict must be the plain test's, with
+ * V and A from ComponentVolumes (checked against a plain sum in TestVolumeBlocks), also where
+ * the bound could not clear it and the areas decided.
+ */
+void TestNoVolume(Checker& check)
+{
+  int flagged = 0, cleared = 0, decidedByArea = 0;
+  bool agree = true, bounded = true;
+  for (double s = 1e-10; s < 1e-6; s *= 1.25)
+  {
+    PolygonSoup soup = Torus(16, 10, true);
+    for (Id v = 0; v < soup.NumberOfPoints(); ++v)
+    {
+      soup.Points[3 * static_cast<size_t>(v) + 2] *= s;
+    }
+    const SurfaceMesh m = BuildSurfaceMesh(soup);
+    LinkingOptions options;
+    options.CheckEmbedding = false; // so thin, the tolerant intersection test would refuse it
+    const LinkingContext ctx(m, options);
+    const ComponentVolume cv = ComponentVolumes(m)[0];
+    const bool none = std::abs(cv.SignedVolume) <= 1e-9 * std::pow(cv.Area, 1.5);
+    const bool byArea = std::abs(cv.SignedVolume) <= 1e-9 * std::pow(1.001 * cv.AreaBound, 1.5);
+    agree = agree && ctx.Classifiable(0) == !none &&
+      (none == (ctx.Problem(0).find("encloses no volume") != std::string::npos));
+    bounded = bounded && cv.AreaBound >= cv.Area && cv.AreaBound <= 3.0 * cv.Area;
+    flagged += none;
+    cleared += !byArea;
+    decidedByArea += byArea && !none;
+  }
+  check(agree, "no volume: the context's verdict is |V| <= 1e-9 A^1.5 on every flattened torus");
+  check(bounded, "no volume: the area bound lies between the area and 3 times it");
+  check(flagged > 0 && cleared > 0 && decidedByArea > 0,
+    "no volume: flattened tori refused (" + std::to_string(flagged) + "), cleared by the bound (" +
+      std::to_string(cleared) + ") and decided by the area (" + std::to_string(decidedByArea) +
+      ")");
+}
+
 /** Push-offs lie off the surface on the right side: inner points inside (ray parity). */
 void TestPushOffSides(Checker& check)
 {
@@ -370,6 +410,7 @@ int main()
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
+  TestNoVolume(check);
   TestPushOffSides(check);
   return check.Result("TestLinking");
 }
