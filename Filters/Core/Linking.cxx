@@ -831,21 +831,221 @@ const NearbyTriangles& LinkingContext::AllTriangles() const
   return *this->All;
 }
 
-NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& cycles) const
+namespace
 {
-  // PushOff searches around edge ab up to (OffsetFraction / ClearanceFraction) |ab|. Cells
-  // of a bitmap over the mesh's box that those boxes touch are marked, and dilated by one
-  // cell into a second bitmap; with cells at least as long as the longest edge, a face
-  // whose box touches a marked cell has all its corners in dilated cells. So: a sequential
-  // pass flags the points in dilated cells, and only faces with a flagged corner get the
-  // exact box test. Few random reads.
-  const double reach = this->Opt.OffsetFraction / this->Opt.ClearanceFraction;
-  double edge = 0.0;
-  size_t edges = 0;
+
+/** The bitmap grid of TrianglesNear over the mesh's box: cells of one size, at most 64M. */
+struct NearGrid
+{
+  Vec3 Lo = Vec3::Zero();
+  double Inverse = 1.0;
+  std::array<std::int64_t, 3> Dims{ 1, 1, 1 };
+  std::vector<std::uint64_t> Marked, Dilated; ///< one bit per cell
+
+  NearGrid(const MeshExtent& extent, double size)
+    : Lo(extent.Lo)
+  {
+    for (;;)
+    {
+      double cells = 1.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        this->Dims[d] =
+          static_cast<std::int64_t>(std::floor((extent.Hi[d] - this->Lo[d]) / size)) + 1;
+        cells *= static_cast<double>(this->Dims[d]);
+      }
+      if (cells <= 64.0 * 1024 * 1024)
+      {
+        break;
+      }
+      size *= 1.25; // coarser cells keep more faces, never fewer
+    }
+    this->Inverse = 1.0 / size;
+    const size_t words =
+      static_cast<size_t>((this->Dims[0] * this->Dims[1] * this->Dims[2] + 63) / 64);
+    this->Marked.assign(words, 0);
+    this->Dilated.assign(words, 0);
+  }
+  std::int64_t Cell(const Vec3& p, int d) const
+  {
+    // Truncation is floor here: every coordinate of interest is >= Lo.
+    const double x = std::max(0.0, (p[d] - this->Lo[d]) * this->Inverse);
+    return std::min(static_cast<std::int64_t>(x), this->Dims[d] - 1);
+  }
+  size_t Index(std::int64_t x, std::int64_t y, std::int64_t z) const
+  {
+    return static_cast<size_t>((z * this->Dims[1] + y) * this->Dims[0] + x);
+  }
+  static void Set(std::vector<std::uint64_t>& bits, size_t k)
+  {
+    bits[k / 64] |= std::uint64_t(1) << (k % 64);
+  }
+  static bool Get(const std::vector<std::uint64_t>& bits, size_t k)
+  {
+    return ((bits[k / 64] >> (k % 64)) & 1) != 0;
+  }
+  /** Does the box [lo, hi] touch a marked cell? */
+  bool TouchesMarked(const Vec3& lo, const Vec3& hi) const
+  {
+    for (auto z = this->Cell(lo, 2); z <= this->Cell(hi, 2); ++z)
+      for (auto y = this->Cell(lo, 1); y <= this->Cell(hi, 1); ++y)
+        for (auto x = this->Cell(lo, 0); x <= this->Cell(hi, 0); ++x)
+          if (Get(this->Marked, this->Index(x, y, z)))
+          {
+            return true;
+          }
+    return false;
+  }
+};
+
+/** Marks the cells that the edges' boxes, enlarged by reach times their length, touch;
+ * then each marked cell once, with its 26 neighbours, in Dilated. */
+void MarkCells(
+  const SurfaceMesh& m, const std::vector<const Cycle*>& cycles, double reach, NearGrid& grid)
+{
+  std::vector<std::array<std::int64_t, 3>> marked;
   for (const Cycle* c : cycles)
   {
     const size_t n = c->Vertices.size();
-    edges += n;
+    for (size_t i = 0; i < n; ++i)
+    {
+      const Vec3 a = PointOf(m, c->Vertices[i]), b = PointOf(m, c->Vertices[(i + 1) % n]);
+      const double r = reach * (b - a).norm();
+      const Vec3 blo = a.cwiseMin(b).array() - r, bhi = a.cwiseMax(b).array() + r;
+      for (auto z = grid.Cell(blo, 2); z <= grid.Cell(bhi, 2); ++z)
+        for (auto y = grid.Cell(blo, 1); y <= grid.Cell(bhi, 1); ++y)
+          for (auto x = grid.Cell(blo, 0); x <= grid.Cell(bhi, 0); ++x)
+          {
+            const size_t k = grid.Index(x, y, z);
+            if (!NearGrid::Get(grid.Marked, k))
+            {
+              NearGrid::Set(grid.Marked, k);
+              marked.push_back({ x, y, z });
+            }
+          }
+    }
+  }
+  const auto& dims = grid.Dims;
+  for (const auto& [x, y, z] : marked)
+  {
+    for (auto dz = std::max<std::int64_t>(z - 1, 0); dz <= std::min(z + 1, dims[2] - 1); ++dz)
+      for (auto dy = std::max<std::int64_t>(y - 1, 0); dy <= std::min(y + 1, dims[1] - 1); ++dy)
+        for (auto dx = std::max<std::int64_t>(x - 1, 0); dx <= std::min(x + 1, dims[0] - 1); ++dx)
+          NearGrid::Set(grid.Dilated, grid.Index(dx, dy, dz));
+  }
+}
+
+/** Point codes: the cell index in the low bits, InMarked and InDilated above it. */
+constexpr std::uint32_t InMarked = 1u << 30, InDilated = 1u << 31, CellBits = InMarked - 1;
+
+/** The code of every point (NearGrid cells number at most 2^26). */
+std::vector<std::uint32_t> PointCodes(
+  const SurfaceMesh& m, const NearGrid& grid, const ParallelFor& pfor)
+{
+  std::vector<std::uint32_t> code(m.NumberOfPoints);
+  const auto body = [&](Id begin, Id end)
+  {
+    for (Id v = begin; v < end; ++v)
+    {
+      const Vec3 p = PointOf(m, v);
+      const size_t k = grid.Index(grid.Cell(p, 0), grid.Cell(p, 1), grid.Cell(p, 2));
+      code[v] = static_cast<std::uint32_t>(k) | (NearGrid::Get(grid.Marked, k) ? InMarked : 0u) |
+        (NearGrid::Get(grid.Dilated, k) ? InDilated : 0u);
+    }
+  };
+  pfor ? pfor(m.NumberOfPoints, body) : body(0, m.NumberOfPoints);
+  return code;
+}
+
+/**
+ * Per real face, 1 when its box touches a marked cell. Cells are at least as long as any
+ * edge, so such a face has every corner in a dilated cell: a face with none is skipped
+ * (nearly all), one with a corner in a marked cell is kept (its box holds the corner), one
+ * within a single unmarked cell is skipped, and only the others get the box test.
+ */
+std::vector<unsigned char> KeepFaces(const SurfaceMesh& m, const NearGrid& grid,
+  const std::vector<std::uint32_t>& code, const ParallelFor& pfor)
+{
+  std::vector<unsigned char> keep(m.NumberOfRealFaces, 0);
+  const auto body = [&](Id begin, Id end)
+  {
+    for (Id f = begin; f < end; ++f)
+    {
+      const Id first = m.FaceOffsets[f], last = m.FaceOffsets[f + 1];
+      const Id* corner = &m.FaceVertices[first];
+      // Triangles (nearly all faces) without a branch per corner.
+      const std::uint32_t c0 = code[corner[0]];
+      std::uint32_t any = c0 | code[corner[1]] | code[corner[2]];
+      std::uint32_t differ = (c0 ^ code[corner[1]]) | (c0 ^ code[corner[2]]);
+      for (Id h = 3; h < last - first; ++h)
+      {
+        any |= code[corner[h]];
+        differ |= c0 ^ code[corner[h]];
+      }
+      if (!(any & InDilated) || ((any & InMarked) == 0 && (differ & CellBits) == 0))
+      {
+        continue;
+      }
+      if (any & InMarked)
+      {
+        keep[f] = 1;
+        continue;
+      }
+      Vec3 flo = PointOf(m, corner[0]), fhi = flo;
+      for (Id h = 1; h < last - first; ++h)
+      {
+        const Vec3 p = PointOf(m, corner[h]);
+        flo = flo.cwiseMin(p);
+        fhi = fhi.cwiseMax(p);
+      }
+      keep[f] = grid.TouchesMarked(flo, fhi);
+    }
+  };
+  pfor ? pfor(m.NumberOfRealFaces, body) : body(0, m.NumberOfRealFaces);
+  return keep;
+}
+
+/** The fan triangles of the kept faces, in face order (kept faces are few: eight flags are
+ * skipped at a time where none is set). */
+void AppendKeptFaces(const SurfaceMesh& m, const std::vector<unsigned char>& keep, FaceTriangles& t)
+{
+  const Id faces = m.NumberOfRealFaces;
+  Id f = 0;
+  for (; f + 8 <= faces; f += 8)
+  {
+    std::uint64_t word;
+    std::memcpy(&word, &keep[f], sizeof(word));
+    for (Id k = f; word != 0 && k < f + 8; ++k)
+    {
+      if (keep[k])
+      {
+        AppendFaceTriangles(m, k, t);
+      }
+    }
+  }
+  for (; f < faces; ++f)
+  {
+    if (keep[f])
+    {
+      AppendFaceTriangles(m, f, t);
+    }
+  }
+}
+
+} // namespace
+
+NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& cycles) const
+{
+  // PushOff searches around edge ab up to (OffsetFraction / ClearanceFraction) |ab|. The
+  // cells of a bitmap over the mesh's box that those boxes touch are marked, and dilated by
+  // one cell into a second bitmap; with cells at least as long as the longest edge, a face
+  // whose box touches a marked cell has all its corners in dilated cells. So: a sequential
+  // pass codes the points by cell, and the faces are kept by their corners' codes (KeepFaces).
+  const double reach = this->Opt.OffsetFraction / this->Opt.ClearanceFraction;
+  double edge = 0.0;
+  for (const Cycle* c : cycles)
+  {
+    const size_t n = c->Vertices.size();
     for (size_t i = 0; i < n; ++i)
     {
       const Vec3 a = PointOf(this->M, c->Vertices[i]),
@@ -854,158 +1054,15 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
     }
   }
   NearbyTriangles near;
-  if (edges == 0 || edge <= 0.0)
+  if (edge <= 0.0)
   {
     return near;
   }
-  const Vec3 lo = this->Extent.Lo, hi = this->Extent.Hi;
-  double size = std::max((1.0 + 2.0 * reach) * edge, this->Extent.LongestEdge);
-  std::array<std::int64_t, 3> dims;
-  for (;;)
-  {
-    double cells = 1.0;
-    for (int d = 0; d < 3; ++d)
-    {
-      dims[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / size)) + 1;
-      cells *= static_cast<double>(dims[d]);
-    }
-    if (cells <= 64.0 * 1024 * 1024)
-    {
-      break;
-    }
-    size *= 1.25; // coarser cells keep more faces, never fewer
-  }
-  const double inverse = 1.0 / size;
-  const auto cell = [&](const Vec3& p, int d)
-  {
-    // Truncation is floor here: every coordinate of interest is >= lo.
-    const double x = std::max(0.0, (p[d] - lo[d]) * inverse);
-    return std::min(static_cast<std::int64_t>(x), dims[d] - 1);
-  };
-  const size_t words = static_cast<size_t>((dims[0] * dims[1] * dims[2] + 63) / 64);
-  std::vector<std::uint64_t> marked(words, 0), dilated(words, 0);
-  const auto index = [&](std::int64_t x, std::int64_t y, std::int64_t z)
-  { return static_cast<size_t>((z * dims[1] + y) * dims[0] + x); };
-  const auto set = [](std::vector<std::uint64_t>& bits, size_t k)
-  { bits[k / 64] |= std::uint64_t(1) << (k % 64); };
-  const auto get = [](const std::vector<std::uint64_t>& bits, size_t k)
-  { return ((bits[k / 64] >> (k % 64)) & 1) != 0; };
-  // Mark first, then dilate each marked cell once (many edges share a cell).
-  std::vector<std::array<std::int64_t, 3>> cellsMarked;
-  for (const Cycle* c : cycles)
-  {
-    const size_t n = c->Vertices.size();
-    for (size_t i = 0; i < n; ++i)
-    {
-      const Vec3 a = PointOf(this->M, c->Vertices[i]),
-                 b = PointOf(this->M, c->Vertices[(i + 1) % n]);
-      const double r = reach * (b - a).norm();
-      const Vec3 blo = a.cwiseMin(b).array() - r, bhi = a.cwiseMax(b).array() + r;
-      for (auto z = cell(blo, 2); z <= cell(bhi, 2); ++z)
-        for (auto y = cell(blo, 1); y <= cell(bhi, 1); ++y)
-          for (auto x = cell(blo, 0); x <= cell(bhi, 0); ++x)
-          {
-            const size_t k = index(x, y, z);
-            if (!get(marked, k))
-            {
-              set(marked, k);
-              cellsMarked.push_back({ x, y, z });
-            }
-          }
-    }
-  }
-  for (const auto& [x, y, z] : cellsMarked)
-  {
-    for (auto dz = std::max<std::int64_t>(z - 1, 0); dz <= std::min(z + 1, dims[2] - 1); ++dz)
-      for (auto dy = std::max<std::int64_t>(y - 1, 0); dy <= std::min(y + 1, dims[1] - 1); ++dy)
-        for (auto dx = std::max<std::int64_t>(x - 1, 0); dx <= std::min(x + 1, dims[0] - 1); ++dx)
-          set(dilated, index(dx, dy, dz));
-  }
-  std::vector<unsigned char> flagged(this->M.NumberOfPoints, 0);
-  const auto flag = [&](Id begin, Id end)
-  {
-    for (Id v = begin; v < end; ++v)
-    {
-      const Vec3 p = PointOf(this->M, v);
-      flagged[v] = get(dilated, index(cell(p, 0), cell(p, 1), cell(p, 2)));
-    }
-  };
-  if (this->Opt.For)
-  {
-    this->Opt.For(this->M.NumberOfPoints, flag);
-  }
-  else
-  {
-    flag(0, this->M.NumberOfPoints);
-  }
-  std::vector<unsigned char> keep(this->M.NumberOfRealFaces, 0);
-  const auto scan = [&](Id begin, Id end)
-  {
-    for (Id f = begin; f < end; ++f)
-    {
-      const Id first = this->M.FaceOffsets[f], last = this->M.FaceOffsets[f + 1];
-      const Id* corner = &this->M.FaceVertices[first];
-      // Triangles (nearly all faces) without a branch per corner.
-      unsigned char candidate = flagged[corner[0]] | flagged[corner[1]] | flagged[corner[2]];
-      for (Id h = first + 3; h < last; ++h)
-      {
-        candidate |= flagged[this->M.FaceVertices[h]];
-      }
-      if (!candidate)
-      {
-        continue;
-      }
-      Vec3 flo = PointOf(this->M, this->M.FaceVertices[first]), fhi = flo;
-      for (Id h = first + 1; h < last; ++h)
-      {
-        const Vec3 p = PointOf(this->M, this->M.FaceVertices[h]);
-        flo = flo.cwiseMin(p);
-        fhi = fhi.cwiseMax(p);
-      }
-      bool hit = false;
-      for (auto z = cell(flo, 2); !hit && z <= cell(fhi, 2); ++z)
-        for (auto y = cell(flo, 1); !hit && y <= cell(fhi, 1); ++y)
-          for (auto x = cell(flo, 0); !hit && x <= cell(fhi, 0); ++x)
-          {
-            hit = get(marked, index(x, y, z));
-          }
-      keep[f] = hit;
-    }
-  };
-  if (this->Opt.For)
-  {
-    this->Opt.For(this->M.NumberOfRealFaces, scan);
-  }
-  else
-  {
-    scan(0, this->M.NumberOfRealFaces);
-  }
-  // Kept faces are few: skip eight flags at a time where none is set.
-  const Id faces = this->M.NumberOfRealFaces;
-  Id f = 0;
-  for (; f + 8 <= faces; f += 8)
-  {
-    std::uint64_t word;
-    std::memcpy(&word, &keep[f], sizeof(word));
-    if (word == 0)
-    {
-      continue;
-    }
-    for (Id k = f; k < f + 8; ++k)
-    {
-      if (keep[k])
-      {
-        AppendFaceTriangles(this->M, k, near.Triangles);
-      }
-    }
-  }
-  for (; f < faces; ++f)
-  {
-    if (keep[f])
-    {
-      AppendFaceTriangles(this->M, f, near.Triangles);
-    }
-  }
+  NearGrid grid(this->Extent, std::max((1.0 + 2.0 * reach) * edge, this->Extent.LongestEdge));
+  MarkCells(this->M, cycles, reach, grid);
+  const std::vector<unsigned char> keep =
+    KeepFaces(this->M, grid, PointCodes(this->M, grid, this->Opt.For), this->Opt.For);
+  AppendKeptFaces(this->M, keep, near.Triangles);
   // Cells of about one edge: the clearance boxes are a little longer than an edge.
   near.Grid.Build(this->M, near.Triangles, (1.0 + 2.0 * reach) * edge / 2.0);
   return near;
