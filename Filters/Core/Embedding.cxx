@@ -405,18 +405,18 @@ void AppendFaceTriangles(const SurfaceMesh& mesh, Id f, FaceTriangles& t)
 namespace
 {
 
-/** ComponentVolumes over faces [begin, end): sums per component, box and longest edge. */
-struct VolumeBlock
-{
-  std::vector<ComponentVolume> Volumes;
-  Vec3 Lo = Vec3::Constant(std::numeric_limits<double>::infinity()), Hi = -Lo;
-  double Longest = 0.0; ///< squared
-};
-
 /** The running sums of one component (SumVolumes keeps them in registers). */
 struct RunningSums
 {
   double Volume = 0.0, Area = 0.0, Squares = 0.0; ///< Squares: sum of squared edges
+};
+
+/** ComponentVolumes over faces [begin, end): sums per component, box and longest edge. */
+struct VolumeBlock
+{
+  std::vector<RunningSums> Sums;
+  Vec3 Lo = Vec3::Constant(std::numeric_limits<double>::infinity()), Hi = -Lo;
+  double Longest = 0.0; ///< squared
 };
 
 /** 1 / (4 sqrt 3): Weitzenboeck's factor from squared edges to an area bound. */
@@ -461,15 +461,6 @@ void AddPolygonExtent(const SurfaceMesh& mesh, Id first, Id last, VolumeBlock& b
   }
 }
 
-/** Stores the running sums of component c into block. */
-inline void StoreSums(const RunningSums& sums, Id c, VolumeBlock& block)
-{
-  ComponentVolume& v = block.Volumes[c];
-  v.SignedVolume = sums.Volume;
-  v.Area = sums.Area;
-  v.AreaBound = sums.Squares * SquaresToArea;
-}
-
 /**
  * Faces [begin, end) into block: per component the sums of the fan triangles' signed
  * volumes a . (b x d) / 6, squared edges and (when Area) areas, relative to the component's
@@ -488,6 +479,23 @@ void SumVolumes(
   Id current = NoId;
   RunningSums sums;
   Vec3 o = Vec3::Zero();
+  if (mesh.Components.size() == 1 && offsets[mesh.NumberOfRealFaces] == 3 * mesh.NumberOfRealFaces)
+  {
+    // One component of triangles only (each face has at least 3 corners): the same sums
+    // without reading the offsets and the components.
+    o = origin[0];
+    for (Id f = begin; f < end; ++f)
+    {
+      const Id* t = corners + 3 * f;
+      AddTriangle<Extent, Area>(
+        PointOf(mesh, t[0]), PointOf(mesh, t[1]), PointOf(mesh, t[2]), o, sums, block);
+    }
+    if (end > begin)
+    {
+      block.Sums[0] = sums;
+    }
+    return;
+  }
   for (Id f = begin; f < end; ++f)
   {
     const Id c = mesh.FaceComponent[f];
@@ -495,10 +503,10 @@ void SumVolumes(
     {
       if (current != NoId)
       {
-        StoreSums(sums, current, block);
+        block.Sums[current] = sums;
       }
       current = c;
-      sums = RunningSums();
+      sums = block.Sums[c];
       o = origin[c];
     }
     const Id first = offsets[f], last = offsets[f + 1];
@@ -522,7 +530,7 @@ void SumVolumes(
   }
   if (current != NoId)
   {
-    StoreSums(sums, current, block);
+    block.Sums[current] = sums;
   }
 }
 
@@ -553,7 +561,7 @@ std::vector<ComponentVolume> ComponentVolumes(
   {
     for (Id k = begin; k < end; ++k)
     {
-      partial[k].Volumes.assign(nc, ComponentVolume());
+      partial[k].Sums.assign(nc, RunningSums());
       const Id from = blocks == 1 ? 0 : k * BlockSize;
       const Id to = blocks == 1 ? faces : std::min(faces, from + BlockSize);
       sum(mesh, origin, from, to, partial[k]);
@@ -572,9 +580,9 @@ std::vector<ComponentVolume> ComponentVolumes(
   {
     for (size_t c = 0; c < nc; ++c)
     {
-      total.Volumes[c].SignedVolume += partial[k].Volumes[c].SignedVolume;
-      total.Volumes[c].Area += partial[k].Volumes[c].Area;
-      total.Volumes[c].AreaBound += partial[k].Volumes[c].AreaBound;
+      total.Sums[c].Volume += partial[k].Sums[c].Volume;
+      total.Sums[c].Area += partial[k].Sums[c].Area;
+      total.Sums[c].Squares += partial[k].Sums[c].Squares;
     }
     total.Lo = total.Lo.cwiseMin(partial[k].Lo);
     total.Hi = total.Hi.cwiseMax(partial[k].Hi);
@@ -586,7 +594,14 @@ std::vector<ComponentVolume> ComponentVolumes(
     extent->Hi = faces > 0 ? total.Hi : Vec3::Zero();
     extent->LongestEdge = std::sqrt(total.Longest);
   }
-  return total.Volumes;
+  std::vector<ComponentVolume> volumes(nc);
+  for (size_t c = 0; c < nc; ++c)
+  {
+    volumes[c].SignedVolume = total.Sums[c].Volume;
+    volumes[c].Area = total.Sums[c].Area;
+    volumes[c].AreaBound = total.Sums[c].Squares * SquaresToArea;
+  }
+  return volumes;
 }
 
 FaceTriangles TriangulateFaces(const SurfaceMesh& mesh, const std::vector<unsigned char>& include)

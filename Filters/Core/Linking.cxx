@@ -967,11 +967,14 @@ std::vector<unsigned char> KeepFaces(const SurfaceMesh& m, const NearGrid& grid,
   const std::vector<std::uint32_t>& code, const ParallelFor& pfor)
 {
   std::vector<unsigned char> keep(m.NumberOfRealFaces, 0);
+  // Only triangles (each face has at least 3 corners): no offsets to read.
+  const bool triangles = m.FaceOffsets[m.NumberOfRealFaces] == 3 * m.NumberOfRealFaces;
   const auto body = [&](Id begin, Id end)
   {
     for (Id f = begin; f < end; ++f)
     {
-      const Id first = m.FaceOffsets[f], last = m.FaceOffsets[f + 1];
+      const Id first = triangles ? 3 * f : m.FaceOffsets[f],
+               last = triangles ? first + 3 : m.FaceOffsets[f + 1];
       const Id* corner = &m.FaceVertices[first];
       // Triangles (nearly all faces) without a branch per corner.
       const std::uint32_t c0 = code[corner[0]];

@@ -322,6 +322,48 @@ void TestVolumeBlocks(Checker& check)
 }
 
 /**
+ * Faces of three components (triangles and quads) in shuffled order, so that one block of
+ * ComponentVolumes meets each component many times: per component, the volume and area
+ * of a plain sum over the mesh's faces, an area bound at least the area.
+ */
+void TestVolumeInterleaved(Checker& check)
+{
+  const PolygonSoup parts =
+    Concatenate({ Torus(24, 12, true), UvSphere(4.0, 16, 20), Torus(12, 8, false, 2.0, 0.5) });
+  const SurfaceMesh m = BuildSurfaceMesh(Shuffle(parts, 7, false));
+  const size_t nc = m.Components.size();
+  std::vector<double> volume(nc, 0.0), area(nc, 0.0);
+  Id switches = 0;
+  for (Id f = 0; f < m.NumberOfRealFaces; ++f)
+  {
+    const Id c = m.FaceComponent[f];
+    switches += f > 0 && c != m.FaceComponent[f - 1];
+    const Id first = m.FaceOffsets[f], last = m.FaceOffsets[f + 1];
+    const Vec3 p0 = PointOf(m, m.FaceVertices[first]);
+    for (Id h = first + 1; h + 1 < last; ++h)
+    {
+      const Vec3 p = PointOf(m, m.FaceVertices[h]), q = PointOf(m, m.FaceVertices[h + 1]);
+      volume[c] += p0.dot(p.cross(q)) / 6.0;
+      area[c] += 0.5 * (p - p0).cross(q - p0).norm();
+    }
+  }
+  bool same = nc == 3 && switches > 100;
+  for (bool withArea : { true, false })
+  {
+    const std::vector<ComponentVolume> v = ComponentVolumes(m, nullptr, {}, withArea);
+    for (size_t c = 0; c < nc && same; ++c)
+    {
+      same = std::abs(v[c].SignedVolume - volume[c]) <= 1e-9 * std::abs(volume[c]) &&
+        (withArea ? std::abs(v[c].Area - area[c]) <= 1e-9 * area[c] : v[c].Area == 0.0) &&
+        v[c].AreaBound >= area[c] && v[c].AreaBound <= 3.0 * area[c];
+    }
+  }
+  check(same,
+    "ComponentVolumes on interleaved components: the plain sums per component (" +
+      std::to_string(switches) + " component switches)");
+}
+
+/**
  * "Encloses no volume" (|V| <= 1e-9 A^1.5) on tori flattened in z by factors from 1e-10 to
  * 1e-6: the context decides it from an area bound without square roots and sums the areas
  * only when the bound cannot clear a component. Its verdict must be the plain test's, with
@@ -410,6 +452,7 @@ int main()
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
+  TestVolumeInterleaved(check);
   TestNoVolume(check);
   TestPushOffSides(check);
   return check.Result("TestLinking");
