@@ -305,6 +305,9 @@ ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
     }
     pointers.push_back(&r.Pushed[k]);
   }
+  // The cochains walk the stars of the cycles' vertices, which the push-offs have just
+  // read: while they are still in cache.
+  r.BuildCochainIndex();
   const LinkingNumbers ln = ComputeLinkingNumbers(
     Inner(pointers), Outer(pointers), 0.25 * MinimumOffset(pointers), context.Options());
   r.MaximumRoundingError = ln.MaximumRoundingError;
@@ -319,7 +322,6 @@ ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,
     return r;
   }
   r.Linking = ln.Matrix;
-  r.BuildCochainIndex();
   // I(r_i, r_j) = IntersectionsWith(r_j)[i], as IntersectionMatrix sums it (the same
   // integers, without a second pass over the cochains): diagonal and pairs of cycles
   // labelled with different components zero.
@@ -449,7 +451,8 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
     refuse(context.Problem(c));
     return;
   }
-  // One pass over the faces finds the triangles near these cycles and the reference.
+  // One pass over the faces finds the triangles near these cycles and the reference (a
+  // reference cycle that is one of them once: the same triangles).
   std::vector<const Cycle*> near;
   for (Id k : which)
   {
@@ -457,7 +460,10 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
   }
   for (const Cycle& r : reference)
   {
-    if (!r.Vertices.empty() && mesh.VertexComponent[r.Vertices[0]] == c)
+    const auto same = [&](Id k)
+    { return cycles[k].Edges == r.Edges && cycles[k].Vertices == r.Vertices; };
+    if (!r.Vertices.empty() && mesh.VertexComponent[r.Vertices[0]] == c &&
+      std::none_of(which.begin(), which.end(), same))
     {
       near.push_back(&r);
     }

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Intersection.h"
 
+#include <algorithm>
+#include <array>
+
 #include <cstdint>
 
 namespace curvaturecycles
@@ -8,20 +11,48 @@ namespace curvaturecycles
 
 PushOffCochain LeftPushOff(const SurfaceMesh& mesh, const Cycle& a)
 {
+  // The pushed curve passes v on its left: it crosses the edges leaving v strictly
+  // counter-clockwise after the outgoing edge and before the incoming one. On a large mesh
+  // each rotation step is a chain of cache misses: Lanes vertices rotate in turn, so that
+  // their misses overlap, and their crossings are appended in vertex order.
+  constexpr Id Lanes = 8;
   PushOffCochain cochain;
+  std::array<std::vector<Id>, Lanes> edges;
   const Id n = static_cast<Id>(a.Vertices.size());
-  for (Id i = 0; i < n; ++i)
+  for (Id base = 0; base < n; base += Lanes)
   {
-    const Id v = a.Vertices[i];
-    const Id out = mesh.HalfEdgeFrom(a.Edges[i], v);
-    const Id back = mesh.HalfEdgeFrom(a.Edges[(i + n - 1) % n], v);
-    // The pushed curve passes v on its left: it crosses the edges leaving v strictly
-    // counter-clockwise after the outgoing edge and before the incoming one.
-    for (Id h = mesh.RotateCcw(out); h != back; h = mesh.RotateCcw(h))
+    const Id k = std::min(Lanes, n - base);
+    std::array<Id, Lanes> h, back;
+    Id live = 0;
+    for (Id i = 0; i < k; ++i)
     {
-      const Id e = mesh.HalfEdgeEdge[h];
-      cochain.Edges.push_back(e);
-      cochain.Values.push_back(mesh.EdgeVertices[e][0] == v ? 1 : -1);
+      const Id v = a.Vertices[base + i];
+      back[i] = mesh.HalfEdgeFrom(a.Edges[(base + i + n - 1) % n], v);
+      h[i] = mesh.RotateCcw(mesh.HalfEdgeFrom(a.Edges[base + i], v));
+      edges[i].clear();
+      live += h[i] != back[i];
+    }
+    while (live > 0)
+    {
+      for (Id i = 0; i < k; ++i)
+      {
+        if (h[i] == back[i])
+        {
+          continue;
+        }
+        edges[i].push_back(mesh.HalfEdgeEdge[h[i]]);
+        h[i] = mesh.RotateCcw(h[i]);
+        live -= h[i] == back[i];
+      }
+    }
+    for (Id i = 0; i < k; ++i)
+    {
+      const Id v = a.Vertices[base + i];
+      for (Id e : edges[i])
+      {
+        cochain.Edges.push_back(e);
+        cochain.Values.push_back(mesh.EdgeVertices[e][0] == v ? 1 : -1);
+      }
     }
   }
   return cochain;

@@ -1013,6 +1013,10 @@ std::vector<unsigned char> KeepFaces(const SurfaceMesh& m, const NearGrid& grid,
 void AppendKeptFaces(const SurfaceMesh& m, const std::vector<unsigned char>& keep, FaceTriangles& t)
 {
   const Id faces = m.NumberOfRealFaces;
+  const size_t kept = static_cast<size_t>(std::count(keep.begin(), keep.end(), 1));
+  t.Vertices.reserve(kept);
+  t.Face.reserve(kept);
+  t.WholeFace.reserve(kept);
   Id f = 0;
   for (; f + 8 <= faces; f += 8)
   {

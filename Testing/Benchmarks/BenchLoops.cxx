@@ -183,7 +183,8 @@ void Row(const char* what, const Timing& t, const Timing* reference = nullptr)
 
 /** The parts of ClassifyLoops(ctx, cycles, cycles) on a one-component mesh, each called as
  * ClassifyComponent and ComputeReferenceLinking call it: the near triangles (of the cycles
- * and the reference, here the same cycles twice), the push-offs, the linking numbers. */
+ * and the reference cycles not among them: here the cycles), the push-offs, the linking
+ * numbers. */
 struct ClassificationParts
 {
   Timing Near, Push, Linking;
@@ -191,16 +192,14 @@ struct ClassificationParts
 ClassificationParts TimeClassificationParts(
   int repeat, const LinkingContext& ctx, const std::vector<Cycle>& cycles)
 {
-  std::vector<const Cycle*> list, twice;
+  std::vector<const Cycle*> list;
   for (const Cycle& c : cycles)
   {
     list.push_back(&c);
   }
-  twice = list;
-  twice.insert(twice.end(), list.begin(), list.end());
   ClassificationParts parts;
   NearbyTriangles nearby;
-  parts.Near = Best(repeat, [&] { nearby = ctx.TrianglesNear(twice); });
+  parts.Near = Best(repeat, [&] { nearby = ctx.TrianglesNear(list); });
   std::vector<PushedCycle> pushed;
   std::vector<std::string> why;
   parts.Push = Best(repeat,
