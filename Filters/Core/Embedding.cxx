@@ -440,13 +440,11 @@ inline void AddTriangle(
   sums.Squares += pr + qp + rq;
   if (Extent)
   {
-    block.Lo = block.Lo.cwiseMin(p).cwiseMin(q).cwiseMin(r);
-    block.Hi = block.Hi.cwiseMax(p).cwiseMax(q).cwiseMax(r);
     block.Longest = std::max({ block.Longest, pr, qp, rq });
   }
 }
 
-/** The box of a polygon's corners and its longest squared boundary edge. */
+/** The longest squared boundary edge of a polygon. */
 void AddPolygonExtent(const SurfaceMesh& mesh, Id first, Id last, VolumeBlock& block)
 {
   const Id* corners = mesh.FaceVertices.data();
@@ -454,17 +452,30 @@ void AddPolygonExtent(const SurfaceMesh& mesh, Id first, Id last, VolumeBlock& b
   for (Id h = first; h < last; ++h)
   {
     const Vec3 p = PointOf(mesh, corners[h]);
-    block.Lo = block.Lo.cwiseMin(p);
-    block.Hi = block.Hi.cwiseMax(p);
     block.Longest = std::max(block.Longest, (p - prev).squaredNorm());
     prev = p;
+  }
+}
+
+/** The box of points [begin, end) that are corners of real faces (VertexComponent set):
+ * the box of those corners, as min and max do not depend on the order. */
+void AddPointBox(const SurfaceMesh& mesh, Id begin, Id end, VolumeBlock& block)
+{
+  for (Id v = begin; v < end; ++v)
+  {
+    if (mesh.VertexComponent[v] != NoId)
+    {
+      const Vec3 p = PointOf(mesh, v);
+      block.Lo = block.Lo.cwiseMin(p);
+      block.Hi = block.Hi.cwiseMax(p);
+    }
   }
 }
 
 /**
  * Faces [begin, end) into block: per component the sums of the fan triangles' signed
  * volumes a . (b x d) / 6, squared edges and (when Area) areas, relative to the component's
- * origin, in face order; the box of the corners and the longest boundary edge when Extent.
+ * origin, in face order; the longest boundary edge when Extent (the box: AddPointBox).
  * The running sums of the current component stay in registers (consecutive faces are nearly
  * always of one component): the same additions in the same order as one sum per component
  * in memory. Triangles, nearly every face, read their corners once. Each sum is the same
@@ -554,6 +565,7 @@ std::vector<ComponentVolume> ComponentVolumes(
   constexpr Id BlockSize = 16384;
   const Id blocks = nc <= 64 ? std::max<Id>(1, (faces + BlockSize - 1) / BlockSize) : 1;
   std::vector<VolumeBlock> partial(blocks);
+  const Id points = mesh.NumberOfPoints, pointBlock = (points + blocks - 1) / blocks;
   const auto sum = extent != nullptr
     ? (area ? &SumVolumes<true, true> : &SumVolumes<true, false>)
     : (area ? &SumVolumes<false, true> : &SumVolumes<false, false>);
@@ -565,6 +577,11 @@ std::vector<ComponentVolume> ComponentVolumes(
       const Id from = blocks == 1 ? 0 : k * BlockSize;
       const Id to = blocks == 1 ? faces : std::min(faces, from + BlockSize);
       sum(mesh, origin, from, to, partial[k]);
+      if (extent)
+      {
+        AddPointBox(mesh, std::min(points, k * pointBlock), std::min(points, (k + 1) * pointBlock),
+          partial[k]);
+      }
     }
   };
   if (pfor && blocks > 1)

@@ -328,9 +328,20 @@ void TestVolumeBlocks(Checker& check)
  */
 void TestVolumeInterleaved(Checker& check)
 {
-  const PolygonSoup parts =
+  PolygonSoup parts =
     Concatenate({ Torus(24, 12, true), UvSphere(4.0, 16, 20), Torus(12, 8, false, 2.0, 0.5) });
+  parts.Points.insert(parts.Points.end(), { 100.0, -100.0, 100.0 }); // in no face
   const SurfaceMesh m = BuildSurfaceMesh(Shuffle(parts, 7, false));
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (Id h = 0; h < m.FaceOffsets[m.NumberOfRealFaces]; ++h)
+  {
+    lo = lo.cwiseMin(PointOf(m, m.FaceVertices[h]));
+    hi = hi.cwiseMax(PointOf(m, m.FaceVertices[h]));
+  }
+  MeshExtent extent;
+  ComponentVolumes(m, &extent, {}, false);
+  check(extent.Lo == lo && extent.Hi == hi && m.NumberOfPoints == parts.NumberOfPoints(),
+    "ComponentVolumes: the box of the faces' corners, not of a point in no face");
   const size_t nc = m.Components.size();
   std::vector<double> volume(nc, 0.0), area(nc, 0.0);
   Id switches = 0;
