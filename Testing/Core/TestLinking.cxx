@@ -321,6 +321,99 @@ void TestVolumeBlocks(Checker& check)
     "ComponentVolumes: volume, area, box and longest edge as a plain sum over the faces gives");
 }
 
+/**
+ * Faces of three components (triangles and quads) in shuffled order, so that one block of
+ * ComponentVolumes meets each component many times: per component, the volume and area
+ * of a plain sum over the mesh's faces, an area bound at least the area.
+ */
+void TestVolumeInterleaved(Checker& check)
+{
+  PolygonSoup parts =
+    Concatenate({ Torus(24, 12, true), UvSphere(4.0, 16, 20), Torus(12, 8, false, 2.0, 0.5) });
+  parts.Points.insert(parts.Points.end(), { 100.0, -100.0, 100.0 }); // in no face
+  const SurfaceMesh m = BuildSurfaceMesh(Shuffle(parts, 7, false));
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (Id h = 0; h < m.FaceOffsets[m.NumberOfRealFaces]; ++h)
+  {
+    lo = lo.cwiseMin(PointOf(m, m.FaceVertices[h]));
+    hi = hi.cwiseMax(PointOf(m, m.FaceVertices[h]));
+  }
+  MeshExtent extent;
+  ComponentVolumes(m, &extent, {}, false);
+  check(extent.Lo == lo && extent.Hi == hi && m.NumberOfPoints == parts.NumberOfPoints(),
+    "ComponentVolumes: the box of the faces' corners, not of a point in no face");
+  const size_t nc = m.Components.size();
+  std::vector<double> volume(nc, 0.0), area(nc, 0.0);
+  Id switches = 0;
+  for (Id f = 0; f < m.NumberOfRealFaces; ++f)
+  {
+    const Id c = m.FaceComponent[f];
+    switches += f > 0 && c != m.FaceComponent[f - 1];
+    const Id first = m.FaceOffsets[f], last = m.FaceOffsets[f + 1];
+    const Vec3 p0 = PointOf(m, m.FaceVertices[first]);
+    for (Id h = first + 1; h + 1 < last; ++h)
+    {
+      const Vec3 p = PointOf(m, m.FaceVertices[h]), q = PointOf(m, m.FaceVertices[h + 1]);
+      volume[c] += p0.dot(p.cross(q)) / 6.0;
+      area[c] += 0.5 * (p - p0).cross(q - p0).norm();
+    }
+  }
+  bool same = nc == 3 && switches > 100;
+  for (bool withArea : { true, false })
+  {
+    const std::vector<ComponentVolume> v = ComponentVolumes(m, nullptr, {}, withArea);
+    for (size_t c = 0; c < nc && same; ++c)
+    {
+      same = std::abs(v[c].SignedVolume - volume[c]) <= 1e-9 * std::abs(volume[c]) &&
+        (withArea ? std::abs(v[c].Area - area[c]) <= 1e-9 * area[c] : v[c].Area == 0.0) &&
+        v[c].AreaBound >= area[c] && v[c].AreaBound <= 3.0 * area[c];
+    }
+  }
+  check(same,
+    "ComponentVolumes on interleaved components: the plain sums per component (" +
+      std::to_string(switches) + " component switches)");
+}
+
+/**
+ * "Encloses no volume" (|V| <= 1e-9 A^1.5) on tori flattened in z by factors from 1e-10 to
+ * 1e-6: the context decides it from an area bound without square roots and sums the areas
+ * only when the bound cannot clear a component. Its verdict must be the plain test's, with
+ * V and A from ComponentVolumes (checked against a plain sum in TestVolumeBlocks), also where
+ * the bound could not clear it and the areas decided.
+ */
+void TestNoVolume(Checker& check)
+{
+  int flagged = 0, cleared = 0, decidedByArea = 0;
+  bool agree = true, bounded = true;
+  for (double s = 1e-10; s < 1e-6; s *= 1.25)
+  {
+    PolygonSoup soup = Torus(16, 10, true);
+    for (Id v = 0; v < soup.NumberOfPoints(); ++v)
+    {
+      soup.Points[3 * static_cast<size_t>(v) + 2] *= s;
+    }
+    const SurfaceMesh m = BuildSurfaceMesh(soup);
+    LinkingOptions options;
+    options.CheckEmbedding = false; // so thin, the tolerant intersection test would refuse it
+    const LinkingContext ctx(m, options);
+    const ComponentVolume cv = ComponentVolumes(m)[0];
+    const bool none = std::abs(cv.SignedVolume) <= 1e-9 * std::pow(cv.Area, 1.5);
+    const bool byArea = std::abs(cv.SignedVolume) <= 1e-9 * std::pow(1.001 * cv.AreaBound, 1.5);
+    agree = agree && ctx.Classifiable(0) == !none &&
+      (none == (ctx.Problem(0).find("encloses no volume") != std::string::npos));
+    bounded = bounded && cv.AreaBound >= cv.Area && cv.AreaBound <= 3.0 * cv.Area;
+    flagged += none;
+    cleared += !byArea;
+    decidedByArea += byArea && !none;
+  }
+  check(agree, "no volume: the context's verdict is |V| <= 1e-9 A^1.5 on every flattened torus");
+  check(bounded, "no volume: the area bound lies between the area and 3 times it");
+  check(flagged > 0 && cleared > 0 && decidedByArea > 0,
+    "no volume: flattened tori refused (" + std::to_string(flagged) + "), cleared by the bound (" +
+      std::to_string(cleared) + ") and decided by the area (" + std::to_string(decidedByArea) +
+      ")");
+}
+
 /** Push-offs lie off the surface on the right side: inner points inside (ray parity). */
 void TestPushOffSides(Checker& check)
 {
@@ -370,6 +463,8 @@ int main()
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
+  TestVolumeInterleaved(check);
+  TestNoVolume(check);
   TestPushOffSides(check);
   return check.Result("TestLinking");
 }
