@@ -219,9 +219,12 @@ struct SigmaSearch::Scratch
   std::vector<Id> Pending;
   bool Track = false;
   int Words = 1;
-  /** A typed reduction (SigmaLabels): its labels, and their sums per settled vertex. */
+  /** A typed reduction (SigmaLabels): its labels, and their sums per settled vertex,
+   * computed on demand (HasSum per settle index). */
   const SigmaLabels* Labels = nullptr;
   std::vector<std::int32_t> Sums;
+  std::vector<unsigned char> HasSum;
+  std::vector<Id> SumPath;
   std::vector<std::int64_t> CandidateSums;
 
   void Begin(Id n, int words)
@@ -252,6 +255,7 @@ struct SigmaSearch::Scratch
     this->Track = false;
     this->Labels = nullptr;
     this->Sums.clear();
+    this->HasSum.clear();
   }
   /** The greedy's order of Raws (Select's sort): shorter first, then by edge. */
   bool Before(Id x, Id y) const
@@ -464,9 +468,9 @@ void SigmaSearch::SettleCandidates(Scratch& s, Id v, double d, double maxLength)
 /**
  * Whether the root's greedy is complete before a vertex at distance d is settled: the
  * candidates shorter than 2d (all found by now, SigmaSearch.h) go into `flushed` in the
- * greedy's order, and the rank reached `flushed`'s bits.
+ * greedy's order, and the rank reached `rank` (flushed's bits, or SigmaLabels::Rank).
  */
-bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) const
+bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, int rank, double d) const
 {
   // A candidate found later closes at a vertex settled at D >= d, and is at least 2D long
   // up to three roundings (D <= d(a) + c(e) as relaxed): 1e-9 is far above them.
@@ -480,7 +484,7 @@ bool SigmaSearch::Complete(Scratch& s, ClassElimination& flushed, double d) cons
     const Word* cls = s.RawClasses.data() + static_cast<size_t>(i) * s.Words;
     const bool kept = s.Labels ? !flushed.InSpan(cls) && this->Accepted(s, i) && flushed.Insert(cls)
                                : flushed.Insert(cls);
-    if (kept && flushed.Rank() == flushed.BitCount())
+    if (kept && flushed.Rank() == rank)
     {
       return true;
     }
@@ -494,8 +498,9 @@ bool SigmaSearch::Accepted(Scratch& s, Id raw) const
   const SigmaLabels& l = *s.Labels;
   const Id e = s.Raws[raw].Edge;
   const Id a = this->MeshRef.EdgeVertices[e][0], b = this->MeshRef.EdgeVertices[e][1];
-  const std::int32_t* sa = s.Sums.data() + static_cast<size_t>(s.Nodes[a].Local) * l.Count;
-  const std::int32_t* sb = s.Sums.data() + static_cast<size_t>(s.Nodes[b].Local) * l.Count;
+  const size_t ia = this->SumAt(s, a), ib = this->SumAt(s, b); // may grow Sums: offsets
+  const std::int32_t* sa = s.Sums.data() + ia;
+  const std::int32_t* sb = s.Sums.data() + ib;
   s.CandidateSums.resize(l.Count);
   for (int k = 0; k < l.Count; ++k)
   {
@@ -525,6 +530,7 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
   s.Nodes[root] = Scratch::Node{ 0.0, s.Base, NoId, NoId, 0, 0 };
   s.Heap.Push(0.0, root);
   ClassElimination flushed(stopRank > 0 ? stopRank : 0);
+  const int rank = labels && labels->Rank > 0 ? std::min(labels->Rank, stopRank) : stopRank;
   s.Track = stopRank > 0;
   Id pending = stopA == NoId ? 0 : (stopA == stopB ? 1 : 2);
   while (!s.Heap.Empty())
@@ -541,7 +547,7 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
     {
       break;
     }
-    if (!s.Pending.empty() && this->Complete(s, flushed, d))
+    if (!s.Pending.empty() && this->Complete(s, flushed, rank, d))
     {
       break;
     }
@@ -557,10 +563,6 @@ void SigmaSearch::Run(Scratch& s, Id root, double radius, double maxLength, Id s
         std::copy(pp, pp + words, s.Prefix.data() + at);
         this->AnnotationRef.XorInto(node.ParentEdge, s.Prefix.data() + at);
       }
-    }
-    if (labels)
-    {
-      this->SettleSums(s, v);
     }
     this->SettleCandidates(s, v, d, maxLength);
     if (pending > 0 && (v == stopA || v == stopB) && --pending == 0)
@@ -613,27 +615,45 @@ Cycle SigmaSearch::ExtractWalk(Scratch& s, Id edge) const
   return c;
 }
 
-/** S(v) = S(parent) + l(parent -> v) of a vertex being settled (SigmaLabels). */
-void SigmaSearch::SettleSums(Scratch& s, Id v) const
+/**
+ * Offset in Sums of S(v) for a settled vertex v (SigmaLabels): S(root) = 0 and S(u) =
+ * S(parent) + l(parent -> u), computed for v and its tree ancestors that lack it, top down.
+ * Only candidates the filter is asked about need sums (a few thousand per search at most,
+ * against every settled vertex when summed while settling).
+ */
+size_t SigmaSearch::SumAt(Scratch& s, Id v) const
 {
   const SigmaLabels& l = *s.Labels;
-  const Scratch::Node& node = s.Nodes[v];
-  const size_t at = s.Sums.size();
-  s.Sums.resize(at + l.Count, 0);
-  if (node.Parent == NoId)
+  const size_t n = static_cast<size_t>(l.Count);
+  if (s.HasSum.size() < static_cast<size_t>(s.Count))
   {
-    return;
+    s.HasSum.resize(s.Count, 0);
+    s.Sums.resize(static_cast<size_t>(s.Count) * n, 0);
   }
-  const std::int32_t* parent =
-    s.Sums.data() + static_cast<size_t>(s.Nodes[node.Parent].Local) * l.Count;
-  std::int32_t* mine = s.Sums.data() + at;
-  std::copy(parent, parent + l.Count, mine);
-  const Id e = node.ParentEdge;
-  const int sign = this->MeshRef.EdgeVertices[e][0] == node.Parent ? 1 : -1;
-  for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+  s.SumPath.clear();
+  for (Id u = v; u != NoId && !s.HasSum[s.Nodes[u].Local]; u = s.Nodes[u].Parent)
   {
-    mine[l.EntryLabel[k]] += sign * l.EntryValue[k];
+    s.SumPath.push_back(u);
   }
+  for (auto it = s.SumPath.rbegin(); it != s.SumPath.rend(); ++it)
+  {
+    const Scratch::Node& node = s.Nodes[*it];
+    std::int32_t* mine = s.Sums.data() + static_cast<size_t>(node.Local) * n;
+    if (node.Parent != NoId)
+    {
+      const std::int32_t* parent =
+        s.Sums.data() + static_cast<size_t>(s.Nodes[node.Parent].Local) * n;
+      std::copy(parent, parent + n, mine);
+      const Id e = node.ParentEdge;
+      const int sign = this->MeshRef.EdgeVertices[e][0] == node.Parent ? 1 : -1;
+      for (Id k = l.EdgeStart[e]; k < l.EdgeStart[e + 1]; ++k)
+      {
+        mine[l.EntryLabel[k]] += sign * l.EntryValue[k];
+      }
+    }
+    s.HasSum[node.Local] = 1; // the root's stays 0
+  }
+  return static_cast<size_t>(s.Nodes[v].Local) * n;
 }
 
 /** Sorts the search's candidates, keeps the root's greedy basis when reduce (of the
@@ -651,6 +671,7 @@ std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bo
       return p.Length < q.Length || (p.Length == q.Length && p.Edge < q.Edge);
     });
   const int bits = this->AnnotationRef.Generators[this->MeshRef.VertexComponent[root]];
+  const int rank = s.Labels && s.Labels->Rank > 0 ? std::min(s.Labels->Rank, bits) : bits;
   ClassElimination elimination(reduce ? bits : 0);
   std::vector<SigmaFound> out;
   for (Id i : s.Sorted)
@@ -661,7 +682,7 @@ std::vector<SigmaFound> SigmaSearch::Select(Scratch& s, Id root, bool reduce, bo
                 : elimination.Insert(cls));
     if (!kept)
     {
-      if (elimination.Rank() == bits)
+      if (elimination.Rank() == rank)
       {
         break;
       }
