@@ -545,6 +545,25 @@ void SumVolumes(
   }
 }
 
+/** The blocks' sums added in block order (deterministic), their boxes and edges merged. */
+VolumeBlock MergeBlocks(std::vector<VolumeBlock>& partial)
+{
+  VolumeBlock total = std::move(partial[0]);
+  for (size_t k = 1; k < partial.size(); ++k)
+  {
+    for (size_t c = 0; c < total.Sums.size(); ++c)
+    {
+      total.Sums[c].Volume += partial[k].Sums[c].Volume;
+      total.Sums[c].Area += partial[k].Sums[c].Area;
+      total.Sums[c].Squares += partial[k].Sums[c].Squares;
+    }
+    total.Lo = total.Lo.cwiseMin(partial[k].Lo);
+    total.Hi = total.Hi.cwiseMax(partial[k].Hi);
+    total.Longest = std::max(total.Longest, partial[k].Longest);
+  }
+  return total;
+}
+
 } // namespace
 
 std::vector<ComponentVolume> ComponentVolumes(
@@ -592,19 +611,7 @@ std::vector<ComponentVolume> ComponentVolumes(
   {
     body(0, blocks);
   }
-  VolumeBlock total = std::move(partial[0]);
-  for (Id k = 1; k < blocks; ++k)
-  {
-    for (size_t c = 0; c < nc; ++c)
-    {
-      total.Sums[c].Volume += partial[k].Sums[c].Volume;
-      total.Sums[c].Area += partial[k].Sums[c].Area;
-      total.Sums[c].Squares += partial[k].Sums[c].Squares;
-    }
-    total.Lo = total.Lo.cwiseMin(partial[k].Lo);
-    total.Hi = total.Hi.cwiseMax(partial[k].Hi);
-    total.Longest = std::max(total.Longest, partial[k].Longest);
-  }
+  const VolumeBlock total = MergeBlocks(partial);
   if (extent)
   {
     extent->Lo = faces > 0 ? total.Lo : Vec3::Zero();

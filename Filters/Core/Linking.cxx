@@ -731,6 +731,69 @@ bool RibbonIsClear(
 
 } // namespace
 
+namespace
+{
+
+/**
+ * Per component, 1 when it is closed and embedded and encloses no volume: |V| <= 1e-9 A^1.5.
+ * Where the area bound clears that (with room for rounding: the bound is >= A, both summed to
+ * 1e-10) A cannot fail it either; otherwise the areas, summed as always, decide.
+ */
+std::vector<unsigned char> EnclosesNoVolume(const SurfaceMesh& mesh,
+  const std::vector<unsigned char>& closed, const std::vector<ComponentEmbedding>& geometry,
+  const std::vector<ComponentVolume>& volumes, const ParallelFor& pfor)
+{
+  const size_t nc = closed.size();
+  std::vector<unsigned char> none(nc, 0);
+  bool areas = false;
+  for (size_t c = 0; c < nc && !areas; ++c)
+  {
+    areas = closed[c] && geometry[c].Embedded &&
+      std::abs(geometry[c].SignedVolume) <= 1e-9 * std::pow(1.001 * volumes[c].AreaBound, 1.5);
+  }
+  if (areas)
+  {
+    const std::vector<ComponentVolume> exact = ComponentVolumes(mesh, nullptr, pfor, true);
+    for (size_t c = 0; c < nc; ++c)
+    {
+      none[c] = std::abs(geometry[c].SignedVolume) <= 1e-9 * std::pow(exact[c].Area, 1.5);
+    }
+  }
+  return none;
+}
+
+/** Why the loops of component c cannot be classified (empty: they can). */
+std::string ComponentProblem(
+  const SurfaceMesh& mesh, Id c, const ComponentEmbedding& ge, bool enclosesNoVolume)
+{
+  const ComponentInfo& ci = mesh.Components[c];
+  std::ostringstream why;
+  if (!ci.Valid())
+  {
+    why << "component " << c << " is not a valid surface (" << ci.Problem << ")";
+  }
+  else if (ci.BoundaryLoops > 0)
+  {
+    why << "component " << c << " has " << ci.BoundaryLoops << " boundary loop"
+        << (ci.BoundaryLoops > 1 ? "s" : "")
+        << ": handles and tunnels are defined for closed surfaces only (fill the holes first)";
+  }
+  else if (!ge.Embedded)
+  {
+    why << "component " << c << " intersects itself (faces " << ge.FirstIntersection[0] << " and "
+        << ge.FirstIntersection[1] << " meet, " << ge.IntersectingPairs
+        << " triangle pairs in all): it has no inside, so handles and tunnels are undefined";
+  }
+  else if (enclosesNoVolume)
+  {
+    why << "component " << c << " encloses no volume (signed volume " << ge.SignedVolume
+        << "): its inside is undefined";
+  }
+  return why.str();
+}
+
+} // namespace
+
 LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& options)
   : M(mesh)
   , Opt(options)
@@ -763,55 +826,14 @@ LinkingContext::LinkingContext(const SurfaceMesh& mesh, const LinkingOptions& op
       this->Geometry[c].SignedVolume = volumes[c].SignedVolume;
     }
   }
-  // "Encloses no volume" compares |V| with the area A (of closed, embedded components):
-  // where the area bound clears it (with room for rounding: the bound is >= A, both summed
-  // to 1e-10) A cannot fail it either; otherwise A itself, summed as always, decides.
-  bool areas = false;
-  for (size_t c = 0; c < nc && !areas; ++c)
-  {
-    areas = this->Closed[c] && this->Geometry[c].Embedded &&
-      std::abs(this->Geometry[c].SignedVolume) <=
-        1e-9 * std::pow(1.001 * volumes[c].AreaBound, 1.5);
-  }
-  if (areas)
-  {
-    volumes = ComponentVolumes(mesh, nullptr, options.For, true);
-  }
-  const auto noVolume = [&](size_t c)
-  {
-    return areas &&
-      std::abs(this->Geometry[c].SignedVolume) <= 1e-9 * std::pow(volumes[c].Area, 1.5);
-  };
+  const std::vector<unsigned char> none =
+    EnclosesNoVolume(mesh, this->Closed, this->Geometry, volumes, options.For);
   this->Outward.assign(nc, 1);
   this->Problems.assign(nc, "");
   for (size_t c = 0; c < nc; ++c)
   {
-    const ComponentInfo& ci = mesh.Components[c];
-    const ComponentEmbedding& ge = this->Geometry[c];
-    std::ostringstream why;
-    if (!ci.Valid())
-    {
-      why << "component " << c << " is not a valid surface (" << ci.Problem << ")";
-    }
-    else if (ci.BoundaryLoops > 0)
-    {
-      why << "component " << c << " has " << ci.BoundaryLoops << " boundary loop"
-          << (ci.BoundaryLoops > 1 ? "s" : "")
-          << ": handles and tunnels are defined for closed surfaces only (fill the holes first)";
-    }
-    else if (!ge.Embedded)
-    {
-      why << "component " << c << " intersects itself (faces " << ge.FirstIntersection[0] << " and "
-          << ge.FirstIntersection[1] << " meet, " << ge.IntersectingPairs
-          << " triangle pairs in all): it has no inside, so handles and tunnels are undefined";
-    }
-    else if (noVolume(c))
-    {
-      why << "component " << c << " encloses no volume (signed volume " << ge.SignedVolume
-          << "): its inside is undefined";
-    }
-    this->Problems[c] = why.str();
-    this->Outward[c] = ge.SignedVolume >= 0.0 ? 1 : -1;
+    this->Problems[c] = ComponentProblem(mesh, static_cast<Id>(c), this->Geometry[c], none[c]);
+    this->Outward[c] = this->Geometry[c].SignedVolume >= 0.0 ? 1 : -1;
   }
 }
 
