@@ -95,48 +95,96 @@ public:
       }
       this->Nodes.push_back(std::move(level));
     }
+    // One array, level by level (a node is read without a second indirection).
+    for (const std::vector<Box>& level : this->Nodes)
+    {
+      this->LevelStart.push_back(this->Flat.size());
+      this->LevelSize.push_back(level.size());
+      this->Flat.insert(this->Flat.end(), level.begin(), level.end());
+    }
+    this->Nodes.clear();
   }
 
-  /** Is some segment within margin of the closed triangle abc? */
-  bool NearTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double margin) const
+  /**
+   * A query triangle abc: its box grown by the margin, and (prepared on the first segment
+   * that reaches it) its unit normal and edge normals for the quick rejections.
+   */
+  struct Query
   {
-    if (this->Segments.empty())
+    Vec3 A, B, C, Lo, Hi;
+    Vec3 Normal;
+    std::array<Vec3, 3> EdgeNormal;
+    bool Planar = false, Prepared = false;
+
+    Query(const Vec3& a, const Vec3& b, const Vec3& c, double margin)
+      : A(a)
+      , B(b)
+      , C(c)
+      , Lo(a.cwiseMin(b).cwiseMin(c).array() - margin)
+      , Hi(a.cwiseMax(b).cwiseMax(c).array() + margin)
     {
-      return false;
     }
-    const Vec3 lo = a.cwiseMin(b).cwiseMin(c).array() - margin;
-    const Vec3 hi = a.cwiseMax(b).cwiseMax(c).array() + margin;
-    // Quick rejection: both ends of a segment beyond margin on one side of the plane.
-    Vec3 normal = (b - a).cross(c - a);
-    const double area2 = normal.norm();
-    const bool planar = area2 > 1e-12 * ((b - a).squaredNorm() + (c - a).squaredNorm());
-    // And beyond margin outside one edge's plane (through the edge, across the triangle's
-    // plane; outward normals), with a margin far above rounding so that the exact distance
-    // would agree.
-    std::array<Vec3, 3> edgeNormal;
-    const double slab = 1.000001 * margin;
-    if (planar)
+
+    void Prepare()
     {
-      normal /= area2;
-      edgeNormal = { (b - a).cross(normal).normalized(), (c - b).cross(normal).normalized(),
-        (a - c).cross(normal).normalized() };
+      this->Prepared = true;
+      this->Normal = (this->B - this->A).cross(this->C - this->A);
+      const double area2 = this->Normal.norm();
+      this->Planar =
+        area2 > 1e-12 * ((this->B - this->A).squaredNorm() + (this->C - this->A).squaredNorm());
+      if (this->Planar)
+      {
+        this->Normal /= area2;
+        this->EdgeNormal = { (this->B - this->A).cross(this->Normal).normalized(),
+          (this->C - this->B).cross(this->Normal).normalized(),
+          (this->A - this->C).cross(this->Normal).normalized() };
+      }
     }
-    const std::array<const Vec3*, 3> edgeStart{ &a, &b, &c };
-    // Depth-first: at most one pending sibling per level, so the stack stays shallow.
-    std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
+  };
+
+  /**
+   * The first of the query triangles [0, count) that some segment comes within margin of
+   * (count if none), in one traversal with the box of them all. A segment is tested
+   * against a triangle exactly (SegmentTriangleDistance) unless its box misses the
+   * triangle's, both its ends lie beyond margin on one side of the triangle's plane, or
+   * beyond 1.000001 margin outside one edge's plane (through the edge, across the
+   * triangle's plane, outward): a margin far above rounding, so the exact distance would
+   * agree.
+   */
+  size_t FirstNear(Query* queries, size_t count, double margin) const
+  {
+    if (this->Segments.empty() || count == 0)
+    {
+      return count;
+    }
+    Vec3 lo = queries[0].Lo, hi = queries[0].Hi;
+    for (size_t t = 1; t < count; ++t)
+    {
+      lo = lo.cwiseMin(queries[t].Lo);
+      hi = hi.cwiseMax(queries[t].Hi);
+    }
+    size_t first = count;
+    // Depth-first: at most one pending sibling per level, so the stack stays shallow. (A
+    // struct without initializers: the stack is not zeroed on every query, as an array of
+    // std::pair would be.)
+    struct Pending
+    {
+      size_t Level, Index;
+    };
+    std::array<Pending, 2 * MaximumLevels> stack;
     size_t top = 0;
-    stack[top++] = { static_cast<int>(this->Nodes.size()) - 1, 0 };
-    while (top > 0)
+    stack[top++] = { this->LevelStart.size() - 1, 0 };
+    while (top > 0 && first > 0)
     {
       const auto [level, i] = stack[--top];
-      if (this->Nodes[level][i].Disjoint(lo, hi))
+      if (this->Flat[this->LevelStart[level] + i].Disjoint(lo, hi))
       {
         continue;
       }
       if (level > 0)
       {
         stack[top++] = { level - 1, 2 * i };
-        if (2 * i + 1 < this->Nodes[level - 1].size())
+        if (2 * i + 1 < this->LevelSize[level - 1])
         {
           stack[top++] = { level - 1, 2 * i + 1 };
         }
@@ -149,31 +197,17 @@ public:
         {
           continue;
         }
-        if (planar)
+        for (size_t t = 0; t < first; ++t)
         {
-          const double dp = normal.dot(g.P - a), dq = normal.dot(g.Q - a);
-          if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+          if (SegmentNear(g, queries[t], margin))
           {
-            continue;
+            first = t;
+            break;
           }
-          bool outside = false;
-          for (int k = 0; k < 3 && !outside; ++k)
-          {
-            outside = edgeNormal[k].dot(g.P - *edgeStart[k]) > slab &&
-              edgeNormal[k].dot(g.Q - *edgeStart[k]) > slab;
-          }
-          if (outside)
-          {
-            continue;
-          }
-        }
-        if (SegmentTriangleDistance(g.P, g.Q, a, b, c) <= margin)
-        {
-          return true;
         }
       }
     }
-    return false;
+    return first;
   }
 
 private:
@@ -182,6 +216,37 @@ private:
     Vec3 P, Q;
     Box Bounds;
   };
+
+  static bool SegmentNear(const Segment& g, Query& q, double margin)
+  {
+    if (g.Bounds.Disjoint(q.Lo, q.Hi))
+    {
+      return false;
+    }
+    if (!q.Prepared)
+    {
+      q.Prepare();
+    }
+    if (q.Planar)
+    {
+      const double dp = q.Normal.dot(g.P - q.A), dq = q.Normal.dot(g.Q - q.A);
+      if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+      {
+        return false;
+      }
+      const double slab = 1.000001 * margin;
+      const std::array<const Vec3*, 3> edgeStart{ &q.A, &q.B, &q.C };
+      for (int k = 0; k < 3; ++k)
+      {
+        if (q.EdgeNormal[k].dot(g.P - *edgeStart[k]) > slab &&
+          q.EdgeNormal[k].dot(g.Q - *edgeStart[k]) > slab)
+        {
+          return false;
+        }
+      }
+    }
+    return SegmentTriangleDistance(g.P, g.Q, q.A, q.B, q.C) <= margin;
+  }
 
   /**
    * Drops repeated segments (the same two end points in the same order: the exact distance
@@ -222,14 +287,66 @@ private:
   /** Levels of a tree over 2^62 segments: more than memory holds. */
   static constexpr size_t MaximumLevels = 64;
   std::vector<Segment> Segments;
-  std::vector<std::vector<Box>> Nodes; ///< per level, level 0 = leaves
+  std::vector<std::vector<Box>> Nodes; ///< per level, level 0 = leaves (while building)
+  std::vector<Box> Flat;               ///< the nodes, level 0 first
+  std::vector<size_t> LevelStart, LevelSize;
 };
 
+/** Fan triangles tried at most at once by a run of ShortenScan (doubling from 1). */
+constexpr size_t MaximumFan = 64;
+
 /**
- * Vertex removal along a closed polygon: a stack scan drops b of a run a b c whenever the
- * triangle abc is clear of the obstacles (each drop is a homotopy across that triangle). A
- * scan never drops its first or last vertex, so scans start at rotated positions until two
- * in a row drop nothing. At least 3 vertices stay.
+ * One scan of Shorten over points (a closed polygon read as a path from points[0] to its
+ * last vertex, both kept): from each kept vertex p_i (the anchor) the run p_{i+1}, p_{i+2},
+ * ... is dropped for as long as each fan triangle p_i p_k p_{k+1} is clear of the obstacles
+ * and its chord p_i p_{k+1} at most sqrt(longest): dropping p_k across that triangle is a
+ * homotopy in their complement, given that p_{i+1} .. p_{k-1} are gone. The first p_k that
+ * cannot go is kept and becomes the next anchor. The triangles are tested in blocks of
+ * doubling size (one tree traversal per block), so a long run costs few traversals. At
+ * least 3 vertices stay.
+ */
+std::vector<Vec3> ShortenScan(const std::vector<Vec3>& points, const SegmentTree& obstacles,
+  double margin, double longest, std::vector<SegmentTree::Query>& fan)
+{
+  const size_t n = points.size();
+  std::vector<Vec3> kept{ points[0] };
+  kept.reserve(n);
+  size_t anchor = 0, k = 1, block = 1;
+  while (k + 1 < n)
+  {
+    // Vertices now: kept, then points k .. n-1; each drop removes one.
+    const size_t allowed = kept.size() + (n - k) - 3;
+    const size_t most = std::min({ block, n - 1 - k, allowed });
+    fan.clear();
+    while (
+      fan.size() < most && (points[k + fan.size() + 1] - points[anchor]).squaredNorm() <= longest)
+    {
+      fan.emplace_back(points[anchor], points[k + fan.size()], points[k + fan.size() + 1], margin);
+    }
+    const size_t clear = obstacles.FirstNear(fan.data(), fan.size(), margin);
+    k += clear;
+    if (clear == most && clear == block && k + 1 < n)
+    {
+      block = std::min(2 * block, MaximumFan); // the whole block went: try a longer one
+      continue;
+    }
+    if (clear == allowed)
+    {
+      break; // no vertex may go any more
+    }
+    // p_k stays (its triangle meets an obstacle or its chord is too long): the next anchor.
+    kept.push_back(points[k]);
+    anchor = k++;
+    block = 1;
+  }
+  kept.insert(kept.end(), points.begin() + k, points.end());
+  return kept;
+}
+
+/**
+ * Vertex removal along a closed polygon by ShortenScan (each drop a homotopy across a
+ * triangle clear of the obstacles). A scan never drops its first or last vertex, so scans
+ * start at rotated positions until two in a row drop nothing. At least 3 vertices stay.
  */
 std::vector<Vec3> Shorten(std::vector<Vec3> points, const SegmentTree& obstacles, double margin)
 {
@@ -246,23 +363,13 @@ std::vector<Vec3> Shorten(std::vector<Vec3> points, const SegmentTree& obstacles
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     longest = 64.0 * 64.0 * lengths[lengths.size() / 2];
   }
+  std::vector<SegmentTree::Query> fan;
+  fan.reserve(MaximumFan);
   int quiet = 0;
   while (points.size() > 3 && quiet < 2)
   {
     const size_t n = points.size();
-    std::vector<Vec3> kept;
-    kept.reserve(n);
-    for (size_t k = 0; k < n; ++k)
-    {
-      kept.push_back(points[k]);
-      const size_t remaining = n - k - 1;
-      while (kept.size() >= 3 && kept.size() + remaining > 3 &&
-        (kept.back() - kept[kept.size() - 3]).squaredNorm() <= longest &&
-        !obstacles.NearTriangle(kept[kept.size() - 3], kept[kept.size() - 2], kept.back(), margin))
-      {
-        kept.erase(kept.end() - 2);
-      }
-    }
+    std::vector<Vec3> kept = ShortenScan(points, obstacles, margin, longest, fan);
     quiet = kept.size() < n ? 0 : quiet + 1;
     points = std::move(kept);
     std::rotate(points.begin(), points.begin() + points.size() / 2, points.end());
@@ -595,26 +702,50 @@ bool StrictlyOnSide(const Vec3& x, const Vec3& normal, double sign)
  * Is there a plane through the line o + t d (d a unit vector) with x1 and x2 strictly on
  * one side and y1 and y2 strictly on the other? Tried: the normal towards x1 made
  * orthogonal to d, then the difference of the unit directions of the x's and the y's
- * (both orthogonal to d). false says only that neither plane separates them.
+ * (both orthogonal to d). false says only that neither plane separates them. The line and
+ * the x's are one ribbon's, the y's those of each triangle around its end: what depends on
+ * the ribbon alone is computed once (the same operations in the same order as for each
+ * triangle, so the same bits).
  */
-bool SeparatedAcrossLine(
-  const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2, const Vec3& y1, const Vec3& y2)
+class LineSeparation
 {
-  const Vec3 rx1 = x1 - o, rx2 = x2 - o, ry1 = y1 - o, ry2 = y2 - o;
-  const auto flat = [&](const Vec3& r)
+public:
+  LineSeparation(const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2)
+    : O(o)
+    , D(d)
+    , Rx1(x1 - o)
+    , Rx2(x2 - o)
+    , Fx1(Flat(Rx1))
+    , Fx2(Flat(Rx2))
+    , XsOnFirst(StrictlyOnSide(Rx1, Fx1, 1.0) && StrictlyOnSide(Rx2, Fx1, 1.0))
   {
-    const Vec3 f = r - r.dot(d) * d;
+  }
+
+  bool Separates(const Vec3& y1, const Vec3& y2) const
+  {
+    const Vec3 ry1 = y1 - this->O, ry2 = y2 - this->O;
+    if (this->XsOnFirst && StrictlyOnSide(ry1, this->Fx1, -1.0) &&
+      StrictlyOnSide(ry2, this->Fx1, -1.0))
+    {
+      return true;
+    }
+    const Vec3 m = Vec3(this->Fx1 + this->Fx2 - Flat(ry1) - Flat(ry2));
+    return StrictlyOnSide(this->Rx1, m, 1.0) && StrictlyOnSide(this->Rx2, m, 1.0) &&
+      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
+  }
+
+private:
+  /** r made orthogonal to d, unit (zero if parallel). */
+  Vec3 Flat(const Vec3& r) const
+  {
+    const Vec3 f = r - r.dot(this->D) * this->D;
     const double n = f.norm();
     return n > 0.0 ? Vec3(f / n) : Vec3::Zero();
-  };
-  const auto separates = [&](const Vec3& m)
-  {
-    return StrictlyOnSide(rx1, m, 1.0) && StrictlyOnSide(rx2, m, 1.0) &&
-      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
-  };
-  const Vec3 fx1 = flat(rx1);
-  return separates(fx1) || separates(Vec3(fx1 + flat(rx2) - flat(ry1) - flat(ry2)));
-}
+  }
+
+  Vec3 O, D, Rx1, Rx2, Fx1, Fx2;
+  bool XsOnFirst;
+};
 
 /**
  * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
@@ -654,6 +785,7 @@ bool RibbonIsClear(
   // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
   // at a whose other two corners lie strictly on the other side meets the ribbon in a
   // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
+  const LineSeparation acrossA(fa.Point, fa.Direction, fb.Point, b2);
   for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
   {
     const Star& star = fa.Around;
@@ -676,7 +808,7 @@ bool RibbonIsClear(
     // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
     const int j = at(ids, a);
     const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
-    if (SeparatedAcrossLine(fa.Point, fa.Direction, fb.Point, b2, t1, t2))
+    if (acrossA.Separates(t1, t2))
     {
       continue;
     }
@@ -687,6 +819,7 @@ bool RibbonIsClear(
       return false;
     }
   }
+  const LineSeparation acrossB(fb.Point, fb.Direction, fa.Point, a2);
   for (size_t t = 0; t < fb.Around.Ids.size(); ++t)
   {
     const Star& star = fb.Around;
@@ -711,7 +844,7 @@ bool RibbonIsClear(
     }
     // T shares b alone with r1 (a, b, b2) and nothing with r2.
     const int j = at(ids, b);
-    if (SeparatedAcrossLine(fb.Point, fb.Direction, fa.Point, a2, pt[(j + 1) % 3], pt[(j + 2) % 3]))
+    if (acrossB.Separates(pt[(j + 1) % 3], pt[(j + 2) % 3]))
     {
       continue;
     }
@@ -1182,7 +1315,8 @@ std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* 
   double clearanceFraction, const ParallelFor& pfor)
 {
   std::vector<double> clearance(edges.size());
-  const auto frameOf = [&](Id v)
+  // A reference: a PushFrame copy would copy its star's six vectors.
+  const auto frameOf = [&](Id v) -> const PushFrame&
   { return frame[std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()]; };
   const Id blocks = static_cast<Id>((edges.size() + FrameBlock - 1) / FrameBlock);
   RunBlocks(pfor, blocks,

@@ -152,6 +152,70 @@ void TestPolygonLinking(Checker& check)
   check(s.size() == 3, "a circle far from another shrinks to a triangle");
 }
 
+/** Is `part` what is left of `whole` after removing vertices (in cyclic order)? */
+bool IsCyclicSubsequence(const Polygon3& part, const Polygon3& whole)
+{
+  for (size_t start = 0; start < whole.size(); ++start)
+  {
+    if (whole[start] != part[0])
+    {
+      continue;
+    }
+    size_t next = 1;
+    for (size_t k = 1; k < whole.size() && next < part.size(); ++k)
+    {
+      next += whole[(start + k) % whole.size()] == part[next];
+    }
+    if (next == part.size())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
+ * The shortening's long runs (many more fan triangles than one block holds) on curves that
+ * run side by side, as push-offs do: a (p, q) torus knot pushed off the torus by +-delta
+ * along its normal. The two push-offs link p q times (the surface framing of a torus
+ * knot). Oracles: that number, and the Gauss sum over every segment pair of the unshortened
+ * curves. The shortened curves must be the originals with vertices removed, and much
+ * shorter.
+ */
+void TestShorteningSideBySide(Checker& check)
+{
+  const double delta = 0.01;
+  for (const auto& [p, q] : { std::pair<int, int>{ 2, 3 }, { 3, 2 }, { 1, 5 } })
+  {
+    const int n = 1200;
+    Polygon3 inner, outer;
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = 2.0 * std::acos(-1.0) * k / n;
+      const double theta = p * t, phi = q * t;
+      const Vec3 normal(
+        std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
+      const Vec3 point = Vec3(2.0 * std::cos(theta), 2.0 * std::sin(theta), 0.0) + 0.7 * normal;
+      inner.push_back(point - delta * normal);
+      outer.push_back(point + delta * normal);
+    }
+    const std::string name = "torus knot (" + std::to_string(p) + ", " + std::to_string(q) + ")";
+    const double full = PolygonLinking(inner, outer);
+    const LinkingNumbers ln = ComputeLinkingNumbers({ inner }, { outer }, 0.25 * delta, {});
+    check(ln.Valid && std::abs(full - std::round(full)) < 1e-6 &&
+        ln.Matrix[0] == static_cast<int>(std::round(full)) && std::abs(ln.Matrix[0]) == p * q,
+      name + ": its push-offs link p q times, shortened (" + std::to_string(ln.Matrix[0]) +
+        ") as unshortened (" + std::to_string(full) + ")");
+    check(ln.SegmentPairs < static_cast<Id>(n) * n / 100,
+      name + ": shortening leaves few Gauss terms (" + std::to_string(ln.SegmentPairs) + ")");
+    const auto a = ShortenAgainst({ inner }, { outer }, 0.25 * delta)[0];
+    const auto b = ShortenAgainst({ outer }, { a }, 0.25 * delta)[0];
+    check(a.size() >= 3 && b.size() >= 3 && IsCyclicSubsequence(a, inner) &&
+        IsCyclicSubsequence(b, outer),
+      name + ": the shortened curves are the originals with vertices removed");
+  }
+}
+
 /**
  * Refusal, not rounding: a curve through a vertex of the other has no linking number (the
  * Gauss sum is a half-integer), so ComputeLinkingNumbers must refuse it at the default
@@ -367,6 +431,7 @@ int main()
   TestSegmentFormula(check);
   TestPolygonLinking(check);
   TestRoundingRefusal(check);
+  TestShorteningSideBySide(check);
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
