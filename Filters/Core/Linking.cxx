@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace curvaturecycles
@@ -1195,31 +1196,50 @@ void RunBlocks(const ParallelFor& pfor, Id n, const std::function<void(Id, Id)>&
   }
 }
 
-/** The offsets of a cycle from its vertices' frames and its edges' clearances, halved at
- * the ends of ribbons that meet a face (PushOff). */
-bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
+/** Both ribbons of edge ab, outer then inner, clear of the faces around a and b? */
+bool RibbonsAreClear(const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db)
+{
+  return RibbonIsClear(fa, a, da, fb, b, db, 1.0) && RibbonIsClear(fa, a, da, fb, b, db, -1.0);
+}
+
+/** The first offsets of a cycle: delta_i = min(want_i, ClearanceFraction * the smaller
+ * clearance of its two edges); false (and why) when an edge touches a face. */
+bool InitialOffsets(const LinkingOptions& options, const Cycle& cycle,
   const std::vector<const PushFrame*>& frame, const std::vector<double>& clearance,
-  PushedCycle& pushed, std::string& problem)
+  std::vector<double>& offset, std::string& problem)
 {
   const Id n = static_cast<Id>(cycle.Vertices.size());
-  std::ostringstream why;
   for (Id i = 0; i < n; ++i)
   {
     if (clearance[i] <= 0.0)
     {
+      std::ostringstream why;
       why << "edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
           << " touches a face that is not adjacent to it";
       problem = why.str();
       return false;
     }
   }
-  pushed.Offset.resize(n);
+  offset.resize(n);
   for (Id i = 0; i < n; ++i)
   {
-    pushed.Offset[i] = std::min(frame[i]->Want,
+    offset[i] = std::min(frame[i]->Want,
       options.ClearanceFraction * std::min(clearance[i], clearance[(i + n - 1) % n]));
   }
-  // Ribbons on both sides; halve the offsets at both ends of one that meets a face.
+  return true;
+}
+
+/**
+ * From the initial offsets in pushed.Offset: halves the offsets at both ends of every edge
+ * whose ribbons meet a face, until none does (PushOff), then places the push-offs.
+ * clearFirst[i]: RibbonsAreClear of edge i at the initial offsets (the caller computes it
+ * once per distinct ribbon).
+ */
+bool HalveUntilClear(const LinkingOptions& options, const Cycle& cycle,
+  const std::vector<const PushFrame*>& frame, const std::vector<unsigned char>& clearFirst,
+  PushedCycle& pushed, std::string& problem)
+{
+  const Id n = static_cast<Id>(cycle.Vertices.size());
   std::vector<unsigned char> pending(n, 1);
   for (int round = 0;; ++round)
   {
@@ -1229,10 +1249,9 @@ bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
     {
       const Id j = (i + 1) % n;
       if (pending[i] &&
-        (!RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
-           cycle.Vertices[j], pushed.Offset[j], 1.0) ||
-          !RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
-            cycle.Vertices[j], pushed.Offset[j], -1.0)))
+        (round == 0 ? !clearFirst[i]
+                    : !RibbonsAreClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
+                        cycle.Vertices[j], pushed.Offset[j])))
       {
         bad[i] = 1;
         any = true;
@@ -1245,6 +1264,7 @@ bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
     if (round >= options.MaximumOffsetHalvings)
     {
       const Id i = static_cast<Id>(std::find(bad.begin(), bad.end(), 1) - bad.begin());
+      std::ostringstream why;
       why << "the push-off of edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
           << " meets the faces around it even at 1/" << (1 << round) << " of its offset";
       problem = why.str();
@@ -1332,6 +1352,235 @@ std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* 
   return clearance;
 }
 
+/**
+ * Frames reused (cleared, not freed) by the next PushOffAll on this thread: no allocation
+ * per star. A call that starts on this thread while one is running here (a parallel loop's
+ * thread may take up other work while it waits) uses frames of its own.
+ */
+class FramePool
+{
+public:
+  explicit FramePool(size_t count)
+    : Owner(!Busy())
+  {
+    Busy() = true;
+    std::vector<PushFrame>& frames = this->Owner ? Shared() : this->Own;
+    if (frames.size() < count)
+    {
+      frames.resize(count);
+    }
+    this->Data = frames.data();
+  }
+  ~FramePool()
+  {
+    if (this->Owner)
+    {
+      Busy() = false;
+    }
+  }
+  FramePool(const FramePool&) = delete;
+  FramePool& operator=(const FramePool&) = delete;
+
+  PushFrame* Frames() const { return this->Data; }
+
+private:
+  static bool& Busy()
+  {
+    thread_local bool busy = false;
+    return busy;
+  }
+  static std::vector<PushFrame>& Shared()
+  {
+    thread_local std::vector<PushFrame> pool;
+    return pool;
+  }
+
+  const bool Owner;
+  std::vector<PushFrame> Own;
+  PushFrame* Data = nullptr;
+};
+
+/** The sorted distinct vertices of the cycles that can be pushed off (eligible[k] = 1); the
+ * others (empty, or on a component that cannot be classified) get their problem. */
+std::vector<Id> DistinctVertices(const LinkingContext& context,
+  const std::vector<const Cycle*>& cycles, std::vector<unsigned char>& eligible,
+  std::vector<std::string>& problems)
+{
+  std::vector<Id> vertices;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    const Cycle& cycle = *cycles[k];
+    const Id c = cycle.Vertices.empty() ? NoId : context.Mesh().VertexComponent[cycle.Vertices[0]];
+    if (c == NoId || !context.Classifiable(c))
+    {
+      problems[k] = c == NoId ? "empty cycle" : context.Problem(c);
+      continue;
+    }
+    eligible[k] = 1;
+    vertices.insert(vertices.end(), cycle.Vertices.begin(), cycle.Vertices.end());
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
+}
+
+/**
+ * Per eligible cycle, the index in `vertices` of each of its vertices (at[k]); a cycle
+ * through a fold is refused at its first folded vertex (eligible[k] = 0, problems[k]).
+ * Returns the sorted distinct directed edges (EdgeKey) of the others.
+ */
+std::vector<std::uint64_t> CycleEdges(const std::vector<const Cycle*>& cycles,
+  const std::vector<Id>& vertices, const std::vector<unsigned char>& fold,
+  std::vector<unsigned char>& eligible, std::vector<std::string>& problems,
+  std::vector<std::vector<size_t>>& at)
+{
+  std::vector<std::uint64_t> edges;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    if (!eligible[k])
+    {
+      continue;
+    }
+    const std::vector<Id>& cv = cycles[k]->Vertices;
+    const size_t n = cv.size();
+    at[k].resize(n);
+    for (size_t i = 0; i < n && eligible[k]; ++i)
+    {
+      at[k][i] = static_cast<size_t>(
+        std::lower_bound(vertices.begin(), vertices.end(), cv[i]) - vertices.begin());
+      if (fold[at[k][i]])
+      {
+        std::ostringstream why;
+        why << "no direction at vertex " << cv[i] << " points out of all its faces (a fold)";
+        problems[k] = why.str();
+        eligible[k] = 0;
+      }
+    }
+    for (size_t i = 0; i < n && eligible[k]; ++i)
+    {
+      edges.push_back(EdgeKey(cv[i], cv[(i + 1) % n]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
+ * looked up in the shared ones. */
+struct CycleFrames
+{
+  std::vector<const PushFrame*> Frame;
+  std::vector<size_t> Edge;
+  std::vector<double> Clear;
+
+  CycleFrames() = default;
+  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
+    const std::vector<std::uint64_t>& edges, const std::vector<double>& clearance)
+  {
+    const size_t n = cycle.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Frame.push_back(&frame[at[i]]);
+      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
+      this->Edge.push_back(
+        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
+      this->Clear.push_back(clearance[this->Edge.back()]);
+    }
+  }
+};
+
+/** The ribbons of the cycles with initial offsets (has[k]) as (cycle, position), grouped
+ * by edge (a counting sort), and which[x]: the first of member x's group with its offsets
+ * (by value: positive, so equal values are equal bits), numbered in order of appearance;
+ * distinct: those first ones. */
+void GroupRibbons(const std::vector<unsigned char>& has, const std::vector<CycleFrames>& work,
+  const std::vector<PushedCycle>& pushed, size_t edgeCount,
+  std::vector<std::pair<size_t, size_t>>& member, std::vector<size_t>& which,
+  std::vector<size_t>& distinct)
+{
+  const size_t cycles = has.size();
+  std::vector<size_t> start(edgeCount + 1, 0);
+  for (size_t k = 0; k < cycles; ++k)
+  {
+    for (size_t i = 0; has[k] && i < work[k].Edge.size(); ++i)
+    {
+      ++start[work[k].Edge[i] + 1];
+    }
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  member.resize(start.back());
+  std::vector<size_t> fill(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < cycles; ++k)
+  {
+    for (size_t i = 0; has[k] && i < work[k].Edge.size(); ++i)
+    {
+      member[fill[work[k].Edge[i]]++] = { k, i };
+    }
+  }
+  // Within an edge's group, a ribbon with the offsets of an earlier one is that one.
+  const auto offsets = [&](const std::pair<size_t, size_t>& m)
+  {
+    const std::vector<double>& o = pushed[m.first].Offset;
+    return std::make_pair(o[m.second], o[(m.second + 1) % o.size()]);
+  };
+  which.resize(member.size());
+  for (size_t e = 0; e < edgeCount; ++e)
+  {
+    for (size_t x = start[e]; x < start[e + 1]; ++x)
+    {
+      size_t y = start[e];
+      while (y < x && offsets(member[y]) != offsets(member[x]))
+      {
+        ++y;
+      }
+      which[x] = y < x ? which[y] : distinct.size();
+      if (y == x)
+      {
+        distinct.push_back(x);
+      }
+    }
+  }
+}
+
+/**
+ * RibbonsAreClear of every edge of the cycles with initial offsets (has[k]; offsets in
+ * pushed[k].Offset), once per distinct ribbon (GroupRibbons: the directed edge and both
+ * offsets, which cycles along a shared path share), in parallel blocks with pfor.
+ */
+std::vector<std::vector<unsigned char>> FirstRoundRibbons(const std::vector<const Cycle*>& cycles,
+  const std::vector<unsigned char>& has, const std::vector<CycleFrames>& work,
+  const std::vector<PushedCycle>& pushed, size_t edgeCount, const ParallelFor& pfor)
+{
+  std::vector<std::pair<size_t, size_t>> member;
+  std::vector<size_t> which, distinct;
+  GroupRibbons(has, work, pushed, edgeCount, member, which, distinct);
+  std::vector<unsigned char> clear(distinct.size(), 0);
+  RunBlocks(pfor, static_cast<Id>((distinct.size() + FrameBlock - 1) / FrameBlock),
+    [&](Id begin, Id end)
+    {
+      for (size_t r = static_cast<size_t>(begin) * FrameBlock;
+           r < std::min(distinct.size(), static_cast<size_t>(end) * FrameBlock); ++r)
+      {
+        const auto [k, i] = member[distinct[r]];
+        const std::vector<Id>& cv = cycles[k]->Vertices;
+        const size_t j = (i + 1) % cv.size();
+        clear[r] = RibbonsAreClear(*work[k].Frame[i], cv[i], pushed[k].Offset[i], *work[k].Frame[j],
+          cv[j], pushed[k].Offset[j]);
+      }
+    });
+  std::vector<std::vector<unsigned char>> out(cycles.size());
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    out[k].resize(has[k] ? work[k].Edge.size() : 0);
+  }
+  for (size_t x = 0; x < member.size(); ++x)
+  {
+    out[member[x].first][member[x].second] = clear[which[x]];
+  }
+  return out;
+}
+
 } // namespace
 
 bool LinkingContext::PushOff(const Cycle& cycle, PushedCycle& pushed, std::string& problem,
@@ -1356,96 +1605,16 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   const ParallelFor none;
   const ParallelFor& pfor = parallel ? this->Opt.For : none;
   // The frames of the distinct vertices, in mesh order (their stars are read in turn).
-  std::vector<Id> vertices;
-  for (size_t k = 0; k < count; ++k)
-  {
-    const Cycle& cycle = *cycles[k];
-    const Id c = cycle.Vertices.empty() ? NoId : this->M.VertexComponent[cycle.Vertices[0]];
-    if (c == NoId || !this->Classifiable(c))
-    {
-      problems[k] = c == NoId ? "empty cycle" : this->Problems[c];
-      continue;
-    }
-    eligible[k] = 1;
-    vertices.insert(vertices.end(), cycle.Vertices.begin(), cycle.Vertices.end());
-  }
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  const auto vertexIndex = [&](Id v)
-  {
-    return static_cast<size_t>(
-      std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
-  };
-  // Reused (cleared, not freed) by the next call on this thread: no allocation per star.
-  // A call that starts on this thread while one is running here (a parallel loop's thread
-  // may take up other work while it waits) uses frames of its own.
-  thread_local std::vector<PushFrame> pool;
-  thread_local bool poolBusy = false;
-  std::vector<PushFrame> own;
-  struct Claim
-  {
-    bool& Busy;
-    const bool Owner;
-    explicit Claim(bool& busy)
-      : Busy(busy)
-      , Owner(!busy)
-    {
-      busy = true;
-    }
-    ~Claim()
-    {
-      if (this->Owner)
-      {
-        this->Busy = false;
-      }
-    }
-  } claim(poolBusy);
-  std::vector<PushFrame>& frames = claim.Owner ? pool : own;
-  if (frames.size() < vertices.size())
-  {
-    frames.resize(vertices.size());
-  }
-  PushFrame* frame = frames.data();
+  const std::vector<Id> vertices = DistinctVertices(*this, cycles, eligible, problems);
+  const FramePool pool(vertices.size());
+  const PushFrame* frame = pool.Frames();
   std::vector<unsigned char> fold(vertices.size(), 0);
-  ComputeFrames(this->M, this->Outward, this->Opt.OffsetFraction, vertices, frame, fold, pfor);
-  // A fold refuses the cycle at its first folded vertex; the others need their edges'
-  // clearances: of each distinct directed edge once.
+  ComputeFrames(
+    this->M, this->Outward, this->Opt.OffsetFraction, vertices, pool.Frames(), fold, pfor);
+  // The clearance of each distinct directed edge once.
   std::vector<std::vector<size_t>> at(count);
-  std::vector<std::uint64_t> edges;
-  for (size_t k = 0; k < count; ++k)
-  {
-    if (!eligible[k])
-    {
-      continue;
-    }
-    const Cycle& cycle = *cycles[k];
-    at[k].resize(cycle.Vertices.size());
-    bool folded = false;
-    for (size_t i = 0; i < cycle.Vertices.size() && !folded; ++i)
-    {
-      at[k][i] = vertexIndex(cycle.Vertices[i]);
-      if (fold[at[k][i]])
-      {
-        std::ostringstream why;
-        why << "no direction at vertex " << cycle.Vertices[i]
-            << " points out of all its faces (a fold)";
-        problems[k] = why.str();
-        folded = true;
-      }
-    }
-    if (folded)
-    {
-      eligible[k] = 0;
-      continue;
-    }
-    const size_t n = cycle.Vertices.size();
-    for (size_t i = 0; i < n; ++i)
-    {
-      edges.push_back(EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<std::uint64_t> edges =
+    CycleEdges(cycles, vertices, fold, eligible, problems, at);
   const NearbyTriangles* index = nearby;
   if (index == nullptr && !edges.empty())
   {
@@ -1453,31 +1622,25 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   }
   const std::vector<double> clearance =
     EdgeClearances(this->M, index, edges, vertices, frame, this->Opt.ClearanceFraction, pfor);
-  RunBlocks(pfor, static_cast<Id>(count),
-    [&](Id begin, Id end)
-    {
-      for (Id k = begin; k < end; ++k)
-      {
-        if (!eligible[k])
-        {
-          continue;
-        }
-        const Cycle& cycle = *cycles[k];
-        std::vector<const PushFrame*> frameOf(cycle.Vertices.size());
-        for (size_t i = 0; i < frameOf.size(); ++i)
-        {
-          frameOf[i] = &frame[at[k][i]];
-        }
-        std::vector<double> clear(cycle.Vertices.size());
-        for (size_t i = 0; i < clear.size(); ++i)
-        {
-          const std::uint64_t key =
-            EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % clear.size()]);
-          clear[i] = clearance[std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()];
-        }
-        ok[k] = PushFromFrames(this->Opt, cycle, frameOf, clear, pushed[k], problems[k]);
-      }
-    });
+  // Initial offsets per cycle; the first ribbons once per distinct ribbon; then the
+  // (rare, short) halvings cycle by cycle.
+  std::vector<CycleFrames> work;
+  std::vector<unsigned char> has(count, 0);
+  for (size_t k = 0; k < count; ++k)
+  {
+    work.push_back(
+      eligible[k] ? CycleFrames(*cycles[k], at[k], frame, edges, clearance) : CycleFrames());
+    has[k] = eligible[k] &&
+      InitialOffsets(
+        this->Opt, *cycles[k], work[k].Frame, work[k].Clear, pushed[k].Offset, problems[k]);
+  }
+  const std::vector<std::vector<unsigned char>> clearFirst =
+    FirstRoundRibbons(cycles, has, work, pushed, edges.size(), pfor);
+  for (size_t k = 0; k < count; ++k)
+  {
+    ok[k] = has[k] &&
+      HalveUntilClear(this->Opt, *cycles[k], work[k].Frame, clearFirst[k], pushed[k], problems[k]);
+  }
   return ok;
 }
 

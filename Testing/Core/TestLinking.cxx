@@ -10,8 +10,10 @@
 #include "LoopTestMeshes.h"
 #include "TestChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 using namespace curvaturecycles;
@@ -425,6 +427,87 @@ void TestPushOffSides(Checker& check)
 
 } // namespace
 
+/**
+ * PushOffAll shares frames, clearances and first-round ribbons between the cycles through
+ * them; each result must be bit for bit that of PushOff on the cycle alone, in any
+ * partition of the parallel loops (here: blocks of one, run last to first). Cycles: the
+ * reference cycles of a genus-3 plate (they share tree paths), one of them twice, a detour
+ * of it (sharing its directed edges but not its offsets near the detours), one reversed,
+ * and an empty one (refused).
+ */
+void TestPushOffAllShared(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(GenusPlate(3, true));
+  LinkingOptions options;
+  options.For = [](Id n, const std::function<void(Id, Id)>& body)
+  {
+    for (Id k = n; k-- > 0;)
+    {
+      body(k, k + 1);
+    }
+  };
+  const LinkingContext ctx(m, options);
+  std::vector<Cycle> cycles = ReferenceBasis(m);
+  const size_t basis = cycles.size();
+  cycles.push_back(cycles[0]);
+  // A detour of cycle 0 around one face at each of 8 edges: the same directed edges
+  // elsewhere, parting from it (other offsets) at the ends of each detour.
+  std::vector<Id> detour;
+  const std::vector<Id>& v0 = cycles[0].Vertices;
+  for (size_t i = 0; i < v0.size(); ++i)
+  {
+    detour.push_back(v0[i]);
+    const Id a = v0[i], b = v0[(i + 1) % v0.size()];
+    const Id h0 = m.VertexHalfEdge[a];
+    Id h = h0, x = NoId;
+    do
+    {
+      const Id t = m.Target(h);
+      if (x == NoId && i % (v0.size() / 8 + 1) == 0 && t != b && EdgeBetween(m, t, b) != NoId &&
+        std::find(v0.begin(), v0.end(), t) == v0.end())
+      {
+        x = t;
+      }
+      h = m.RotateCcw(h);
+    } while (h != h0 && h != NoId);
+    if (x != NoId)
+    {
+      detour.push_back(x);
+    }
+  }
+  cycles.push_back(WalkThrough(m, detour));
+  Cycle reversed = cycles[1];
+  std::reverse(reversed.Vertices.begin(), reversed.Vertices.end());
+  std::reverse(reversed.Edges.begin(), reversed.Edges.end());
+  std::rotate(reversed.Edges.begin(), reversed.Edges.begin() + 1, reversed.Edges.end());
+  cycles.push_back(reversed);
+  cycles.emplace_back();
+  std::vector<const Cycle*> list;
+  for (const Cycle& c : cycles)
+  {
+    list.push_back(&c);
+  }
+  std::vector<PushedCycle> pushed;
+  std::vector<std::string> why;
+  const std::vector<unsigned char> ok = ctx.PushOffAll(list, pushed, why);
+  int differ = 0;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    PushedCycle alone;
+    std::string problem;
+    const bool done = ctx.PushOff(cycles[k], alone, problem);
+    differ += done != (ok[k] != 0) || problem != why[k] || alone.Inner != pushed[k].Inner ||
+      alone.Outer != pushed[k].Outer || alone.Offset != pushed[k].Offset;
+  }
+  check(basis == 6 && std::count(ok.begin(), ok.end(), 1) == 9 && !ok.back() &&
+      cycles[basis + 1].Vertices.size() > cycles[0].Vertices.size(),
+    "genus-3 plate: the basis, a repeat, a detour and a reversed cycle pushed off, the empty "
+    "one refused");
+  check(differ == 0,
+    "PushOffAll = PushOff of each cycle alone, bit for bit (" + std::to_string(differ) +
+      " differ)");
+}
+
 int main()
 {
   Checker check;
@@ -436,5 +519,6 @@ int main()
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
   TestPushOffSides(check);
+  TestPushOffAllShared(check);
   return check.Result("TestLinking");
 }
