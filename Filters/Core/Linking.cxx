@@ -478,16 +478,19 @@ LinkingNumbers ComputeLinkingNumbers(const std::vector<std::vector<Vec3>>& inner
 namespace
 {
 
-/** The fan triangles of the real faces around a vertex, with outward unit normals. */
-struct Star
+/** A fan triangle of a real face around a vertex. */
+struct StarTriangle
 {
-  std::vector<std::array<Id, 3>> Ids;
-  std::vector<std::array<Vec3, 3>> Points;
-  std::vector<Vec3> Normal;         ///< unit, outward
-  std::vector<Vec3> Area;           ///< outward, twice the area
-  std::vector<OrientedPlane> Plane; ///< of Points, in their order (the ribbon tests)
-  std::vector<Id> Face;
+  std::array<Id, 3> Ids;
+  std::array<Vec3, 3> Points;
+  Vec3 Normal;         ///< unit, outward
+  Vec3 Area;           ///< outward, twice the area
+  OrientedPlane Plane; ///< of Points, in their order (the ribbon tests)
 };
+
+/** The fan triangles of the real faces around a vertex, with outward unit normals: one
+ * record each (one allocation per star, not one per field). */
+using Star = std::vector<StarTriangle>;
 
 /**
  * The outgoing half-edges of each of `vertices`, ccw from VertexHalfEdge, as CSR (start,
@@ -543,23 +546,13 @@ double GatherStar(
 {
   // Cleared, not freed: the frames of PushOff are reused (thread_local), so after the
   // first cycles no allocation happens here.
-  if (star.Ids.capacity() == 0)
+  if (star.capacity() == 0)
   {
     // A first use: room for a typical star at once (the frames are reused afterwards).
     constexpr size_t Typical = 8;
-    star.Ids.reserve(Typical);
-    star.Points.reserve(Typical);
-    star.Normal.reserve(Typical);
-    star.Area.reserve(Typical);
-    star.Plane.reserve(Typical);
-    star.Face.reserve(Typical);
+    star.reserve(Typical);
   }
-  star.Ids.clear();
-  star.Points.clear();
-  star.Normal.clear();
-  star.Area.clear();
-  star.Plane.clear();
-  star.Face.clear();
+  star.clear();
   double shortest = std::numeric_limits<double>::infinity();
   for (const Id* it = halfEdges; it != halfEdgesEnd; ++it)
   {
@@ -583,12 +576,8 @@ double GatherStar(
         const std::array<Vec3, 3> p{ PointOf(m, ids[0]), PointOf(m, ids[1]), PointOf(m, ids[2]) };
         const Vec3 area = outward * (p[1] - p[0]).cross(p[2] - p[0]);
         const double len = area.norm();
-        star.Ids.push_back(ids);
-        star.Points.push_back(p);
-        star.Area.push_back(area);
-        star.Normal.push_back(len > 0.0 ? Vec3(area / len) : Vec3::Zero());
-        star.Plane.emplace_back(p[0], p[1], p[2]);
-        star.Face.push_back(f);
+        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area,
+          OrientedPlane(p[0], p[1], p[2]) });
       }
     }
   }
@@ -607,17 +596,17 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
   const auto margin = [&](const Vec3& d)
   {
     double k = std::numeric_limits<double>::infinity();
-    for (const Vec3& u : star.Normal)
+    for (const StarTriangle& t : star)
     {
-      k = std::min(k, d.dot(u));
+      k = std::min(k, d.dot(t.Normal));
     }
     return k;
   };
   Vec3 sum = Vec3::Zero(), unitSum = Vec3::Zero();
-  for (size_t t = 0; t < star.Normal.size(); ++t)
+  for (const StarTriangle& t : star)
   {
-    sum += star.Area[t];
-    unitSum += star.Normal[t];
+    sum += t.Area;
+    unitSum += t.Normal;
   }
   for (const Vec3& candidate : { sum, unitSum })
   {
@@ -633,7 +622,7 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
   }
   Vec3 best = Vec3::Zero();
   double bestNorm = std::numeric_limits<double>::infinity();
-  const size_t n = star.Normal.size();
+  const size_t n = star.size();
   for (size_t i = 0; i < n; ++i)
   {
     for (size_t j = i; j < n; ++j)
@@ -641,7 +630,7 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
       for (size_t k = j; k < n; ++k)
       {
         const Vec3 p =
-          ClosestPointOnTriangle(Vec3::Zero(), star.Normal[i], star.Normal[j], star.Normal[k]);
+          ClosestPointOnTriangle(Vec3::Zero(), star[i].Normal, star[j].Normal, star[k].Normal);
         if (p.norm() < bestNorm)
         {
           bestNorm = p.norm();
@@ -787,11 +776,11 @@ bool RibbonIsClear(
   // at a whose other two corners lie strictly on the other side meets the ribbon in a
   // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
   const LineSeparation acrossA(fa.Point, fa.Direction, fb.Point, b2);
-  for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
+  for (size_t t = 0; t < fa.Around.size(); ++t)
   {
     const Star& star = fa.Around;
-    const auto& ids = star.Ids[t];
-    const auto& pt = star.Points[t];
+    const auto& ids = star[t].Ids;
+    const auto& pt = star[t].Points;
     if (!Contains(ids, a))
     {
       if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
@@ -800,7 +789,7 @@ bool RibbonIsClear(
       }
       continue;
     }
-    const Vec3& n = star.Normal[t];
+    const Vec3& n = star[t].Normal;
     if (Contains(ids, b) ||
       (side * n.dot(fb.Point - fa.Point) > tolerance && n.dot(fb.Direction) >= 0.0))
     {
@@ -813,19 +802,19 @@ bool RibbonIsClear(
     {
       continue;
     }
-    if (!(sharedOne(star.Plane[t], fb.Point, b2, p1, t1, t2) ||
+    if (!(sharedOne(star[t].Plane, fb.Point, b2, p1, t1, t2) ||
           !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
-      !(sharedOne(star.Plane[t], b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
+      !(sharedOne(star[t].Plane, b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
     {
       return false;
     }
   }
   const LineSeparation acrossB(fb.Point, fb.Direction, fa.Point, a2);
-  for (size_t t = 0; t < fb.Around.Ids.size(); ++t)
+  for (size_t t = 0; t < fb.Around.size(); ++t)
   {
     const Star& star = fb.Around;
-    const auto& ids = star.Ids[t];
-    const auto& pt = star.Points[t];
+    const auto& ids = star[t].Ids;
+    const auto& pt = star[t].Points;
     if (Contains(ids, a))
     {
       continue; // seen from a
@@ -838,7 +827,7 @@ bool RibbonIsClear(
       }
       continue;
     }
-    const Vec3& n = star.Normal[t];
+    const Vec3& n = star[t].Normal;
     if (side * n.dot(fa.Point - fb.Point) > tolerance && n.dot(fa.Direction) >= 0.0)
     {
       continue;
@@ -849,7 +838,7 @@ bool RibbonIsClear(
     {
       continue;
     }
-    const OrientedPlane& tp = star.Plane[t];
+    const OrientedPlane& tp = star[t].Plane;
     const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
       !TrianglesMeetImproperly(r1, i1, pt, ids);
     if (!clear1 ||
