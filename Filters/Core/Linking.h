@@ -133,10 +133,10 @@ public:
     const NearbyTriangles* nearby = nullptr) const;
 
   /**
-   * PushOff of each of `cycles` (ok[k], pushed[k], problems[k]: the same results), with the
-   * frame of a vertex (star, direction, wanted offset) and the clearance of an edge that
-   * several cycles share computed once; parallel: over vertices, edges and cycles with
-   * Options().For.
+   * PushOff of each of `cycles` (ok[k], pushed[k], problems[k]: the same results, bit for
+   * bit), with the frame of a vertex (star, direction, wanted offset), the clearance of an
+   * edge and the first test of a ribbon (edge and both offsets) that several cycles share
+   * computed once; parallel: over vertices, edges and ribbons with Options().For.
    */
   std::vector<unsigned char> PushOffAll(const std::vector<const Cycle*>& cycles,
     std::vector<PushedCycle>& pushed, std::vector<std::string>& problems,
