@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace curvaturecycles
@@ -95,48 +96,96 @@ public:
       }
       this->Nodes.push_back(std::move(level));
     }
+    // One array, level by level (a node is read without a second indirection).
+    for (const std::vector<Box>& level : this->Nodes)
+    {
+      this->LevelStart.push_back(this->Flat.size());
+      this->LevelSize.push_back(level.size());
+      this->Flat.insert(this->Flat.end(), level.begin(), level.end());
+    }
+    this->Nodes.clear();
   }
 
-  /** Is some segment within margin of the closed triangle abc? */
-  bool NearTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double margin) const
+  /**
+   * A query triangle abc: its box grown by the margin, and (prepared on the first segment
+   * that reaches it) its unit normal and edge normals for the quick rejections.
+   */
+  struct Query
   {
-    if (this->Segments.empty())
+    Vec3 A, B, C, Lo, Hi;
+    Vec3 Normal;
+    std::array<Vec3, 3> EdgeNormal;
+    bool Planar = false, Prepared = false;
+
+    Query(const Vec3& a, const Vec3& b, const Vec3& c, double margin)
+      : A(a)
+      , B(b)
+      , C(c)
+      , Lo(a.cwiseMin(b).cwiseMin(c).array() - margin)
+      , Hi(a.cwiseMax(b).cwiseMax(c).array() + margin)
     {
-      return false;
     }
-    const Vec3 lo = a.cwiseMin(b).cwiseMin(c).array() - margin;
-    const Vec3 hi = a.cwiseMax(b).cwiseMax(c).array() + margin;
-    // Quick rejection: both ends of a segment beyond margin on one side of the plane.
-    Vec3 normal = (b - a).cross(c - a);
-    const double area2 = normal.norm();
-    const bool planar = area2 > 1e-12 * ((b - a).squaredNorm() + (c - a).squaredNorm());
-    // And beyond margin outside one edge's plane (through the edge, across the triangle's
-    // plane; outward normals), with a margin far above rounding so that the exact distance
-    // would agree.
-    std::array<Vec3, 3> edgeNormal;
-    const double slab = 1.000001 * margin;
-    if (planar)
+
+    void Prepare()
     {
-      normal /= area2;
-      edgeNormal = { (b - a).cross(normal).normalized(), (c - b).cross(normal).normalized(),
-        (a - c).cross(normal).normalized() };
+      this->Prepared = true;
+      this->Normal = (this->B - this->A).cross(this->C - this->A);
+      const double area2 = this->Normal.norm();
+      this->Planar =
+        area2 > 1e-12 * ((this->B - this->A).squaredNorm() + (this->C - this->A).squaredNorm());
+      if (this->Planar)
+      {
+        this->Normal /= area2;
+        this->EdgeNormal = { (this->B - this->A).cross(this->Normal).normalized(),
+          (this->C - this->B).cross(this->Normal).normalized(),
+          (this->A - this->C).cross(this->Normal).normalized() };
+      }
     }
-    const std::array<const Vec3*, 3> edgeStart{ &a, &b, &c };
-    // Depth-first: at most one pending sibling per level, so the stack stays shallow.
-    std::array<std::pair<int, size_t>, 2 * MaximumLevels> stack;
+  };
+
+  /**
+   * The first of the query triangles [0, count) that some segment comes within margin of
+   * (count if none), in one traversal with the box of them all. A segment is tested
+   * against a triangle exactly (SegmentTriangleDistance) unless its box misses the
+   * triangle's, both its ends lie beyond margin on one side of the triangle's plane, or
+   * beyond 1.000001 margin outside one edge's plane (through the edge, across the
+   * triangle's plane, outward): a margin far above rounding, so the exact distance would
+   * agree.
+   */
+  size_t FirstNear(Query* queries, size_t count, double margin) const
+  {
+    if (this->Segments.empty() || count == 0)
+    {
+      return count;
+    }
+    Vec3 lo = queries[0].Lo, hi = queries[0].Hi;
+    for (size_t t = 1; t < count; ++t)
+    {
+      lo = lo.cwiseMin(queries[t].Lo);
+      hi = hi.cwiseMax(queries[t].Hi);
+    }
+    size_t first = count;
+    // Depth-first: at most one pending sibling per level, so the stack stays shallow. (A
+    // struct without initializers: the stack is not zeroed on every query, as an array of
+    // std::pair would be.)
+    struct Pending
+    {
+      size_t Level, Index;
+    };
+    std::array<Pending, 2 * MaximumLevels> stack;
     size_t top = 0;
-    stack[top++] = { static_cast<int>(this->Nodes.size()) - 1, 0 };
-    while (top > 0)
+    stack[top++] = { this->LevelStart.size() - 1, 0 };
+    while (top > 0 && first > 0)
     {
       const auto [level, i] = stack[--top];
-      if (this->Nodes[level][i].Disjoint(lo, hi))
+      if (this->Flat[this->LevelStart[level] + i].Disjoint(lo, hi))
       {
         continue;
       }
       if (level > 0)
       {
         stack[top++] = { level - 1, 2 * i };
-        if (2 * i + 1 < this->Nodes[level - 1].size())
+        if (2 * i + 1 < this->LevelSize[level - 1])
         {
           stack[top++] = { level - 1, 2 * i + 1 };
         }
@@ -149,31 +198,17 @@ public:
         {
           continue;
         }
-        if (planar)
+        for (size_t t = 0; t < first; ++t)
         {
-          const double dp = normal.dot(g.P - a), dq = normal.dot(g.Q - a);
-          if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+          if (SegmentNear(g, queries[t], margin))
           {
-            continue;
+            first = t;
+            break;
           }
-          bool outside = false;
-          for (int k = 0; k < 3 && !outside; ++k)
-          {
-            outside = edgeNormal[k].dot(g.P - *edgeStart[k]) > slab &&
-              edgeNormal[k].dot(g.Q - *edgeStart[k]) > slab;
-          }
-          if (outside)
-          {
-            continue;
-          }
-        }
-        if (SegmentTriangleDistance(g.P, g.Q, a, b, c) <= margin)
-        {
-          return true;
         }
       }
     }
-    return false;
+    return first;
   }
 
 private:
@@ -182,6 +217,37 @@ private:
     Vec3 P, Q;
     Box Bounds;
   };
+
+  static bool SegmentNear(const Segment& g, Query& q, double margin)
+  {
+    if (g.Bounds.Disjoint(q.Lo, q.Hi))
+    {
+      return false;
+    }
+    if (!q.Prepared)
+    {
+      q.Prepare();
+    }
+    if (q.Planar)
+    {
+      const double dp = q.Normal.dot(g.P - q.A), dq = q.Normal.dot(g.Q - q.A);
+      if ((dp > margin && dq > margin) || (dp < -margin && dq < -margin))
+      {
+        return false;
+      }
+      const double slab = 1.000001 * margin;
+      const std::array<const Vec3*, 3> edgeStart{ &q.A, &q.B, &q.C };
+      for (int k = 0; k < 3; ++k)
+      {
+        if (q.EdgeNormal[k].dot(g.P - *edgeStart[k]) > slab &&
+          q.EdgeNormal[k].dot(g.Q - *edgeStart[k]) > slab)
+        {
+          return false;
+        }
+      }
+    }
+    return SegmentTriangleDistance(g.P, g.Q, q.A, q.B, q.C) <= margin;
+  }
 
   /**
    * Drops repeated segments (the same two end points in the same order: the exact distance
@@ -222,14 +288,66 @@ private:
   /** Levels of a tree over 2^62 segments: more than memory holds. */
   static constexpr size_t MaximumLevels = 64;
   std::vector<Segment> Segments;
-  std::vector<std::vector<Box>> Nodes; ///< per level, level 0 = leaves
+  std::vector<std::vector<Box>> Nodes; ///< per level, level 0 = leaves (while building)
+  std::vector<Box> Flat;               ///< the nodes, level 0 first
+  std::vector<size_t> LevelStart, LevelSize;
 };
 
+/** Fan triangles tried at most at once by a run of ShortenScan (doubling from 1). */
+constexpr size_t MaximumFan = 64;
+
 /**
- * Vertex removal along a closed polygon: a stack scan drops b of a run a b c whenever the
- * triangle abc is clear of the obstacles (each drop is a homotopy across that triangle). A
- * scan never drops its first or last vertex, so scans start at rotated positions until two
- * in a row drop nothing. At least 3 vertices stay.
+ * One scan of Shorten over points (a closed polygon read as a path from points[0] to its
+ * last vertex, both kept): from each kept vertex p_i (the anchor) the run p_{i+1}, p_{i+2},
+ * ... is dropped for as long as each fan triangle p_i p_k p_{k+1} is clear of the obstacles
+ * and its chord p_i p_{k+1} at most sqrt(longest): dropping p_k across that triangle is a
+ * homotopy in their complement, given that p_{i+1} .. p_{k-1} are gone. The first p_k that
+ * cannot go is kept and becomes the next anchor. The triangles are tested in blocks of
+ * doubling size (one tree traversal per block), so a long run costs few traversals. At
+ * least 3 vertices stay.
+ */
+std::vector<Vec3> ShortenScan(const std::vector<Vec3>& points, const SegmentTree& obstacles,
+  double margin, double longest, std::vector<SegmentTree::Query>& fan)
+{
+  const size_t n = points.size();
+  std::vector<Vec3> kept{ points[0] };
+  kept.reserve(n);
+  size_t anchor = 0, k = 1, block = 1;
+  while (k + 1 < n)
+  {
+    // Vertices now: kept, then points k .. n-1; each drop removes one.
+    const size_t allowed = kept.size() + (n - k) - 3;
+    const size_t most = std::min({ block, n - 1 - k, allowed });
+    fan.clear();
+    while (
+      fan.size() < most && (points[k + fan.size() + 1] - points[anchor]).squaredNorm() <= longest)
+    {
+      fan.emplace_back(points[anchor], points[k + fan.size()], points[k + fan.size() + 1], margin);
+    }
+    const size_t clear = obstacles.FirstNear(fan.data(), fan.size(), margin);
+    k += clear;
+    if (clear == most && clear == block && k + 1 < n)
+    {
+      block = std::min(2 * block, MaximumFan); // the whole block went: try a longer one
+      continue;
+    }
+    if (clear == allowed)
+    {
+      break; // no vertex may go any more
+    }
+    // p_k stays (its triangle meets an obstacle or its chord is too long): the next anchor.
+    kept.push_back(points[k]);
+    anchor = k++;
+    block = 1;
+  }
+  kept.insert(kept.end(), points.begin() + k, points.end());
+  return kept;
+}
+
+/**
+ * Vertex removal along a closed polygon by ShortenScan (each drop a homotopy across a
+ * triangle clear of the obstacles). A scan never drops its first or last vertex, so scans
+ * start at rotated positions until two in a row drop nothing. At least 3 vertices stay.
  */
 std::vector<Vec3> Shorten(std::vector<Vec3> points, const SegmentTree& obstacles, double margin)
 {
@@ -246,23 +364,13 @@ std::vector<Vec3> Shorten(std::vector<Vec3> points, const SegmentTree& obstacles
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     longest = 64.0 * 64.0 * lengths[lengths.size() / 2];
   }
+  std::vector<SegmentTree::Query> fan;
+  fan.reserve(MaximumFan);
   int quiet = 0;
   while (points.size() > 3 && quiet < 2)
   {
     const size_t n = points.size();
-    std::vector<Vec3> kept;
-    kept.reserve(n);
-    for (size_t k = 0; k < n; ++k)
-    {
-      kept.push_back(points[k]);
-      const size_t remaining = n - k - 1;
-      while (kept.size() >= 3 && kept.size() + remaining > 3 &&
-        (kept.back() - kept[kept.size() - 3]).squaredNorm() <= longest &&
-        !obstacles.NearTriangle(kept[kept.size() - 3], kept[kept.size() - 2], kept.back(), margin))
-      {
-        kept.erase(kept.end() - 2);
-      }
-    }
+    std::vector<Vec3> kept = ShortenScan(points, obstacles, margin, longest, fan);
     quiet = kept.size() < n ? 0 : quiet + 1;
     points = std::move(kept);
     std::rotate(points.begin(), points.begin() + points.size() / 2, points.end());
@@ -370,16 +478,19 @@ LinkingNumbers ComputeLinkingNumbers(const std::vector<std::vector<Vec3>>& inner
 namespace
 {
 
-/** The fan triangles of the real faces around a vertex, with outward unit normals. */
-struct Star
+/** A fan triangle of a real face around a vertex. */
+struct StarTriangle
 {
-  std::vector<std::array<Id, 3>> Ids;
-  std::vector<std::array<Vec3, 3>> Points;
-  std::vector<Vec3> Normal;         ///< unit, outward
-  std::vector<Vec3> Area;           ///< outward, twice the area
-  std::vector<OrientedPlane> Plane; ///< of Points, in their order (the ribbon tests)
-  std::vector<Id> Face;
+  std::array<Id, 3> Ids;
+  std::array<Vec3, 3> Points;
+  Vec3 Normal;         ///< unit, outward
+  Vec3 Area;           ///< outward, twice the area
+  OrientedPlane Plane; ///< of Points, in their order (the ribbon tests)
 };
+
+/** The fan triangles of the real faces around a vertex, with outward unit normals: one
+ * record each (one allocation per star, not one per field). */
+using Star = std::vector<StarTriangle>;
 
 /**
  * The outgoing half-edges of each of `vertices`, ccw from VertexHalfEdge, as CSR (start,
@@ -435,23 +546,13 @@ double GatherStar(
 {
   // Cleared, not freed: the frames of PushOff are reused (thread_local), so after the
   // first cycles no allocation happens here.
-  if (star.Ids.capacity() == 0)
+  if (star.capacity() == 0)
   {
     // A first use: room for a typical star at once (the frames are reused afterwards).
     constexpr size_t Typical = 8;
-    star.Ids.reserve(Typical);
-    star.Points.reserve(Typical);
-    star.Normal.reserve(Typical);
-    star.Area.reserve(Typical);
-    star.Plane.reserve(Typical);
-    star.Face.reserve(Typical);
+    star.reserve(Typical);
   }
-  star.Ids.clear();
-  star.Points.clear();
-  star.Normal.clear();
-  star.Area.clear();
-  star.Plane.clear();
-  star.Face.clear();
+  star.clear();
   double shortest = std::numeric_limits<double>::infinity();
   for (const Id* it = halfEdges; it != halfEdgesEnd; ++it)
   {
@@ -475,12 +576,8 @@ double GatherStar(
         const std::array<Vec3, 3> p{ PointOf(m, ids[0]), PointOf(m, ids[1]), PointOf(m, ids[2]) };
         const Vec3 area = outward * (p[1] - p[0]).cross(p[2] - p[0]);
         const double len = area.norm();
-        star.Ids.push_back(ids);
-        star.Points.push_back(p);
-        star.Area.push_back(area);
-        star.Normal.push_back(len > 0.0 ? Vec3(area / len) : Vec3::Zero());
-        star.Plane.emplace_back(p[0], p[1], p[2]);
-        star.Face.push_back(f);
+        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area,
+          OrientedPlane(p[0], p[1], p[2]) });
       }
     }
   }
@@ -499,17 +596,17 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
   const auto margin = [&](const Vec3& d)
   {
     double k = std::numeric_limits<double>::infinity();
-    for (const Vec3& u : star.Normal)
+    for (const StarTriangle& t : star)
     {
-      k = std::min(k, d.dot(u));
+      k = std::min(k, d.dot(t.Normal));
     }
     return k;
   };
   Vec3 sum = Vec3::Zero(), unitSum = Vec3::Zero();
-  for (size_t t = 0; t < star.Normal.size(); ++t)
+  for (const StarTriangle& t : star)
   {
-    sum += star.Area[t];
-    unitSum += star.Normal[t];
+    sum += t.Area;
+    unitSum += t.Normal;
   }
   for (const Vec3& candidate : { sum, unitSum })
   {
@@ -525,7 +622,7 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
   }
   Vec3 best = Vec3::Zero();
   double bestNorm = std::numeric_limits<double>::infinity();
-  const size_t n = star.Normal.size();
+  const size_t n = star.size();
   for (size_t i = 0; i < n; ++i)
   {
     for (size_t j = i; j < n; ++j)
@@ -533,7 +630,7 @@ bool PushDirection(const Star& star, Vec3& direction, double& kappa)
       for (size_t k = j; k < n; ++k)
       {
         const Vec3 p =
-          ClosestPointOnTriangle(Vec3::Zero(), star.Normal[i], star.Normal[j], star.Normal[k]);
+          ClosestPointOnTriangle(Vec3::Zero(), star[i].Normal, star[j].Normal, star[k].Normal);
         if (p.norm() < bestNorm)
         {
           bestNorm = p.norm();
@@ -595,26 +692,50 @@ bool StrictlyOnSide(const Vec3& x, const Vec3& normal, double sign)
  * Is there a plane through the line o + t d (d a unit vector) with x1 and x2 strictly on
  * one side and y1 and y2 strictly on the other? Tried: the normal towards x1 made
  * orthogonal to d, then the difference of the unit directions of the x's and the y's
- * (both orthogonal to d). false says only that neither plane separates them.
+ * (both orthogonal to d). false says only that neither plane separates them. The line and
+ * the x's are one ribbon's, the y's those of each triangle around its end: what depends on
+ * the ribbon alone is computed once (the same operations in the same order as for each
+ * triangle, so the same bits).
  */
-bool SeparatedAcrossLine(
-  const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2, const Vec3& y1, const Vec3& y2)
+class LineSeparation
 {
-  const Vec3 rx1 = x1 - o, rx2 = x2 - o, ry1 = y1 - o, ry2 = y2 - o;
-  const auto flat = [&](const Vec3& r)
+public:
+  LineSeparation(const Vec3& o, const Vec3& d, const Vec3& x1, const Vec3& x2)
+    : O(o)
+    , D(d)
+    , Rx1(x1 - o)
+    , Rx2(x2 - o)
+    , Fx1(Flat(Rx1))
+    , Fx2(Flat(Rx2))
+    , XsOnFirst(StrictlyOnSide(Rx1, Fx1, 1.0) && StrictlyOnSide(Rx2, Fx1, 1.0))
   {
-    const Vec3 f = r - r.dot(d) * d;
+  }
+
+  bool Separates(const Vec3& y1, const Vec3& y2) const
+  {
+    const Vec3 ry1 = y1 - this->O, ry2 = y2 - this->O;
+    if (this->XsOnFirst && StrictlyOnSide(ry1, this->Fx1, -1.0) &&
+      StrictlyOnSide(ry2, this->Fx1, -1.0))
+    {
+      return true;
+    }
+    const Vec3 m = Vec3(this->Fx1 + this->Fx2 - Flat(ry1) - Flat(ry2));
+    return StrictlyOnSide(this->Rx1, m, 1.0) && StrictlyOnSide(this->Rx2, m, 1.0) &&
+      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
+  }
+
+private:
+  /** r made orthogonal to d, unit (zero if parallel). */
+  Vec3 Flat(const Vec3& r) const
+  {
+    const Vec3 f = r - r.dot(this->D) * this->D;
     const double n = f.norm();
     return n > 0.0 ? Vec3(f / n) : Vec3::Zero();
-  };
-  const auto separates = [&](const Vec3& m)
-  {
-    return StrictlyOnSide(rx1, m, 1.0) && StrictlyOnSide(rx2, m, 1.0) &&
-      StrictlyOnSide(ry1, m, -1.0) && StrictlyOnSide(ry2, m, -1.0);
-  };
-  const Vec3 fx1 = flat(rx1);
-  return separates(fx1) || separates(Vec3(fx1 + flat(rx2) - flat(ry1) - flat(ry2)));
-}
+  }
+
+  Vec3 O, D, Rx1, Rx2, Fx1, Fx2;
+  bool XsOnFirst;
+};
 
 /**
  * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
@@ -654,11 +775,12 @@ bool RibbonIsClear(
   // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
   // at a whose other two corners lie strictly on the other side meets the ribbon in a
   // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
-  for (size_t t = 0; t < fa.Around.Ids.size(); ++t)
+  const LineSeparation acrossA(fa.Point, fa.Direction, fb.Point, b2);
+  for (size_t t = 0; t < fa.Around.size(); ++t)
   {
     const Star& star = fa.Around;
-    const auto& ids = star.Ids[t];
-    const auto& pt = star.Points[t];
+    const auto& ids = star[t].Ids;
+    const auto& pt = star[t].Points;
     if (!Contains(ids, a))
     {
       if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
@@ -667,7 +789,7 @@ bool RibbonIsClear(
       }
       continue;
     }
-    const Vec3& n = star.Normal[t];
+    const Vec3& n = star[t].Normal;
     if (Contains(ids, b) ||
       (side * n.dot(fb.Point - fa.Point) > tolerance && n.dot(fb.Direction) >= 0.0))
     {
@@ -676,22 +798,23 @@ bool RibbonIsClear(
     // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
     const int j = at(ids, a);
     const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
-    if (SeparatedAcrossLine(fa.Point, fa.Direction, fb.Point, b2, t1, t2))
+    if (acrossA.Separates(t1, t2))
     {
       continue;
     }
-    if (!(sharedOne(star.Plane[t], fb.Point, b2, p1, t1, t2) ||
+    if (!(sharedOne(star[t].Plane, fb.Point, b2, p1, t1, t2) ||
           !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
-      !(sharedOne(star.Plane[t], b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
+      !(sharedOne(star[t].Plane, b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
     {
       return false;
     }
   }
-  for (size_t t = 0; t < fb.Around.Ids.size(); ++t)
+  const LineSeparation acrossB(fb.Point, fb.Direction, fa.Point, a2);
+  for (size_t t = 0; t < fb.Around.size(); ++t)
   {
     const Star& star = fb.Around;
-    const auto& ids = star.Ids[t];
-    const auto& pt = star.Points[t];
+    const auto& ids = star[t].Ids;
+    const auto& pt = star[t].Points;
     if (Contains(ids, a))
     {
       continue; // seen from a
@@ -704,18 +827,18 @@ bool RibbonIsClear(
       }
       continue;
     }
-    const Vec3& n = star.Normal[t];
+    const Vec3& n = star[t].Normal;
     if (side * n.dot(fa.Point - fb.Point) > tolerance && n.dot(fa.Direction) >= 0.0)
     {
       continue;
     }
     // T shares b alone with r1 (a, b, b2) and nothing with r2.
     const int j = at(ids, b);
-    if (SeparatedAcrossLine(fb.Point, fb.Direction, fa.Point, a2, pt[(j + 1) % 3], pt[(j + 2) % 3]))
+    if (acrossB.Separates(pt[(j + 1) % 3], pt[(j + 2) % 3]))
     {
       continue;
     }
-    const OrientedPlane& tp = star.Plane[t];
+    const OrientedPlane& tp = star[t].Plane;
     const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
       !TrianglesMeetImproperly(r1, i1, pt, ids);
     if (!clear1 ||
@@ -1167,31 +1290,50 @@ void RunBlocks(const ParallelFor& pfor, Id n, const std::function<void(Id, Id)>&
   }
 }
 
-/** The offsets of a cycle from its vertices' frames and its edges' clearances, halved at
- * the ends of ribbons that meet a face (PushOff). */
-bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
+/** Both ribbons of edge ab, outer then inner, clear of the faces around a and b? */
+bool RibbonsAreClear(const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db)
+{
+  return RibbonIsClear(fa, a, da, fb, b, db, 1.0) && RibbonIsClear(fa, a, da, fb, b, db, -1.0);
+}
+
+/** The first offsets of a cycle: delta_i = min(want_i, ClearanceFraction * the smaller
+ * clearance of its two edges); false (and why) when an edge touches a face. */
+bool InitialOffsets(const LinkingOptions& options, const Cycle& cycle,
   const std::vector<const PushFrame*>& frame, const std::vector<double>& clearance,
-  PushedCycle& pushed, std::string& problem)
+  std::vector<double>& offset, std::string& problem)
 {
   const Id n = static_cast<Id>(cycle.Vertices.size());
-  std::ostringstream why;
   for (Id i = 0; i < n; ++i)
   {
     if (clearance[i] <= 0.0)
     {
+      std::ostringstream why;
       why << "edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
           << " touches a face that is not adjacent to it";
       problem = why.str();
       return false;
     }
   }
-  pushed.Offset.resize(n);
+  offset.resize(n);
   for (Id i = 0; i < n; ++i)
   {
-    pushed.Offset[i] = std::min(frame[i]->Want,
+    offset[i] = std::min(frame[i]->Want,
       options.ClearanceFraction * std::min(clearance[i], clearance[(i + n - 1) % n]));
   }
-  // Ribbons on both sides; halve the offsets at both ends of one that meets a face.
+  return true;
+}
+
+/**
+ * From the initial offsets in pushed.Offset: halves the offsets at both ends of every edge
+ * whose ribbons meet a face, until none does (PushOff), then places the push-offs.
+ * clearFirst[i]: RibbonsAreClear of edge i at the initial offsets (the caller computes it
+ * once per distinct ribbon).
+ */
+bool HalveUntilClear(const LinkingOptions& options, const Cycle& cycle,
+  const std::vector<const PushFrame*>& frame, const std::vector<unsigned char>& clearFirst,
+  PushedCycle& pushed, std::string& problem)
+{
+  const Id n = static_cast<Id>(cycle.Vertices.size());
   std::vector<unsigned char> pending(n, 1);
   for (int round = 0;; ++round)
   {
@@ -1201,10 +1343,9 @@ bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
     {
       const Id j = (i + 1) % n;
       if (pending[i] &&
-        (!RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
-           cycle.Vertices[j], pushed.Offset[j], 1.0) ||
-          !RibbonIsClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
-            cycle.Vertices[j], pushed.Offset[j], -1.0)))
+        (round == 0 ? !clearFirst[i]
+                    : !RibbonsAreClear(*frame[i], cycle.Vertices[i], pushed.Offset[i], *frame[j],
+                        cycle.Vertices[j], pushed.Offset[j])))
       {
         bad[i] = 1;
         any = true;
@@ -1217,6 +1358,7 @@ bool PushFromFrames(const LinkingOptions& options, const Cycle& cycle,
     if (round >= options.MaximumOffsetHalvings)
     {
       const Id i = static_cast<Id>(std::find(bad.begin(), bad.end(), 1) - bad.begin());
+      std::ostringstream why;
       why << "the push-off of edge " << cycle.Vertices[i] << "-" << cycle.Vertices[(i + 1) % n]
           << " meets the faces around it even at 1/" << (1 << round) << " of its offset";
       problem = why.str();
@@ -1287,7 +1429,8 @@ std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* 
   double clearanceFraction, const ParallelFor& pfor)
 {
   std::vector<double> clearance(edges.size());
-  const auto frameOf = [&](Id v)
+  // A reference: a PushFrame copy would copy its star's six vectors.
+  const auto frameOf = [&](Id v) -> const PushFrame&
   { return frame[std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()]; };
   const Id blocks = static_cast<Id>((edges.size() + FrameBlock - 1) / FrameBlock);
   RunBlocks(pfor, blocks,
@@ -1301,6 +1444,235 @@ std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* 
       }
     });
   return clearance;
+}
+
+/**
+ * Frames reused (cleared, not freed) by the next PushOffAll on this thread: no allocation
+ * per star. A call that starts on this thread while one is running here (a parallel loop's
+ * thread may take up other work while it waits) uses frames of its own.
+ */
+class FramePool
+{
+public:
+  explicit FramePool(size_t count)
+    : Owner(!Busy())
+  {
+    Busy() = true;
+    std::vector<PushFrame>& frames = this->Owner ? Shared() : this->Own;
+    if (frames.size() < count)
+    {
+      frames.resize(count);
+    }
+    this->Data = frames.data();
+  }
+  ~FramePool()
+  {
+    if (this->Owner)
+    {
+      Busy() = false;
+    }
+  }
+  FramePool(const FramePool&) = delete;
+  FramePool& operator=(const FramePool&) = delete;
+
+  PushFrame* Frames() const { return this->Data; }
+
+private:
+  static bool& Busy()
+  {
+    thread_local bool busy = false;
+    return busy;
+  }
+  static std::vector<PushFrame>& Shared()
+  {
+    thread_local std::vector<PushFrame> pool;
+    return pool;
+  }
+
+  const bool Owner;
+  std::vector<PushFrame> Own;
+  PushFrame* Data = nullptr;
+};
+
+/** The sorted distinct vertices of the cycles that can be pushed off (eligible[k] = 1); the
+ * others (empty, or on a component that cannot be classified) get their problem. */
+std::vector<Id> DistinctVertices(const LinkingContext& context,
+  const std::vector<const Cycle*>& cycles, std::vector<unsigned char>& eligible,
+  std::vector<std::string>& problems)
+{
+  std::vector<Id> vertices;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    const Cycle& cycle = *cycles[k];
+    const Id c = cycle.Vertices.empty() ? NoId : context.Mesh().VertexComponent[cycle.Vertices[0]];
+    if (c == NoId || !context.Classifiable(c))
+    {
+      problems[k] = c == NoId ? "empty cycle" : context.Problem(c);
+      continue;
+    }
+    eligible[k] = 1;
+    vertices.insert(vertices.end(), cycle.Vertices.begin(), cycle.Vertices.end());
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
+}
+
+/**
+ * Per eligible cycle, the index in `vertices` of each of its vertices (at[k]); a cycle
+ * through a fold is refused at its first folded vertex (eligible[k] = 0, problems[k]).
+ * Returns the sorted distinct directed edges (EdgeKey) of the others.
+ */
+std::vector<std::uint64_t> CycleEdges(const std::vector<const Cycle*>& cycles,
+  const std::vector<Id>& vertices, const std::vector<unsigned char>& fold,
+  std::vector<unsigned char>& eligible, std::vector<std::string>& problems,
+  std::vector<std::vector<size_t>>& at)
+{
+  std::vector<std::uint64_t> edges;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    if (!eligible[k])
+    {
+      continue;
+    }
+    const std::vector<Id>& cv = cycles[k]->Vertices;
+    const size_t n = cv.size();
+    at[k].resize(n);
+    for (size_t i = 0; i < n && eligible[k]; ++i)
+    {
+      at[k][i] = static_cast<size_t>(
+        std::lower_bound(vertices.begin(), vertices.end(), cv[i]) - vertices.begin());
+      if (fold[at[k][i]])
+      {
+        std::ostringstream why;
+        why << "no direction at vertex " << cv[i] << " points out of all its faces (a fold)";
+        problems[k] = why.str();
+        eligible[k] = 0;
+      }
+    }
+    for (size_t i = 0; i < n && eligible[k]; ++i)
+    {
+      edges.push_back(EdgeKey(cv[i], cv[(i + 1) % n]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
+ * looked up in the shared ones. */
+struct CycleFrames
+{
+  std::vector<const PushFrame*> Frame;
+  std::vector<size_t> Edge;
+  std::vector<double> Clear;
+
+  CycleFrames() = default;
+  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
+    const std::vector<std::uint64_t>& edges, const std::vector<double>& clearance)
+  {
+    const size_t n = cycle.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Frame.push_back(&frame[at[i]]);
+      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
+      this->Edge.push_back(
+        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
+      this->Clear.push_back(clearance[this->Edge.back()]);
+    }
+  }
+};
+
+/** The ribbons of the cycles with initial offsets (has[k]) as (cycle, position), grouped
+ * by edge (a counting sort), and which[x]: the first of member x's group with its offsets
+ * (by value: positive, so equal values are equal bits), numbered in order of appearance;
+ * distinct: those first ones. */
+void GroupRibbons(const std::vector<unsigned char>& has, const std::vector<CycleFrames>& work,
+  const std::vector<PushedCycle>& pushed, size_t edgeCount,
+  std::vector<std::pair<size_t, size_t>>& member, std::vector<size_t>& which,
+  std::vector<size_t>& distinct)
+{
+  const size_t cycles = has.size();
+  std::vector<size_t> start(edgeCount + 1, 0);
+  for (size_t k = 0; k < cycles; ++k)
+  {
+    for (size_t i = 0; has[k] && i < work[k].Edge.size(); ++i)
+    {
+      ++start[work[k].Edge[i] + 1];
+    }
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  member.resize(start.back());
+  std::vector<size_t> fill(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < cycles; ++k)
+  {
+    for (size_t i = 0; has[k] && i < work[k].Edge.size(); ++i)
+    {
+      member[fill[work[k].Edge[i]]++] = { k, i };
+    }
+  }
+  // Within an edge's group, a ribbon with the offsets of an earlier one is that one.
+  const auto offsets = [&](const std::pair<size_t, size_t>& m)
+  {
+    const std::vector<double>& o = pushed[m.first].Offset;
+    return std::make_pair(o[m.second], o[(m.second + 1) % o.size()]);
+  };
+  which.resize(member.size());
+  for (size_t e = 0; e < edgeCount; ++e)
+  {
+    for (size_t x = start[e]; x < start[e + 1]; ++x)
+    {
+      size_t y = start[e];
+      while (y < x && offsets(member[y]) != offsets(member[x]))
+      {
+        ++y;
+      }
+      which[x] = y < x ? which[y] : distinct.size();
+      if (y == x)
+      {
+        distinct.push_back(x);
+      }
+    }
+  }
+}
+
+/**
+ * RibbonsAreClear of every edge of the cycles with initial offsets (has[k]; offsets in
+ * pushed[k].Offset), once per distinct ribbon (GroupRibbons: the directed edge and both
+ * offsets, which cycles along a shared path share), in parallel blocks with pfor.
+ */
+std::vector<std::vector<unsigned char>> FirstRoundRibbons(const std::vector<const Cycle*>& cycles,
+  const std::vector<unsigned char>& has, const std::vector<CycleFrames>& work,
+  const std::vector<PushedCycle>& pushed, size_t edgeCount, const ParallelFor& pfor)
+{
+  std::vector<std::pair<size_t, size_t>> member;
+  std::vector<size_t> which, distinct;
+  GroupRibbons(has, work, pushed, edgeCount, member, which, distinct);
+  std::vector<unsigned char> clear(distinct.size(), 0);
+  RunBlocks(pfor, static_cast<Id>((distinct.size() + FrameBlock - 1) / FrameBlock),
+    [&](Id begin, Id end)
+    {
+      for (size_t r = static_cast<size_t>(begin) * FrameBlock;
+           r < std::min(distinct.size(), static_cast<size_t>(end) * FrameBlock); ++r)
+      {
+        const auto [k, i] = member[distinct[r]];
+        const std::vector<Id>& cv = cycles[k]->Vertices;
+        const size_t j = (i + 1) % cv.size();
+        clear[r] = RibbonsAreClear(*work[k].Frame[i], cv[i], pushed[k].Offset[i], *work[k].Frame[j],
+          cv[j], pushed[k].Offset[j]);
+      }
+    });
+  std::vector<std::vector<unsigned char>> out(cycles.size());
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    out[k].resize(has[k] ? work[k].Edge.size() : 0);
+  }
+  for (size_t x = 0; x < member.size(); ++x)
+  {
+    out[member[x].first][member[x].second] = clear[which[x]];
+  }
+  return out;
 }
 
 } // namespace
@@ -1327,96 +1699,16 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   const ParallelFor none;
   const ParallelFor& pfor = parallel ? this->Opt.For : none;
   // The frames of the distinct vertices, in mesh order (their stars are read in turn).
-  std::vector<Id> vertices;
-  for (size_t k = 0; k < count; ++k)
-  {
-    const Cycle& cycle = *cycles[k];
-    const Id c = cycle.Vertices.empty() ? NoId : this->M.VertexComponent[cycle.Vertices[0]];
-    if (c == NoId || !this->Classifiable(c))
-    {
-      problems[k] = c == NoId ? "empty cycle" : this->Problems[c];
-      continue;
-    }
-    eligible[k] = 1;
-    vertices.insert(vertices.end(), cycle.Vertices.begin(), cycle.Vertices.end());
-  }
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  const auto vertexIndex = [&](Id v)
-  {
-    return static_cast<size_t>(
-      std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
-  };
-  // Reused (cleared, not freed) by the next call on this thread: no allocation per star.
-  // A call that starts on this thread while one is running here (a parallel loop's thread
-  // may take up other work while it waits) uses frames of its own.
-  thread_local std::vector<PushFrame> pool;
-  thread_local bool poolBusy = false;
-  std::vector<PushFrame> own;
-  struct Claim
-  {
-    bool& Busy;
-    const bool Owner;
-    explicit Claim(bool& busy)
-      : Busy(busy)
-      , Owner(!busy)
-    {
-      busy = true;
-    }
-    ~Claim()
-    {
-      if (this->Owner)
-      {
-        this->Busy = false;
-      }
-    }
-  } claim(poolBusy);
-  std::vector<PushFrame>& frames = claim.Owner ? pool : own;
-  if (frames.size() < vertices.size())
-  {
-    frames.resize(vertices.size());
-  }
-  PushFrame* frame = frames.data();
+  const std::vector<Id> vertices = DistinctVertices(*this, cycles, eligible, problems);
+  const FramePool pool(vertices.size());
+  const PushFrame* frame = pool.Frames();
   std::vector<unsigned char> fold(vertices.size(), 0);
-  ComputeFrames(this->M, this->Outward, this->Opt.OffsetFraction, vertices, frame, fold, pfor);
-  // A fold refuses the cycle at its first folded vertex; the others need their edges'
-  // clearances: of each distinct directed edge once.
+  ComputeFrames(
+    this->M, this->Outward, this->Opt.OffsetFraction, vertices, pool.Frames(), fold, pfor);
+  // The clearance of each distinct directed edge once.
   std::vector<std::vector<size_t>> at(count);
-  std::vector<std::uint64_t> edges;
-  for (size_t k = 0; k < count; ++k)
-  {
-    if (!eligible[k])
-    {
-      continue;
-    }
-    const Cycle& cycle = *cycles[k];
-    at[k].resize(cycle.Vertices.size());
-    bool folded = false;
-    for (size_t i = 0; i < cycle.Vertices.size() && !folded; ++i)
-    {
-      at[k][i] = vertexIndex(cycle.Vertices[i]);
-      if (fold[at[k][i]])
-      {
-        std::ostringstream why;
-        why << "no direction at vertex " << cycle.Vertices[i]
-            << " points out of all its faces (a fold)";
-        problems[k] = why.str();
-        folded = true;
-      }
-    }
-    if (folded)
-    {
-      eligible[k] = 0;
-      continue;
-    }
-    const size_t n = cycle.Vertices.size();
-    for (size_t i = 0; i < n; ++i)
-    {
-      edges.push_back(EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<std::uint64_t> edges =
+    CycleEdges(cycles, vertices, fold, eligible, problems, at);
   const NearbyTriangles* index = nearby;
   if (index == nullptr && !edges.empty())
   {
@@ -1424,31 +1716,25 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   }
   const std::vector<double> clearance =
     EdgeClearances(this->M, index, edges, vertices, frame, this->Opt.ClearanceFraction, pfor);
-  RunBlocks(pfor, static_cast<Id>(count),
-    [&](Id begin, Id end)
-    {
-      for (Id k = begin; k < end; ++k)
-      {
-        if (!eligible[k])
-        {
-          continue;
-        }
-        const Cycle& cycle = *cycles[k];
-        std::vector<const PushFrame*> frameOf(cycle.Vertices.size());
-        for (size_t i = 0; i < frameOf.size(); ++i)
-        {
-          frameOf[i] = &frame[at[k][i]];
-        }
-        std::vector<double> clear(cycle.Vertices.size());
-        for (size_t i = 0; i < clear.size(); ++i)
-        {
-          const std::uint64_t key =
-            EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % clear.size()]);
-          clear[i] = clearance[std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()];
-        }
-        ok[k] = PushFromFrames(this->Opt, cycle, frameOf, clear, pushed[k], problems[k]);
-      }
-    });
+  // Initial offsets per cycle; the first ribbons once per distinct ribbon; then the
+  // (rare, short) halvings cycle by cycle.
+  std::vector<CycleFrames> work;
+  std::vector<unsigned char> has(count, 0);
+  for (size_t k = 0; k < count; ++k)
+  {
+    work.push_back(
+      eligible[k] ? CycleFrames(*cycles[k], at[k], frame, edges, clearance) : CycleFrames());
+    has[k] = eligible[k] &&
+      InitialOffsets(
+        this->Opt, *cycles[k], work[k].Frame, work[k].Clear, pushed[k].Offset, problems[k]);
+  }
+  const std::vector<std::vector<unsigned char>> clearFirst =
+    FirstRoundRibbons(cycles, has, work, pushed, edges.size(), pfor);
+  for (size_t k = 0; k < count; ++k)
+  {
+    ok[k] = has[k] &&
+      HalveUntilClear(this->Opt, *cycles[k], work[k].Frame, clearFirst[k], pushed[k], problems[k]);
+  }
   return ok;
 }
 

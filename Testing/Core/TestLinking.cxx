@@ -10,8 +10,10 @@
 #include "LoopTestMeshes.h"
 #include "TestChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 using namespace curvaturecycles;
@@ -150,6 +152,70 @@ void TestPolygonLinking(Checker& check)
   const Polygon3 far = Circle(Vec3(10, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 1.0, 50);
   const auto s = ShortenAgainst({ circle }, { far }, 1e-6)[0];
   check(s.size() == 3, "a circle far from another shrinks to a triangle");
+}
+
+/** Is `part` what is left of `whole` after removing vertices (in cyclic order)? */
+bool IsCyclicSubsequence(const Polygon3& part, const Polygon3& whole)
+{
+  for (size_t start = 0; start < whole.size(); ++start)
+  {
+    if (whole[start] != part[0])
+    {
+      continue;
+    }
+    size_t next = 1;
+    for (size_t k = 1; k < whole.size() && next < part.size(); ++k)
+    {
+      next += whole[(start + k) % whole.size()] == part[next];
+    }
+    if (next == part.size())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
+ * The shortening's long runs (many more fan triangles than one block holds) on curves that
+ * run side by side, as push-offs do: a (p, q) torus knot pushed off the torus by +-delta
+ * along its normal. The two push-offs link p q times (the surface framing of a torus
+ * knot). Oracles: that number, and the Gauss sum over every segment pair of the unshortened
+ * curves. The shortened curves must be the originals with vertices removed, and much
+ * shorter.
+ */
+void TestShorteningSideBySide(Checker& check)
+{
+  const double delta = 0.01;
+  for (const auto& [p, q] : { std::pair<int, int>{ 2, 3 }, { 3, 2 }, { 1, 5 } })
+  {
+    const int n = 1200;
+    Polygon3 inner, outer;
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = 2.0 * std::acos(-1.0) * k / n;
+      const double theta = p * t, phi = q * t;
+      const Vec3 normal(
+        std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
+      const Vec3 point = Vec3(2.0 * std::cos(theta), 2.0 * std::sin(theta), 0.0) + 0.7 * normal;
+      inner.push_back(point - delta * normal);
+      outer.push_back(point + delta * normal);
+    }
+    const std::string name = "torus knot (" + std::to_string(p) + ", " + std::to_string(q) + ")";
+    const double full = PolygonLinking(inner, outer);
+    const LinkingNumbers ln = ComputeLinkingNumbers({ inner }, { outer }, 0.25 * delta, {});
+    check(ln.Valid && std::abs(full - std::round(full)) < 1e-6 &&
+        ln.Matrix[0] == static_cast<int>(std::round(full)) && std::abs(ln.Matrix[0]) == p * q,
+      name + ": its push-offs link p q times, shortened (" + std::to_string(ln.Matrix[0]) +
+        ") as unshortened (" + std::to_string(full) + ")");
+    check(ln.SegmentPairs < static_cast<Id>(n) * n / 100,
+      name + ": shortening leaves few Gauss terms (" + std::to_string(ln.SegmentPairs) + ")");
+    const auto a = ShortenAgainst({ inner }, { outer }, 0.25 * delta)[0];
+    const auto b = ShortenAgainst({ outer }, { a }, 0.25 * delta)[0];
+    check(a.size() >= 3 && b.size() >= 3 && IsCyclicSubsequence(a, inner) &&
+        IsCyclicSubsequence(b, outer),
+      name + ": the shortened curves are the originals with vertices removed");
+  }
 }
 
 /**
@@ -454,17 +520,100 @@ void TestPushOffSides(Checker& check)
 
 } // namespace
 
+/**
+ * PushOffAll shares frames, clearances and first-round ribbons between the cycles through
+ * them; each result must be bit for bit that of PushOff on the cycle alone, in any
+ * partition of the parallel loops (here: blocks of one, run last to first). Cycles: the
+ * reference cycles of a genus-3 plate (they share tree paths), one of them twice, a detour
+ * of it (sharing its directed edges but not its offsets near the detours), one reversed,
+ * and an empty one (refused).
+ */
+void TestPushOffAllShared(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(GenusPlate(3, true));
+  LinkingOptions options;
+  options.For = [](Id n, const std::function<void(Id, Id)>& body)
+  {
+    for (Id k = n; k-- > 0;)
+    {
+      body(k, k + 1);
+    }
+  };
+  const LinkingContext ctx(m, options);
+  std::vector<Cycle> cycles = ReferenceBasis(m);
+  const size_t basis = cycles.size();
+  cycles.push_back(cycles[0]);
+  // A detour of cycle 0 around one face at each of 8 edges: the same directed edges
+  // elsewhere, parting from it (other offsets) at the ends of each detour.
+  std::vector<Id> detour;
+  const std::vector<Id>& v0 = cycles[0].Vertices;
+  for (size_t i = 0; i < v0.size(); ++i)
+  {
+    detour.push_back(v0[i]);
+    const Id a = v0[i], b = v0[(i + 1) % v0.size()];
+    const Id h0 = m.VertexHalfEdge[a];
+    Id h = h0, x = NoId;
+    do
+    {
+      const Id t = m.Target(h);
+      if (x == NoId && i % (v0.size() / 8 + 1) == 0 && t != b && EdgeBetween(m, t, b) != NoId &&
+        std::find(v0.begin(), v0.end(), t) == v0.end())
+      {
+        x = t;
+      }
+      h = m.RotateCcw(h);
+    } while (h != h0 && h != NoId);
+    if (x != NoId)
+    {
+      detour.push_back(x);
+    }
+  }
+  cycles.push_back(WalkThrough(m, detour));
+  Cycle reversed = cycles[1];
+  std::reverse(reversed.Vertices.begin(), reversed.Vertices.end());
+  std::reverse(reversed.Edges.begin(), reversed.Edges.end());
+  std::rotate(reversed.Edges.begin(), reversed.Edges.begin() + 1, reversed.Edges.end());
+  cycles.push_back(reversed);
+  cycles.emplace_back();
+  std::vector<const Cycle*> list;
+  for (const Cycle& c : cycles)
+  {
+    list.push_back(&c);
+  }
+  std::vector<PushedCycle> pushed;
+  std::vector<std::string> why;
+  const std::vector<unsigned char> ok = ctx.PushOffAll(list, pushed, why);
+  int differ = 0;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    PushedCycle alone;
+    std::string problem;
+    const bool done = ctx.PushOff(cycles[k], alone, problem);
+    differ += done != (ok[k] != 0) || problem != why[k] || alone.Inner != pushed[k].Inner ||
+      alone.Outer != pushed[k].Outer || alone.Offset != pushed[k].Offset;
+  }
+  check(basis == 6 && std::count(ok.begin(), ok.end(), 1) == 9 && !ok.back() &&
+      cycles[basis + 1].Vertices.size() > cycles[0].Vertices.size(),
+    "genus-3 plate: the basis, a repeat, a detour and a reversed cycle pushed off, the empty "
+    "one refused");
+  check(differ == 0,
+    "PushOffAll = PushOff of each cycle alone, bit for bit (" + std::to_string(differ) +
+      " differ)");
+}
+
 int main()
 {
   Checker check;
   TestSegmentFormula(check);
   TestPolygonLinking(check);
   TestRoundingRefusal(check);
+  TestShorteningSideBySide(check);
   TestGridAgainstBruteForce(check);
   TestEmbeddingChecks(check);
   TestVolumeBlocks(check);
   TestVolumeInterleaved(check);
   TestNoVolume(check);
   TestPushOffSides(check);
+  TestPushOffAllShared(check);
   return check.Result("TestLinking");
 }
