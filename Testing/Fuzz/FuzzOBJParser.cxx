@@ -18,7 +18,12 @@
 //   is '\n', "l 1 2 \\" + "\0 \\" + "f 1/1/1 2/1/1 3/1/1" ends the 'l' for VTK but
 //   continues it for this parser (which never sees the face), and VTK indexes its empty
 //   texture-coordinate list: the SEGV CI's fuzz run met on 2026-12-18 (reproduced under gdb
-//   by setting that byte; seed nul-line-after-continuation.obj).
+//   by setting that byte; seed nul-line-after-continuation.obj). Every case decidable from the
+//   text (usemtl, NUL, a comment after a statement or on a continued line, a CRLF
+//   continuation) is kept from VTK, not only skipped after it ran: a longer run found a second
+//   SEGV of the same kind from a face "f 1 2 -1#' 0.10e-973333 6e-9 -0/1", whose tokens after
+//   the '#' VTK reads as corners, "-0/1" with a texture index into its empty list (seed
+//   comment-then-texture-corner.obj).
 // - The soup written back as OBJ (17 digits) reads back identical.
 // Built by Utilities/fuzz.sh.
 #include "FuzzReaderSupport.h"
@@ -43,17 +48,16 @@ namespace
 
 const char* Target = "FuzzOBJParser";
 
-/** True where vtkOBJReader is known to refuse or read differently (see the file comment). */
-bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& vtk)
+/**
+ * True where the text alone says vtkOBJReader reads it differently (see the file comment):
+ * such inputs are never given to VTK. VTK 9.1 indexes its texture-coordinate list with any
+ * "a/b" token it meets in a face without a range check, so once it reads a face differently
+ * (a '#' taken as a corner, a NUL line, a CRLF continuation) it may read outside that list.
+ */
+bool VtkReadsDifferently(std::string_view text)
 {
-  for (double x : soup.Points)
-  {
-    if (!(std::fabs(x) <= FLT_MAX))
-    {
-      return true;
-    }
-  }
-  if (text.find("\\\r") != std::string_view::npos || vtk.Warnings > 0)
+  if (text.find("usemtl") != std::string_view::npos || text.find('\0') != std::string_view::npos ||
+    text.find("\\\r") != std::string_view::npos)
   {
     return true;
   }
@@ -71,6 +75,23 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
       return true;
     }
   }
+  return false;
+}
+
+/** True where vtkOBJReader, having run, is known to refuse or differ (see the file comment). */
+bool VtkDiffered(const PolygonSoup& soup, const Messages& vtk)
+{
+  for (double x : soup.Points)
+  {
+    if (!(std::fabs(x) <= FLT_MAX))
+    {
+      return true;
+    }
+  }
+  if (vtk.Warnings > 0)
+  {
+    return true;
+  }
   const std::string& e = vtk.LastError;
   return vtk.Errors > 0 &&
     (e.find("'l'") != std::string::npos || e.find("'p'") != std::string::npos ||
@@ -81,10 +102,8 @@ bool VtkDiffers(std::string_view text, const PolygonSoup& soup, const Messages& 
 
 void CompareWithVtk(std::string_view text, const PolygonSoup& soup, const std::string& path)
 {
-  if (text.find("usemtl") != std::string_view::npos || text.find('\0') != std::string_view::npos)
+  if (VtkReadsDifferently(text))
   {
-    // vtkOBJReader copies the material name into a 100-byte buffer (sscanf %s), and reads
-    // before its line buffer on a line that starts with NUL (see the file comment).
     return;
   }
   vtkNew<vtkOBJReader> reader;
@@ -93,7 +112,7 @@ void CompareWithVtk(std::string_view text, const PolygonSoup& soup, const std::s
   reader->SetFileName(path.c_str());
   reader->GetExecutive()->Update();
   vtkPolyData* out = reader->GetOutput();
-  if (VtkDiffers(text, soup, vtk))
+  if (VtkDiffered(soup, vtk))
   {
     return;
   }
