@@ -99,3 +99,7 @@ curvaturecycles_add_benchmark(BenchCurvatureBasis ARGS --smoke INCLUDES Testing/
 # the per-root typed reduction gives the unreduced stream's loops (no time asserted).
 curvaturecycles_add_benchmark(BenchTypedBasis ARGS --smoke INCLUDES Testing/Core
   LIBRARIES VTK::CommonCore)
+# Issue 13: the self-intersection search of the loop filters (CheckEmbedding) on its own, by
+# step, with the tested pairs by what they share and every component's result. Run by hand
+# for README.md (issue 13, section 17); the CTest run is the generated bracket, once.
+curvaturecycles_add_benchmark(BenchEmbedding ARGS --smoke LIBRARIES VTK::CommonCore)

@@ -20,6 +20,7 @@ set(core_tests
   TestHomologyAnnotation
   TestShortestBasis
   TestLinking
+  TestEmbedding
   TestMeshFileParsing
   TestPieceMerging
   TestGhostRings
