@@ -20,12 +20,34 @@ int Sign(double x, double tolerance)
   return x > tolerance ? 1 : (x < -tolerance ? -1 : 0);
 }
 
-/** 2D orientation of r against the line pq, with a relative tolerance. */
-int Orientation2d(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r)
+/**
+ * 2D orientation of r against the line pq, with a relative tolerance: the sign of
+ * o = u x w (u = q - p, w = r - p), 0 when |o| <= tol |u| |w|. The squares o^2 and
+ * tol^2 |u|^2 |w|^2 decide without square roots wherever they differ by more than a
+ * relative 1e-9 (each is within a few roundings of its exact value, about 1e-15, while
+ * |u|^2 and |w|^2 lie in [1e-100, 1e100], so that nothing underflows); within that band, or
+ * outside that range, the rounded square roots decide as they always did. So the sign is
+ * the one of the square-root form on every input.
+ */
+inline int Orientation2d(
+  const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r)
 {
   const Eigen::Vector2d u = q - p, w = r - p;
   const double o = u.x() * w.y() - u.y() * w.x();
-  return Sign(o, OrientationTolerance * u.norm() * w.norm());
+  const double uu = u.squaredNorm(), ww = w.squaredNorm();
+  if (uu > 1e-100 && uu < 1e100 && ww > 1e-100 && ww < 1e100)
+  {
+    const double oo = o * o, bound = OrientationTolerance * OrientationTolerance * uu * ww;
+    if (oo > bound * (1.0 + 1e-9))
+    {
+      return o > 0.0 ? 1 : -1;
+    }
+    if (oo < bound * (1.0 - 1e-9))
+    {
+      return 0;
+    }
+  }
+  return Sign(o, OrientationTolerance * std::sqrt(uu) * std::sqrt(ww));
 }
 
 /** Drops the coordinate along which the normal n is largest. */
@@ -53,11 +75,11 @@ struct Projection
   }
 };
 
+/** Segments pq and ab meet, given o1, o2: a and b against pq, o3, o4: p and q against ab
+ * (Orientation2d). */
 bool Segments2dMeet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& a,
-  const Eigen::Vector2d& b)
+  const Eigen::Vector2d& b, int o1, int o2, int o3, int o4)
 {
-  const int o1 = Orientation2d(p, q, a), o2 = Orientation2d(p, q, b);
-  const int o3 = Orientation2d(a, b, p), o4 = Orientation2d(a, b, q);
   if (o1 * o2 > 0 || o3 * o4 > 0)
   {
     return false;
@@ -72,64 +94,231 @@ bool Segments2dMeet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Ei
   return true;
 }
 
-bool PointIn2dTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-  const Eigen::Vector2d& c)
+/** Three orientations of a point against the edges of a triangle say it is in the closed
+ * triangle: none strictly on the other side of one edge than of another. */
+bool InsideBySides(int s1, int s2, int s3)
 {
-  const int s1 = Orientation2d(a, b, p), s2 = Orientation2d(b, c, p), s3 = Orientation2d(c, a, p);
   return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
 }
 
-/** Segment and triangle in one plane (n: a normal of that plane). */
+bool PointIn2dTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+  const Eigen::Vector2d& c)
+{
+  return InsideBySides(Orientation2d(a, b, p), Orientation2d(b, c, p), Orientation2d(c, a, p));
+}
+
+/**
+ * The orientations CoplanarSegmentMeetsTriangle decides by, each computed when first asked
+ * for and then kept: End(e, k), end point e (p, q) against the edge (corner k, corner k + 1)
+ * of the triangle; Corner(k), corner k against the line pq. The tests ask for the same
+ * Orientation2d(x, y, z) calls as before, only fewer of them (a result already decided
+ * needs no more), so every answer is the same.
+ */
+class CoplanarSides
+{
+public:
+  CoplanarSides(const std::array<Eigen::Vector2d, 2>& ends, const std::array<Eigen::Vector2d, 3>& t)
+    : Ends(ends)
+    , T(t)
+  {
+  }
+  int End(int e, int k)
+  {
+    int& s = this->EndSide[e][k];
+    return s != Unknown ? s : (s = Orientation2d(this->T[k], this->T[(k + 1) % 3], this->Ends[e]));
+  }
+  int Corner(int k)
+  {
+    int& s = this->CornerSide[k];
+    return s != Unknown ? s : (s = Orientation2d(this->Ends[0], this->Ends[1], this->T[k]));
+  }
+  /** PointIn2dTriangle of end point e: not strictly on both sides of edges. */
+  bool EndInside(int e)
+  {
+    bool positive = false, negative = false;
+    for (int k = 0; k < 3 && !(positive && negative); ++k)
+    {
+      const int s = this->End(e, k);
+      positive = positive || s > 0;
+      negative = negative || s < 0;
+    }
+    return !(positive && negative);
+  }
+  /** Segments2dMeet(p, q, corner k, corner k + 1). */
+  bool MeetsEdge(int k)
+  {
+    if (this->End(0, k) * this->End(1, k) > 0 || this->Corner(k) * this->Corner((k + 1) % 3) > 0)
+    {
+      return false;
+    }
+    return Segments2dMeet(this->Ends[0], this->Ends[1], this->T[k], this->T[(k + 1) % 3],
+      this->Corner(k), this->Corner((k + 1) % 3), this->End(0, k), this->End(1, k));
+  }
+
+private:
+  static constexpr int Unknown = 2;
+  const std::array<Eigen::Vector2d, 2>& Ends;
+  const std::array<Eigen::Vector2d, 3>& T;
+  int EndSide[2][3] = { { Unknown, Unknown, Unknown }, { Unknown, Unknown, Unknown } };
+  int CornerSide[3] = { Unknown, Unknown, Unknown };
+};
+
+/** Segment and triangle in one plane (n: a normal of that plane): an end point in the
+ * triangle, or the segment meeting an edge. */
 bool CoplanarSegmentMeetsTriangle(
   const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n)
 {
   const Projection proj(n);
-  const Eigen::Vector2d p2 = proj(p), q2 = proj(q), a2 = proj(a), b2 = proj(b), c2 = proj(c);
-  return PointIn2dTriangle(p2, a2, b2, c2) || PointIn2dTriangle(q2, a2, b2, c2) ||
-    Segments2dMeet(p2, q2, a2, b2) || Segments2dMeet(p2, q2, b2, c2) ||
-    Segments2dMeet(p2, q2, c2, a2);
+  const std::array<Eigen::Vector2d, 2> ends{ proj(p), proj(q) };
+  const std::array<Eigen::Vector2d, 3> t{ proj(a), proj(b), proj(c) };
+  CoplanarSides sides(ends, t);
+  return sides.EndInside(0) || sides.EndInside(1) || sides.MeetsEdge(0) || sides.MeetsEdge(1) ||
+    sides.MeetsEdge(2);
 }
 
-/** Edge v -> x lies in the plane of triangle (v, y, z) and points into its closed corner. */
-bool InPlaneEdgeEntersCorner(const Vec3& v, const Vec3& x, const Vec3& y, const Vec3& z)
+/**
+ * Edges v -> x in the plane of triangle (v, y, z) that point into its closed corner; the
+ * corner's projection and turn are computed once for the edges tested against it.
+ * plane: OrientedPlane(v, y, z), whose Sign is OrientationSign(v, y, z, .).
+ */
+class CornerTest
 {
-  if (OrientationSign(v, y, z, x) != 0)
+public:
+  CornerTest(const OrientedPlane& plane, const Vec3& v, const Vec3& y, const Vec3& z)
+    : Plane(plane)
+    , V(v)
+    , Y(y)
+    , Z(z)
+  {
+  }
+  bool Enters(const Vec3& x);
+
+private:
+  const OrientedPlane& Plane;
+  const Vec3 &V, &Y, &Z;
+  bool Projected = false;
+  Projection Proj{ Vec3::UnitZ() };
+  Eigen::Vector2d V2, Y2, Z2;
+  int Turn = 0;
+};
+
+bool CornerTest::Enters(const Vec3& x)
+{
+  if (this->Plane.Sign(x) != 0)
   {
     return false;
   }
-  const Projection proj((y - v).cross(z - v));
-  const Eigen::Vector2d v2 = proj(v), x2 = proj(x), y2 = proj(y), z2 = proj(z);
-  const int turn = Orientation2d(v2, y2, z2);
-  const int s1 = Orientation2d(v2, y2, x2), s2 = Orientation2d(v2, x2, z2);
-  if (turn == 0)
+  if (!this->Projected)
+  {
+    this->Proj = Projection(this->Plane.Normal); // (y - v) x (z - v)
+    this->V2 = this->Proj(this->V);
+    this->Z2 = this->Proj(this->Z);
+    this->Y2 = this->Proj(this->Y);
+    this->Turn = Orientation2d(this->V2, this->Y2, this->Z2);
+    this->Projected = true;
+  }
+  if (this->Turn == 0)
   {
     return true; // degenerate corner: count as touching
   }
+  const Eigen::Vector2d x2 = this->Proj(x);
+  const int s1 = Orientation2d(this->V2, this->Y2, x2), s2 = Orientation2d(this->V2, x2, this->Z2);
   if (s1 == 0 && s2 == 0)
   {
     return true;
   }
   // Inside the corner (angle < 180 degrees) iff both turns agree with the corner's, or one
   // is collinear with a side and points along it.
-  const auto along = [&](const Eigen::Vector2d& side) { return (side - v2).dot(x2 - v2) > 0.0; };
+  const auto along = [&](const Eigen::Vector2d& side)
+  { return (side - this->V2).dot(x2 - this->V2) > 0.0; };
   if (s1 == 0)
   {
-    return along(y2);
+    return along(this->Y2);
   }
   if (s2 == 0)
   {
-    return along(z2);
+    return along(this->Z2);
   }
-  return s1 == turn && s2 == turn;
+  return s1 == this->Turn && s2 == this->Turn;
 }
 
-bool DisjointTrianglesMeet(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b)
+/**
+ * SegmentMeetsTriangle(p, q, a, b, c) given what it computes first: sp, sq, the sides
+ * OrientationSign(a, b, c, .) of p and q, and n = (b - a) x (c - a) (an OrientedPlane's).
+ */
+bool SegmentMeetsTriangleBySides(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+  const Vec3& c, const Vec3& n, int sp, int sq)
+{
+  if (sp * sq > 0)
+  {
+    return false;
+  }
+  if (sp == 0 && sq == 0)
+  {
+    return CoplanarSegmentMeetsTriangle(p, q, a, b, c, n);
+  }
+  // The line pq crosses the plane inside the closed triangle iff it passes every edge on
+  // the same side (or touches it).
+  const int s1 = OrientationSign(p, q, a, b), s2 = OrientationSign(p, q, b, c),
+            s3 = OrientationSign(p, q, c, a);
+  return InsideBySides(s1, s2, s3);
+}
+
+/** The plane of the corner (v, y, z) of a triangle t = (t0, t1, t2): t's plane when v is t0
+ * (the same arithmetic), else its own. */
+OrientedPlane CornerPlane(const OrientedPlane& plane, const std::array<Vec3, 3>& t, const Vec3& v,
+  const Vec3& y, const Vec3& z)
+{
+  return t[0] == v && t[1] == y && t[2] == z ? plane : OrientedPlane(v, y, z);
+}
+
+/** TrianglesMeetImproperly for triangles sharing the vertex v = a[ia] = b[ib] only, with
+ * their planes planeA = OrientedPlane(a[0], a[1], a[2]) and planeB. */
+bool SharedVertexTrianglesMeet(const std::array<Vec3, 3>& a, const OrientedPlane& planeA, int ia,
+  const std::array<Vec3, 3>& b, const OrientedPlane& planeB, int ib)
+{
+  const Vec3& v = a[ia];
+  const Vec3 &a1 = a[(ia + 1) % 3], &a2 = a[(ia + 2) % 3];
+  const Vec3 &b1 = b[(ib + 1) % 3], &b2 = b[(ib + 2) % 3];
+  // Quick: if one triangle's other two vertices lie strictly on one side of the other's
+  // plane, the triangles meet in v only.
+  const int s1 = planeB.Sign(a1), s2 = planeB.Sign(a2);
+  if (s1 == s2 && s1 != 0)
+  {
+    return false;
+  }
+  const int s3 = planeA.Sign(b1), s4 = planeA.Sign(b2);
+  if (s3 == s4 && s3 != 0)
+  {
+    return false;
+  }
+  // A contact away from v ends on an edge opposite v, or runs along an edge at v that
+  // lies in the other triangle's plane.
+  if (SegmentMeetsTriangleBySides(a1, a2, b[0], b[1], b[2], planeB.Normal, s1, s2) ||
+    SegmentMeetsTriangleBySides(b1, b2, a[0], a[1], a[2], planeA.Normal, s3, s4))
+  {
+    return true;
+  }
+  const OrientedPlane planeVB = CornerPlane(planeB, b, v, b1, b2);
+  CornerTest cornerB(planeVB, v, b1, b2);
+  if (cornerB.Enters(a1) || cornerB.Enters(a2))
+  {
+    return true;
+  }
+  const OrientedPlane planeVA = CornerPlane(planeA, a, v, a1, a2);
+  CornerTest cornerA(planeVA, v, a1, a2);
+  return cornerA.Enters(b1) || cornerA.Enters(b2);
+}
+
+/** TrianglesMeetImproperly for triangles that share no vertex, with their planes. */
+bool DisjointTrianglesMeet(const std::array<Vec3, 3>& a, const OrientedPlane& planeA,
+  const std::array<Vec3, 3>& b, const OrientedPlane& planeB)
 {
   int sb[3], sa[3];
   for (int i = 0; i < 3; ++i)
   {
-    sb[i] = OrientationSign(a[0], a[1], a[2], b[i]);
-    sa[i] = OrientationSign(b[0], b[1], b[2], a[i]);
+    sb[i] = planeA.Sign(b[i]);
+    sa[i] = planeB.Sign(a[i]);
   }
   const auto oneSide = [](const int* s)
   { return (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0); };
@@ -139,7 +328,7 @@ bool DisjointTrianglesMeet(const std::array<Vec3, 3>& a, const std::array<Vec3, 
   }
   if (sb[0] == 0 && sb[1] == 0 && sb[2] == 0)
   {
-    const Vec3 n = (a[1] - a[0]).cross(a[2] - a[0]);
+    const Vec3& n = planeA.Normal; // (a1 - a0) x (a2 - a0)
     for (int i = 0; i < 3; ++i)
     {
       if (CoplanarSegmentMeetsTriangle(a[i], a[(i + 1) % 3], b[0], b[1], b[2], n))
@@ -152,8 +341,9 @@ bool DisjointTrianglesMeet(const std::array<Vec3, 3>& a, const std::array<Vec3, 
   }
   for (int i = 0; i < 3; ++i)
   {
-    if (SegmentMeetsTriangle(a[i], a[(i + 1) % 3], b[0], b[1], b[2]) ||
-      SegmentMeetsTriangle(b[i], b[(i + 1) % 3], a[0], a[1], a[2]))
+    const int j = (i + 1) % 3;
+    if (SegmentMeetsTriangleBySides(a[i], a[j], b[0], b[1], b[2], planeB.Normal, sa[i], sa[j]) ||
+      SegmentMeetsTriangleBySides(b[i], b[j], a[0], a[1], a[2], planeA.Normal, sb[i], sb[j]))
     {
       return true;
     }
@@ -268,6 +458,63 @@ double SegmentSegmentDistance(const Vec3& p1, const Vec3& q1, const Vec3& p2, co
   return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
 }
 
+/** The vertices two triangles share by id (ids < 0 are never shared): A[i], B[i] for
+ * i < Count, in the order of a's corners. */
+struct SharedIds
+{
+  int Count = 0, A[3] = { -1, -1, -1 }, B[3] = { -1, -1, -1 };
+  SharedIds(const std::array<Id, 3>& aIds, const std::array<Id, 3>& bIds)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        if (aIds[i] >= 0 && aIds[i] == bIds[j])
+        {
+          this->A[this->Count] = i;
+          this->B[this->Count] = j;
+          ++this->Count;
+        }
+      }
+    }
+  }
+};
+
+/** TrianglesMeetImproperly for a shared edge uw: they meet elsewhere only if folded onto
+ * each other. */
+bool SharedEdgeTrianglesMeet(
+  const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const SharedIds& shared)
+{
+  const Vec3& u = a[shared.A[0]];
+  const Vec3& w = a[shared.A[1]];
+  const Vec3& ao = a[3 - shared.A[0] - shared.A[1]];
+  const Vec3& bo = b[3 - shared.B[0] - shared.B[1]];
+  if (OrientationSign(u, w, ao, bo) != 0)
+  {
+    return false;
+  }
+  const Vec3 axis = (w - u).normalized();
+  const Vec3 pa = (ao - u) - axis * axis.dot(ao - u);
+  const Vec3 pb = (bo - u) - axis * axis.dot(bo - u);
+  return pa.dot(pb) >= 0.0;
+}
+
+/** TrianglesMeetImproperly given the triangles' planes (OrientedPlane(t[0], t[1], t[2])) and
+ * shared vertices. */
+bool MeetImproperly(const std::array<Vec3, 3>& a, const OrientedPlane& planeA,
+  const std::array<Vec3, 3>& b, const OrientedPlane& planeB, const SharedIds& shared)
+{
+  if (shared.Count == 0)
+  {
+    return DisjointTrianglesMeet(a, planeA, b, planeB);
+  }
+  if (shared.Count == 1)
+  {
+    return SharedVertexTrianglesMeet(a, planeA, shared.A[0], b, planeB, shared.B[0]);
+  }
+  return shared.Count == 3 || SharedEdgeTrianglesMeet(a, b, shared);
+}
+
 } // namespace
 
 int OrientationSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
@@ -290,85 +537,20 @@ OrientedPlane::OrientedPlane(const Vec3& a, const Vec3& b, const Vec3& c)
 
 bool SegmentMeetsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const int sp = OrientationSign(a, b, c, p), sq = OrientationSign(a, b, c, q);
-  if (sp * sq > 0)
-  {
-    return false;
-  }
-  if (sp == 0 && sq == 0)
-  {
-    return CoplanarSegmentMeetsTriangle(p, q, a, b, c, (b - a).cross(c - a));
-  }
-  // The line pq crosses the plane inside the closed triangle iff it passes every edge on
-  // the same side (or touches it).
-  const int s1 = OrientationSign(p, q, a, b), s2 = OrientationSign(p, q, b, c),
-            s3 = OrientationSign(p, q, c, a);
-  return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
+  const OrientedPlane plane(a, b, c);
+  return SegmentMeetsTriangleBySides(p, q, a, b, c, plane.Normal, plane.Sign(p), plane.Sign(q));
 }
 
 bool TrianglesMeetImproperly(const std::array<Vec3, 3>& a, const std::array<Id, 3>& aIds,
   const std::array<Vec3, 3>& b, const std::array<Id, 3>& bIds)
 {
-  int shared = 0, ia[3] = { -1, -1, -1 }, ib[3] = { -1, -1, -1 };
-  for (int i = 0; i < 3; ++i)
+  const SharedIds shared(aIds, bIds);
+  if (shared.Count == 0 || shared.Count == 1)
   {
-    for (int j = 0; j < 3; ++j)
-    {
-      if (aIds[i] >= 0 && aIds[i] == bIds[j])
-      {
-        ia[shared] = i;
-        ib[shared] = j;
-        ++shared;
-      }
-    }
+    const OrientedPlane planeA(a[0], a[1], a[2]), planeB(b[0], b[1], b[2]);
+    return MeetImproperly(a, planeA, b, planeB, shared);
   }
-  if (shared == 0)
-  {
-    return DisjointTrianglesMeet(a, b);
-  }
-  if (shared == 3)
-  {
-    return true; // the same triangle twice
-  }
-  if (shared == 1)
-  {
-    const Vec3& v = a[ia[0]];
-    const Vec3 &a1 = a[(ia[0] + 1) % 3], &a2 = a[(ia[0] + 2) % 3];
-    const Vec3 &b1 = b[(ib[0] + 1) % 3], &b2 = b[(ib[0] + 2) % 3];
-    // Quick: if one triangle's other two vertices lie strictly on one side of the other's
-    // plane, the triangles meet in v only.
-    const int s1 = OrientationSign(b[0], b[1], b[2], a1),
-              s2 = OrientationSign(b[0], b[1], b[2], a2);
-    if (s1 == s2 && s1 != 0)
-    {
-      return false;
-    }
-    const int s3 = OrientationSign(a[0], a[1], a[2], b1),
-              s4 = OrientationSign(a[0], a[1], a[2], b2);
-    if (s3 == s4 && s3 != 0)
-    {
-      return false;
-    }
-    // A contact away from v ends on an edge opposite v, or runs along an edge at v that
-    // lies in the other triangle's plane.
-    return SegmentMeetsTriangle(a1, a2, b[0], b[1], b[2]) ||
-      SegmentMeetsTriangle(b1, b2, a[0], a[1], a[2]) || InPlaneEdgeEntersCorner(v, a1, b1, b2) ||
-      InPlaneEdgeEntersCorner(v, a2, b1, b2) || InPlaneEdgeEntersCorner(v, b1, a1, a2) ||
-      InPlaneEdgeEntersCorner(v, b2, a1, a2);
-  }
-  // A shared edge uw: the triangles meet elsewhere only if folded onto each other.
-  const Vec3& u = a[ia[0]];
-  const Vec3& w = a[ia[1]];
-  const Vec3& ao = a[3 - ia[0] - ia[1]];
-  const Vec3& bo = b[3 - ib[0] - ib[1]];
-  if (OrientationSign(u, w, ao, bo) != 0)
-  {
-    return false;
-  }
-  const Vec3 axis = (w - u).normalized();
-  const Vec3 pa = (ao - u) - axis * axis.dot(ao - u);
-  const Vec3 pb = (bo - u) - axis * axis.dot(bo - u);
-  return pa.dot(pb) >= 0.0;
+  return shared.Count == 3 || SharedEdgeTrianglesMeet(a, b, shared);
 }
 
 Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
@@ -717,35 +899,48 @@ void TriangleGrid::Build(const SurfaceMesh& mesh, const FaceTriangles& triangles
   }
 }
 
-void TriangleGrid::ForEachOverlappingPair(
-  Id beginCell, Id endCell, const std::function<void(Id, Id)>& visit) const
+void TriangleGrid::GatherCell(Id cell, std::vector<CellEntry>& entries) const
 {
-  for (Id cell = beginCell; cell < endCell; ++cell)
+  const Id i = cell % this->Dims[0], j = (cell / this->Dims[0]) % this->Dims[1],
+           k = cell / (this->Dims[0] * this->Dims[1]);
+  entries.clear();
+  for (Id s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
   {
-    const Id i = cell % this->Dims[0], j = (cell / this->Dims[0]) % this->Dims[1],
-             k = cell / (this->Dims[0] * this->Dims[1]);
-    for (Id s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
-    {
-      const Id t1 = this->CellTriangles[s];
-      for (Id r = s + 1; r < this->CellStart[cell + 1]; ++r)
-      {
-        const Id t2 = this->CellTriangles[r];
-        const auto &f1 = this->FirstCell[t1], &f2 = this->FirstCell[t2];
-        // Each pair once: from the first cell of the overlap of the two ranges.
-        if (i != std::max(f1[0], f2[0]) || j != std::max(f1[1], f2[1]) ||
-          k != std::max(f1[2], f2[2]))
-        {
-          continue;
-        }
-        if ((this->Lo[t1].array() <= this->Hi[t2].array()).all() &&
-          (this->Lo[t2].array() <= this->Hi[t1].array()).all())
-        {
-          visit(std::min(t1, t2), std::max(t1, t2));
-        }
-      }
-    }
+    const Id t = this->CellTriangles[s];
+    const auto& f = this->FirstCell[t];
+    entries.push_back({ this->Lo[t], this->Hi[t], t,
+      (f[0] == i ? 1 : 0) | (f[1] == j ? 2 : 0) | (f[2] == k ? 4 : 0) });
   }
 }
+
+namespace
+{
+
+/** OrientedPlane(a, b, c) of every triangle (a, b, c) (points in that order). */
+std::vector<OrientedPlane> TrianglePlanes(
+  const SurfaceMesh& mesh, const FaceTriangles& triangles, const ParallelFor& For)
+{
+  std::vector<OrientedPlane> planes(triangles.Vertices.size());
+  const auto body = [&](Id begin, Id end)
+  {
+    for (Id t = begin; t < end; ++t)
+    {
+      const auto& v = triangles.Vertices[t];
+      planes[t] = OrientedPlane(PointOf(mesh, v[0]), PointOf(mesh, v[1]), PointOf(mesh, v[2]));
+    }
+  };
+  if (For)
+  {
+    For(static_cast<Id>(planes.size()), body);
+  }
+  else
+  {
+    body(0, static_cast<Id>(planes.size()));
+  }
+  return planes;
+}
+
+} // namespace
 
 std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
   const FaceTriangles& triangles, const TriangleGrid& grid, const std::vector<unsigned char>& check,
@@ -764,6 +959,7 @@ std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
   {
     return result;
   }
+  const std::vector<OrientedPlane> planes = TrianglePlanes(mesh, triangles, For);
   // Per chunk of cells: counts and the least face pair per component; merged under a lock,
   // so the result is the same for any partition.
   std::mutex lock;
@@ -785,7 +981,7 @@ std::vector<ComponentEmbedding> CheckEmbedding(const SurfaceMesh& mesh,
           PointOf(mesh, i1[2]) };
         const std::array<Vec3, 3> p2{ PointOf(mesh, i2[0]), PointOf(mesh, i2[1]),
           PointOf(mesh, i2[2]) };
-        if (TrianglesMeetImproperly(p1, i1, p2, i2))
+        if (MeetImproperly(p1, planes[t1], p2, planes[t2], SharedIds(i1, i2)))
         {
           ++count[c];
           const std::array<Id, 2> pair{ std::min(f1, f2), std::max(f1, f2) };

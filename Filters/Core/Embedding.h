@@ -128,15 +128,49 @@ public:
   }
 
   /** Calls visit(t1, t2) once for every pair of triangles with overlapping boxes, t1 < t2;
-   * cells [begin, end) of CellCount() only (for a parallel partition). */
-  void ForEachOverlappingPair(
-    Id beginCell, Id endCell, const std::function<void(Id, Id)>& visit) const;
+   * cells [begin, end) of CellCount() only (for a parallel partition). A pair is reported
+   * from the first cell of the overlap of the two triangles' ranges: the cell where, along
+   * each axis, one of the two ranges begins. */
+  template<typename Visit>
+  void ForEachOverlappingPair(Id beginCell, Id endCell, Visit&& visit) const
+  {
+    std::vector<CellEntry> entries;
+    for (Id cell = beginCell; cell < endCell; ++cell)
+    {
+      this->GatherCell(cell, entries);
+      const size_t n = entries.size();
+      for (size_t s = 0; s < n; ++s)
+      {
+        const CellEntry& e1 = entries[s];
+        for (size_t r = s + 1; r < n; ++r)
+        {
+          const CellEntry& e2 = entries[r];
+          if ((e1.Begins | e2.Begins) == 7 && (e1.Lo.array() <= e2.Hi.array()).all() &&
+            (e2.Lo.array() <= e1.Hi.array()).all())
+          {
+            visit(std::min(e1.Triangle, e2.Triangle), std::max(e1.Triangle, e2.Triangle));
+          }
+        }
+      }
+    }
+  }
 
   Id CellCount() const { return static_cast<Id>(this->CellStart.size()) - 1; }
   const Vec3& BoxLo(Id t) const { return this->Lo[t]; }
   const Vec3& BoxHi(Id t) const { return this->Hi[t]; }
 
 private:
+  /** A triangle listed in a cell, with its box; bit k of Begins: its range of cells begins
+   * at this cell along axis k. */
+  struct CellEntry
+  {
+    Vec3 Lo, Hi;
+    Id Triangle;
+    int Begins;
+  };
+  /** The entries of one cell, in CellTriangles' order. */
+  void GatherCell(Id cell, std::vector<CellEntry>& entries) const;
+
   std::array<Id, 3> CellOf(const Vec3& p) const
   {
     std::array<Id, 3> c;
