@@ -1223,8 +1223,65 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
 namespace
 {
 
+/** Are all three corners strictly beyond reach on one side of a plane (values d_k =
+ * normal . (p_k - origin), reach scaled by |normal|)? */
+bool CornersBeyond(double d0, double d1, double d2, double reach)
+{
+  return (d0 > reach && d1 > reach && d2 > reach) || (d0 < -reach && d1 < -reach && d2 < -reach);
+}
+
+/**
+ * Is triangle p0 p1 p2 provably further than bound from the segment pa pb (u = pb - pa)?
+ * Lower bounds of the distance, each by a plane that puts the two apart: the triangle's
+ * own plane (both ends beyond bound on one side), the plane through the segment across
+ * the triangle's plane (all corners beyond bound on one side), and the plane through each
+ * edge across the triangle's plane, outward (both ends beyond bound outside it). The
+ * margin 1.000001 is far above rounding, so the exact distance would not be below bound.
+ */
+bool TriangleBeyond(const Vec3& pa, const Vec3& pb, const Vec3& u, const Vec3& p0, const Vec3& p1,
+  const Vec3& p2, double bound)
+{
+  const Vec3 nrm = (p1 - p0).cross(p2 - p0);
+  const double len = nrm.norm();
+  if (len <= 0.0)
+  {
+    return false;
+  }
+  const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
+  if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
+  {
+    return true;
+  }
+  const Vec3 across = u.cross(nrm);
+  const double mlen = across.norm();
+  if (mlen > 0.0 &&
+    CornersBeyond(
+      across.dot(p0 - pa), across.dot(p1 - pa), across.dot(p2 - pa), 1.000001 * bound * mlen))
+  {
+    return true;
+  }
+  // Edge k from corner k: (p_{k+1} - p_k) x nrm points out of the triangle. Compared in
+  // squares (no root per edge): s > 0 and s^2 > (1.000001 bound |edge x nrm|)^2.
+  const std::array<const Vec3*, 3> corner{ &p0, &p1, &p2 };
+  const double reach2 = 1.000001 * 1.000001 * bound * bound;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3& c = *corner[k];
+    const Vec3 out = (*corner[(k + 1) % 3] - c).cross(nrm);
+    const double sa = out.dot(pa - c), sb = out.dot(pb - c), limit = reach2 * out.squaredNorm();
+    if (sa > 0.0 && sb > 0.0 && sa * sa > limit && sb * sb > limit)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /** The distance from edge ab (frames fa, fb) to the nearest triangle of a face touching
- * neither end, searched as far as it can bound the offsets (infinity: none that near). */
+ * neither end, searched as far as it can bound the offsets (infinity: none that near).
+ * A triangle TriangleBeyond the smaller of the nearest so far and the search radius is
+ * skipped: a nearer one would be found anyway, and a clearance beyond the radius gives the
+ * wanted offsets whatever its value. */
 double EdgeClearance(const SurfaceMesh& m, const NearbyTriangles& index, Id a, Id b,
   const PushFrame& fa, const PushFrame& fb, double clearanceFraction)
 {
@@ -1242,34 +1299,10 @@ double EdgeClearance(const SurfaceMesh& m, const NearbyTriangles& index, Id a, I
         return; // adjacent: the ribbon test handles it
       }
       const Vec3 p0 = PointOf(m, tv[0]), p1 = PointOf(m, tv[1]), p2 = PointOf(m, tv[2]);
-      // The distance to the plane bounds the distance to the triangle from below.
-      const Vec3 nrm = (p1 - p0).cross(p2 - p0);
-      const double len = nrm.norm();
-      const double bound = std::min(best, radius);
-      if (len > 0.0)
+      if (!TriangleBeyond(pa, pb, segment, p0, p1, p2, std::min(best, radius)))
       {
-        const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
-        if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
-        {
-          return;
-        }
-        // Nor can it be nearer than the plane through the segment's line across the
-        // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
-        // (with a margin far above rounding) put the triangle beyond `bound`.
-        const Vec3 across = segment.cross(nrm);
-        const double mlen = across.norm();
-        if (mlen > 0.0)
-        {
-          const double reach = 1.000001 * bound * mlen;
-          const double d0 = across.dot(p0 - pa), d1 = across.dot(p1 - pa), d2 = across.dot(p2 - pa);
-          if ((d0 > reach && d1 > reach && d2 > reach) ||
-            (d0 < -reach && d1 < -reach && d2 < -reach))
-          {
-            return;
-          }
-        }
+        best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
       }
-      best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
     });
   return best;
 }
@@ -1423,24 +1456,64 @@ void ComputeFrames(const SurfaceMesh& m, const std::vector<int>& outward, double
     });
 }
 
-/** EdgeClearance of each of the sorted distinct directed `edges` (EdgeKey), in parallel. */
+/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
+ * looked up in the shared ones (Clear: after EdgeClearances). */
+struct CycleFrames
+{
+  std::vector<const PushFrame*> Frame;
+  std::vector<size_t> Edge;
+  std::vector<double> Clear;
+
+  CycleFrames() = default;
+  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
+    const std::vector<std::uint64_t>& edges)
+  {
+    const size_t n = cycle.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Frame.push_back(&frame[at[i]]);
+      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
+      this->Edge.push_back(
+        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
+    }
+  }
+};
+
+/**
+ * EdgeClearance of each of the edgeCount distinct directed edges of the cycles with frames
+ * (work[k].Edge), in key order, in parallel blocks; the frames of an edge's ends are those
+ * of its first use (no search by vertex).
+ */
 std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* index,
-  const std::vector<std::uint64_t>& edges, const std::vector<Id>& vertices, const PushFrame* frame,
+  const std::vector<const Cycle*>& cycles, const std::vector<CycleFrames>& work, size_t edgeCount,
   double clearanceFraction, const ParallelFor& pfor)
 {
-  std::vector<double> clearance(edges.size());
-  // A reference: a PushFrame copy would copy its star's six vectors.
-  const auto frameOf = [&](Id v) -> const PushFrame&
-  { return frame[std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()]; };
-  const Id blocks = static_cast<Id>((edges.size() + FrameBlock - 1) / FrameBlock);
+  std::vector<double> clearance(edgeCount);
+  constexpr size_t Unused = std::numeric_limits<size_t>::max();
+  // (cycle, position) of each edge's first use.
+  std::vector<std::pair<size_t, size_t>> first(edgeCount, { Unused, 0 });
+  for (size_t k = 0; k < work.size(); ++k)
+  {
+    for (size_t i = 0; i < work[k].Edge.size(); ++i)
+    {
+      if (first[work[k].Edge[i]].first == Unused)
+      {
+        first[work[k].Edge[i]] = { k, i };
+      }
+    }
+  }
+  const Id blocks = static_cast<Id>((edgeCount + FrameBlock - 1) / FrameBlock);
   RunBlocks(pfor, blocks,
     [&](Id begin, Id end)
     {
       for (size_t e = static_cast<size_t>(begin) * FrameBlock;
-           e < std::min(edges.size(), static_cast<size_t>(end) * FrameBlock); ++e)
+           e < std::min(edgeCount, static_cast<size_t>(end) * FrameBlock); ++e)
       {
-        const Id a = static_cast<Id>(edges[e] >> 32), b = static_cast<Id>(edges[e] & 0xffffffffu);
-        clearance[e] = EdgeClearance(m, *index, a, b, frameOf(a), frameOf(b), clearanceFraction);
+        const auto [k, i] = first[e];
+        const std::vector<Id>& cv = cycles[k]->Vertices;
+        const size_t j = (i + 1) % cv.size();
+        clearance[e] = EdgeClearance(
+          m, *index, cv[i], cv[j], *work[k].Frame[i], *work[k].Frame[j], clearanceFraction);
       }
     });
   return clearance;
@@ -1559,30 +1632,6 @@ std::vector<std::uint64_t> CycleEdges(const std::vector<const Cycle*>& cycles,
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
 }
-
-/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
- * looked up in the shared ones. */
-struct CycleFrames
-{
-  std::vector<const PushFrame*> Frame;
-  std::vector<size_t> Edge;
-  std::vector<double> Clear;
-
-  CycleFrames() = default;
-  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
-    const std::vector<std::uint64_t>& edges, const std::vector<double>& clearance)
-  {
-    const size_t n = cycle.Vertices.size();
-    for (size_t i = 0; i < n; ++i)
-    {
-      this->Frame.push_back(&frame[at[i]]);
-      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
-      this->Edge.push_back(
-        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
-      this->Clear.push_back(clearance[this->Edge.back()]);
-    }
-  }
-};
 
 /** The ribbons of the cycles with initial offsets (has[k]) as (cycle, position), grouped
  * by edge (a counting sort), and which[x]: the first of member x's group with its offsets
@@ -1714,16 +1763,25 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   {
     index = &this->AllTriangles();
   }
+  std::vector<CycleFrames> work(count);
+  for (size_t k = 0; k < count; ++k)
+  {
+    if (eligible[k])
+    {
+      work[k] = CycleFrames(*cycles[k], at[k], frame, edges);
+    }
+  }
   const std::vector<double> clearance =
-    EdgeClearances(this->M, index, edges, vertices, frame, this->Opt.ClearanceFraction, pfor);
+    EdgeClearances(this->M, index, cycles, work, edges.size(), this->Opt.ClearanceFraction, pfor);
   // Initial offsets per cycle; the first ribbons once per distinct ribbon; then the
   // (rare, short) halvings cycle by cycle.
-  std::vector<CycleFrames> work;
   std::vector<unsigned char> has(count, 0);
   for (size_t k = 0; k < count; ++k)
   {
-    work.push_back(
-      eligible[k] ? CycleFrames(*cycles[k], at[k], frame, edges, clearance) : CycleFrames());
+    for (const size_t e : work[k].Edge)
+    {
+      work[k].Clear.push_back(clearance[e]);
+    }
     has[k] = eligible[k] &&
       InitialOffsets(
         this->Opt, *cycles[k], work[k].Frame, work[k].Clear, pushed[k].Offset, problems[k]);
