@@ -483,9 +483,8 @@ struct StarTriangle
 {
   std::array<Id, 3> Ids;
   std::array<Vec3, 3> Points;
-  Vec3 Normal;         ///< unit, outward
-  Vec3 Area;           ///< outward, twice the area
-  OrientedPlane Plane; ///< of Points, in their order (the ribbon tests)
+  Vec3 Normal; ///< unit, outward
+  Vec3 Area;   ///< outward, twice the area
 };
 
 /** The fan triangles of the real faces around a vertex, with outward unit normals: one
@@ -576,8 +575,7 @@ double GatherStar(
         const std::array<Vec3, 3> p{ PointOf(m, ids[0]), PointOf(m, ids[1]), PointOf(m, ids[2]) };
         const Vec3 area = outward * (p[1] - p[0]).cross(p[2] - p[0]);
         const double len = area.norm();
-        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area,
-          OrientedPlane(p[0], p[1], p[2]) });
+        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area });
       }
     }
   }
@@ -738,118 +736,183 @@ private:
 };
 
 /**
- * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
- * triangles around a and b? A triangle T at a is certified without a test when the ribbon
- * lies strictly on the pushed side of T's plane: side * n_T . (b - a) > 0 and
- * n_T . d_b >= 0 (then side * n_T . (x - a) > 0 on the ribbon away from a, because
- * n_T . d_a >= kappa_a > 0), or T also holds b. Others get the exact triangle tests.
+ * The ribbon from edge ab (frames fa, fb, offsets da, db) to its push-off on one side (+1
+ * outer, -1 inner): the triangles r1 = a b b2 and r2 = a b2 a2 (a2, b2 the pushed ends;
+ * ids -1, -2 are never shared).
  */
-bool RibbonIsClear(
-  const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+struct Ribbon
 {
-  const Vec3 a2 = fa.Point + side * da * fa.Direction, b2 = fb.Point + side * db * fb.Direction;
-  const std::array<Vec3, 3> r1{ fa.Point, fb.Point, b2 }, r2{ fa.Point, b2, a2 };
-  const std::array<Id, 3> i1{ a, b, -2 }, i2{ a, -2, -1 };
-  const OrientedPlane p1(r1[0], r1[1], r1[2]), p2(r2[0], r2[1], r2[2]);
-  const double tolerance = 1e-12 * (fb.Point - fa.Point).norm();
-  // The first, quick tests of TrianglesMeetImproperly with every plane computed once (the
-  // same signs): a triangle sharing one vertex with a ribbon triangle meets it only there
-  // when the other two vertices of one lie strictly on one side of the other's plane;
-  // disjoint ones never meet when one lies strictly on one side of the other's plane.
-  const auto sharedOne = [](const OrientedPlane& tp, const Vec3& r1o, const Vec3& r2o,
-                           const OrientedPlane& rp, const Vec3& t1, const Vec3& t2)
+  const PushFrame &Fa, &Fb;
+  Id A, B;
+  double Side;
+  Vec3 A2, B2;
+  std::array<Vec3, 3> R1, R2;
+  std::array<Id, 3> I1, I2;
+  double Tolerance; ///< of the sign tests that certify a triangle by its normal
+
+  Ribbon(const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+    : Fa(fa)
+    , Fb(fb)
+    , A(a)
+    , B(b)
+    , Side(side)
+    , A2(fa.Point + side * da * fa.Direction)
+    , B2(fb.Point + side * db * fb.Direction)
+    , R1{ fa.Point, fb.Point, B2 }
+    , R2{ fa.Point, B2, A2 }
+    , I1{ a, b, -2 }
+    , I2{ a, -2, -1 }
+    , Tolerance(1e-12 * (fb.Point - fa.Point).norm())
   {
-    const int s1 = tp.Sign(r1o), s2 = tp.Sign(r2o);
-    if (s1 == s2 && s1 != 0)
-    {
-      return true;
-    }
-    const int s3 = rp.Sign(t1), s4 = rp.Sign(t2);
-    return s3 == s4 && s3 != 0;
-  };
-  const auto oneSide = [](int s0, int s1, int s2)
-  { return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0); };
-  const auto at = [](const std::array<Id, 3>& ids, Id v)
-  { return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2); };
-  // Across the push line of an end: a plane through a and a2 (the line a + t d_a) with b
-  // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
-  // at a whose other two corners lie strictly on the other side meets the ribbon in a
-  // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
-  const LineSeparation acrossA(fa.Point, fa.Direction, fb.Point, b2);
-  for (size_t t = 0; t < fa.Around.size(); ++t)
-  {
-    const Star& star = fa.Around;
-    const auto& ids = star[t].Ids;
-    const auto& pt = star[t].Points;
-    if (!Contains(ids, a))
-    {
-      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
-      {
-        return false;
-      }
-      continue;
-    }
-    const Vec3& n = star[t].Normal;
-    if (Contains(ids, b) ||
-      (side * n.dot(fb.Point - fa.Point) > tolerance && n.dot(fb.Direction) >= 0.0))
-    {
-      continue;
-    }
-    // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
-    const int j = at(ids, a);
-    const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
-    if (acrossA.Separates(t1, t2))
-    {
-      continue;
-    }
-    if (!(sharedOne(star[t].Plane, fb.Point, b2, p1, t1, t2) ||
-          !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
-      !(sharedOne(star[t].Plane, b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
-    {
-      return false;
-    }
   }
-  const LineSeparation acrossB(fb.Point, fb.Direction, fa.Point, a2);
-  for (size_t t = 0; t < fb.Around.size(); ++t)
+
+  /** Does triangle t (of a star, sharing no vertex with the ribbon) meet it? */
+  bool MeetsApart(const StarTriangle& t) const
   {
-    const Star& star = fb.Around;
-    const auto& ids = star[t].Ids;
-    const auto& pt = star[t].Points;
-    if (Contains(ids, a))
+    return TrianglesMeetImproperly(this->R1, this->I1, t.Points, t.Ids) ||
+      TrianglesMeetImproperly(this->R2, this->I2, t.Points, t.Ids);
+  }
+};
+
+/**
+ * The first, quick test of TrianglesMeetImproperly for triangles sharing one vertex: they
+ * meet only there when the other two corners of one lie strictly on one side of the
+ * other's plane (tp: the triangle's plane, r1o r2o: the ribbon triangle's other corners;
+ * rp, t1 t2 the other way round).
+ */
+bool SharedOneApart(const OrientedPlane& tp, const Vec3& r1o, const Vec3& r2o,
+  const OrientedPlane& rp, const Vec3& t1, const Vec3& t2)
+{
+  const int s1 = tp.Sign(r1o), s2 = tp.Sign(r2o);
+  if (s1 == s2 && s1 != 0)
+  {
+    return true;
+  }
+  const int s3 = rp.Sign(t1), s4 = rp.Sign(t2);
+  return s3 == s4 && s3 != 0;
+}
+
+/** Are all three signs strictly one way? */
+bool OneSide(int s0, int s1, int s2)
+{
+  return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+}
+
+/** Index of v among ids (2 if not the first two). */
+int CornerOf(const std::array<Id, 3>& ids, Id v)
+{
+  return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2);
+}
+
+/** Does T (of a's star, at a alone, corners t1 t2 besides a) meet r1 or r2 away from a?
+ * The exact tests, each after its quick one (the planes made here: this is rare). */
+bool MeetsAwayFromA(const Ribbon& r, const StarTriangle& t, const Vec3& t1, const Vec3& t2)
+{
+  const OrientedPlane tp(t.Points[0], t.Points[1], t.Points[2]);
+  const OrientedPlane p1(r.R1[0], r.R1[1], r.R1[2]), p2(r.R2[0], r.R2[1], r.R2[2]);
+  return !(SharedOneApart(tp, r.Fb.Point, r.B2, p1, t1, t2) ||
+           !TrianglesMeetImproperly(r.R1, r.I1, t.Points, t.Ids)) ||
+    !(SharedOneApart(tp, r.B2, r.A2, p2, t1, t2) ||
+      !TrianglesMeetImproperly(r.R2, r.I2, t.Points, t.Ids));
+}
+
+/** Does T (of b's star, at b and not at a, corners t1 t2 besides b) meet r1 away from b,
+ * or r2 (which does not hold b) at all? */
+bool MeetsAwayFromB(const Ribbon& r, const StarTriangle& t, const Vec3& t1, const Vec3& t2)
+{
+  const OrientedPlane tp(t.Points[0], t.Points[1], t.Points[2]);
+  const OrientedPlane p1(r.R1[0], r.R1[1], r.R1[2]), p2(r.R2[0], r.R2[1], r.R2[2]);
+  const auto& pt = t.Points;
+  const bool clear1 = SharedOneApart(tp, r.Fa.Point, r.B2, p1, t1, t2) ||
+    !TrianglesMeetImproperly(r.R1, r.I1, pt, t.Ids);
+  return !clear1 ||
+    !(OneSide(p2.Sign(pt[0]), p2.Sign(pt[1]), p2.Sign(pt[2])) ||
+      OneSide(tp.Sign(r.R2[0]), tp.Sign(r.R2[1]), tp.Sign(r.R2[2])) ||
+      !TrianglesMeetImproperly(r.R2, r.I2, pt, t.Ids));
+}
+
+/**
+ * Is the ribbon clear of the triangles around a? A triangle T at a (and not at b) is
+ * certified without a test when the ribbon lies strictly on the pushed side of T's plane:
+ * side * n_T . (b - a) > 0 and n_T . d_b >= 0 (then side * n_T . (x - a) > 0 on the
+ * ribbon away from a, because n_T . d_a >= kappa_a > 0), or T also holds b. Across the
+ * push line of a: a plane through a and a2 (the line a + t d_a) with b and b2 strictly on
+ * one side meets r1 in a and r2 in the segment a a2 only, so a T whose other two corners
+ * lie strictly on the other side meets the ribbon in a alone. Others get the exact tests.
+ */
+bool ClearAroundA(const Ribbon& r)
+{
+  const PushFrame &fa = r.Fa, &fb = r.Fb;
+  const LineSeparation across(fa.Point, fa.Direction, fb.Point, r.B2);
+  for (const StarTriangle& t : fa.Around)
+  {
+    if (!Contains(t.Ids, r.A))
     {
-      continue; // seen from a
-    }
-    if (!Contains(ids, b))
-    {
-      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
+      if (r.MeetsApart(t))
       {
         return false;
       }
       continue;
     }
-    const Vec3& n = star[t].Normal;
-    if (side * n.dot(fa.Point - fb.Point) > tolerance && n.dot(fa.Direction) >= 0.0)
+    const Vec3& n = t.Normal;
+    if (Contains(t.Ids, r.B) ||
+      (r.Side * n.dot(fb.Point - fa.Point) > r.Tolerance && n.dot(fb.Direction) >= 0.0))
     {
       continue;
     }
-    // T shares b alone with r1 (a, b, b2) and nothing with r2.
-    const int j = at(ids, b);
-    if (acrossB.Separates(pt[(j + 1) % 3], pt[(j + 2) % 3]))
-    {
-      continue;
-    }
-    const OrientedPlane& tp = star[t].Plane;
-    const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
-      !TrianglesMeetImproperly(r1, i1, pt, ids);
-    if (!clear1 ||
-      !(oneSide(p2.Sign(pt[0]), p2.Sign(pt[1]), p2.Sign(pt[2])) ||
-        oneSide(tp.Sign(r2[0]), tp.Sign(r2[1]), tp.Sign(r2[2])) ||
-        !TrianglesMeetImproperly(r2, i2, pt, ids)))
+    const int j = CornerOf(t.Ids, r.A);
+    const Vec3 &t1 = t.Points[(j + 1) % 3], &t2 = t.Points[(j + 2) % 3];
+    if (!across.Separates(t1, t2) && MeetsAwayFromA(r, t, t1, t2))
     {
       return false;
     }
   }
   return true;
+}
+
+/** Is the ribbon clear of the triangles around b that do not hold a (those were seen from
+ * a)? The same certificates as ClearAroundA, from b (the line b + t d_b; a and a2 on the
+ * ribbon's side). */
+bool ClearAroundB(const Ribbon& r)
+{
+  const PushFrame &fa = r.Fa, &fb = r.Fb;
+  const LineSeparation across(fb.Point, fb.Direction, fa.Point, r.A2);
+  for (const StarTriangle& t : fb.Around)
+  {
+    if (Contains(t.Ids, r.A))
+    {
+      continue; // seen from a
+    }
+    if (!Contains(t.Ids, r.B))
+    {
+      if (r.MeetsApart(t))
+      {
+        return false;
+      }
+      continue;
+    }
+    const Vec3& n = t.Normal;
+    if (r.Side * n.dot(fa.Point - fb.Point) > r.Tolerance && n.dot(fa.Direction) >= 0.0)
+    {
+      continue;
+    }
+    const int j = CornerOf(t.Ids, r.B);
+    const Vec3 &t1 = t.Points[(j + 1) % 3], &t2 = t.Points[(j + 2) % 3];
+    if (!across.Separates(t1, t2) && MeetsAwayFromB(r, t, t1, t2))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
+ * triangles around a and b? */
+bool RibbonIsClear(
+  const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+{
+  const Ribbon r(fa, a, da, fb, b, db, side);
+  return ClearAroundA(r) && ClearAroundB(r);
 }
 
 } // namespace
