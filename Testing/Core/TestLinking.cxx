@@ -3,7 +3,7 @@
 // integral of two segments against quadrature, polygon linking numbers against projection
 // crossings, shortening keeps them; the grid's self-intersection search against brute
 // force, refusals of self-intersecting surfaces, orientation by signed volume; push-offs on
-// the right side (ray parity).
+// the right side (ray parity), their clearances against exact distances.
 #include "Embedding.h"
 #include "Intersection.h"
 #include "Linking.h"
@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <random>
 
 using namespace curvaturecycles;
@@ -518,6 +519,82 @@ void TestPushOffSides(Checker& check)
       " of " + std::to_string(total) + " wrong)");
 }
 
+/**
+ * The clearance of an edge against a brute-force oracle: a torus ring loop, then the same
+ * torus with small tetrahedra (other components) near some of the loop's edges, above an
+ * edge's middle and past its end (where the segment's line crosses the triangles: the
+ * cases that EdgeClearance's plane bounds must not skip). Nothing else changes (stars,
+ * frames, ribbons), so each offset must be, bit for bit, min(offset on the bare torus,
+ * ClearanceFraction * the exact distance of its two edges to the nearest tetrahedron
+ * triangle), and some must be bound by it.
+ */
+void TestPushOffClearanceOracle(Checker& check)
+{
+  const int n = 24, m = 8;
+  const PolygonSoup torus = Torus(n, m, true);
+  const SurfaceMesh bare = BuildSurfaceMesh(torus);
+  const Cycle loop = WalkThrough(bare, GridLoop(n, m, 0, 2, 1, 0));
+  const LinkingOptions options;
+  PushedCycle plain;
+  std::string why;
+  check(LinkingContext(bare, options).PushOff(loop, plain, why), "bare torus loop pushed off");
+  const std::vector<Id>& v = loop.Vertices;
+  const size_t count = v.size();
+  PolygonSoup soup = torus;
+  for (size_t i = 0; i < count; i += 3)
+  {
+    const Vec3 a = PointOf(bare, v[i]), b = PointOf(bare, v[(i + 1) % count]);
+    const Vec3 ring(a[0], a[1], 0.0);
+    const Vec3 normal = (a - 2.0 * ring.normalized()).normalized();
+    const double reach =
+      std::min(plain.Offset[i], plain.Offset[(i + 1) % count]) / options.ClearanceFraction;
+    // Above the middle, or past b along the edge and a little up; inside the search radius.
+    const Vec3 c = i % 2 == 0 ? Vec3(0.5 * (a + b) + 0.6 * reach * normal)
+                              : Vec3(b + 0.5 * reach * (b - a).normalized() + 0.3 * reach * normal);
+    const double e = 0.15 * reach;
+    const Id base = soup.NumberOfPoints();
+    soup.AddPoint(c[0] + e, c[1] + e, c[2] + e);
+    soup.AddPoint(c[0] + e, c[1] - e, c[2] - e);
+    soup.AddPoint(c[0] - e, c[1] + e, c[2] - e);
+    soup.AddPoint(c[0] - e, c[1] - e, c[2] + e);
+    for (const std::array<Id, 3>& f :
+      { std::array<Id, 3>{ 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } })
+    {
+      soup.AddFace(std::array<Id, 3>{ base + f[0], base + f[1], base + f[2] });
+    }
+  }
+  const SurfaceMesh mesh = BuildSurfaceMesh(soup);
+  PushedCycle near;
+  check(LinkingContext(mesh, options).PushOff(loop, near, why), "loop beside tetrahedra: " + why);
+  // The exact distance of each loop edge to the nearest tetrahedron triangle (corners in the
+  // mesh's face order, as the grid lists them).
+  std::vector<double> clear(count, std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < count; ++i)
+  {
+    const Vec3 a = PointOf(mesh, v[i]), b = PointOf(mesh, v[(i + 1) % count]);
+    for (Id f = 2 * n * m; f < mesh.NumberOfFaces(); ++f)
+    {
+      const Id* c = &mesh.FaceVertices[mesh.FaceOffsets[f]];
+      clear[i] = std::min(clear[i],
+        SegmentTriangleDistance(
+          a, b, PointOf(mesh, c[0]), PointOf(mesh, c[1]), PointOf(mesh, c[2])));
+    }
+  }
+  int wrong = 0, bound = 0;
+  for (size_t i = 0; near.Offset.size() == count && i < count; ++i)
+  {
+    const double byTetra =
+      options.ClearanceFraction * std::min(clear[i], clear[(i + count - 1) % count]);
+    wrong += near.Offset[i] != std::min(plain.Offset[i], byTetra);
+    bound += byTetra < plain.Offset[i];
+  }
+  check(near.Offset.size() == count && wrong == 0 && bound >= static_cast<int>(count) / 3,
+    "offsets beside tetrahedra = min(bare offset, ClearanceFraction * exact distance), bit "
+    "for bit (" +
+      std::to_string(wrong) + " wrong, " + std::to_string(bound) + " of " + std::to_string(count) +
+      " bound by a tetrahedron)");
+}
+
 } // namespace
 
 /**
@@ -614,6 +691,7 @@ int main()
   TestVolumeInterleaved(check);
   TestNoVolume(check);
   TestPushOffSides(check);
+  TestPushOffClearanceOracle(check);
   TestPushOffAllShared(check);
   return check.Result("TestLinking");
 }
