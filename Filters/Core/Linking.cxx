@@ -483,9 +483,8 @@ struct StarTriangle
 {
   std::array<Id, 3> Ids;
   std::array<Vec3, 3> Points;
-  Vec3 Normal;         ///< unit, outward
-  Vec3 Area;           ///< outward, twice the area
-  OrientedPlane Plane; ///< of Points, in their order (the ribbon tests)
+  Vec3 Normal; ///< unit, outward
+  Vec3 Area;   ///< outward, twice the area
 };
 
 /** The fan triangles of the real faces around a vertex, with outward unit normals: one
@@ -576,8 +575,7 @@ double GatherStar(
         const std::array<Vec3, 3> p{ PointOf(m, ids[0]), PointOf(m, ids[1]), PointOf(m, ids[2]) };
         const Vec3 area = outward * (p[1] - p[0]).cross(p[2] - p[0]);
         const double len = area.norm();
-        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area,
-          OrientedPlane(p[0], p[1], p[2]) });
+        star.push_back({ ids, p, len > 0.0 ? Vec3(area / len) : Vec3::Zero(), area });
       }
     }
   }
@@ -738,118 +736,183 @@ private:
 };
 
 /**
- * Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
- * triangles around a and b? A triangle T at a is certified without a test when the ribbon
- * lies strictly on the pushed side of T's plane: side * n_T . (b - a) > 0 and
- * n_T . d_b >= 0 (then side * n_T . (x - a) > 0 on the ribbon away from a, because
- * n_T . d_a >= kappa_a > 0), or T also holds b. Others get the exact triangle tests.
+ * The ribbon from edge ab (frames fa, fb, offsets da, db) to its push-off on one side (+1
+ * outer, -1 inner): the triangles r1 = a b b2 and r2 = a b2 a2 (a2, b2 the pushed ends;
+ * ids -1, -2 are never shared).
  */
-bool RibbonIsClear(
-  const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+struct Ribbon
 {
-  const Vec3 a2 = fa.Point + side * da * fa.Direction, b2 = fb.Point + side * db * fb.Direction;
-  const std::array<Vec3, 3> r1{ fa.Point, fb.Point, b2 }, r2{ fa.Point, b2, a2 };
-  const std::array<Id, 3> i1{ a, b, -2 }, i2{ a, -2, -1 };
-  const OrientedPlane p1(r1[0], r1[1], r1[2]), p2(r2[0], r2[1], r2[2]);
-  const double tolerance = 1e-12 * (fb.Point - fa.Point).norm();
-  // The first, quick tests of TrianglesMeetImproperly with every plane computed once (the
-  // same signs): a triangle sharing one vertex with a ribbon triangle meets it only there
-  // when the other two vertices of one lie strictly on one side of the other's plane;
-  // disjoint ones never meet when one lies strictly on one side of the other's plane.
-  const auto sharedOne = [](const OrientedPlane& tp, const Vec3& r1o, const Vec3& r2o,
-                           const OrientedPlane& rp, const Vec3& t1, const Vec3& t2)
+  const PushFrame &Fa, &Fb;
+  Id A, B;
+  double Side;
+  Vec3 A2, B2;
+  std::array<Vec3, 3> R1, R2;
+  std::array<Id, 3> I1, I2;
+  double Tolerance; ///< of the sign tests that certify a triangle by its normal
+
+  Ribbon(const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+    : Fa(fa)
+    , Fb(fb)
+    , A(a)
+    , B(b)
+    , Side(side)
+    , A2(fa.Point + side * da * fa.Direction)
+    , B2(fb.Point + side * db * fb.Direction)
+    , R1{ fa.Point, fb.Point, B2 }
+    , R2{ fa.Point, B2, A2 }
+    , I1{ a, b, -2 }
+    , I2{ a, -2, -1 }
+    , Tolerance(1e-12 * (fb.Point - fa.Point).norm())
   {
-    const int s1 = tp.Sign(r1o), s2 = tp.Sign(r2o);
-    if (s1 == s2 && s1 != 0)
-    {
-      return true;
-    }
-    const int s3 = rp.Sign(t1), s4 = rp.Sign(t2);
-    return s3 == s4 && s3 != 0;
-  };
-  const auto oneSide = [](int s0, int s1, int s2)
-  { return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0); };
-  const auto at = [](const std::array<Id, 3>& ids, Id v)
-  { return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2); };
-  // Across the push line of an end: a plane through a and a2 (the line a + t d_a) with b
-  // and b2 strictly on one side meets r1 in a and r2 in the segment a a2 only, so a triangle
-  // at a whose other two corners lie strictly on the other side meets the ribbon in a
-  // alone. The same at b (the line b + t d_b; a and a2 on the ribbon's side).
-  const LineSeparation acrossA(fa.Point, fa.Direction, fb.Point, b2);
-  for (size_t t = 0; t < fa.Around.size(); ++t)
-  {
-    const Star& star = fa.Around;
-    const auto& ids = star[t].Ids;
-    const auto& pt = star[t].Points;
-    if (!Contains(ids, a))
-    {
-      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
-      {
-        return false;
-      }
-      continue;
-    }
-    const Vec3& n = star[t].Normal;
-    if (Contains(ids, b) ||
-      (side * n.dot(fb.Point - fa.Point) > tolerance && n.dot(fb.Direction) >= 0.0))
-    {
-      continue;
-    }
-    // T shares a alone with r1 (a, b, b2) and with r2 (a, b2, a2).
-    const int j = at(ids, a);
-    const Vec3 &t1 = pt[(j + 1) % 3], &t2 = pt[(j + 2) % 3];
-    if (acrossA.Separates(t1, t2))
-    {
-      continue;
-    }
-    if (!(sharedOne(star[t].Plane, fb.Point, b2, p1, t1, t2) ||
-          !TrianglesMeetImproperly(r1, i1, pt, ids)) ||
-      !(sharedOne(star[t].Plane, b2, a2, p2, t1, t2) || !TrianglesMeetImproperly(r2, i2, pt, ids)))
-    {
-      return false;
-    }
   }
-  const LineSeparation acrossB(fb.Point, fb.Direction, fa.Point, a2);
-  for (size_t t = 0; t < fb.Around.size(); ++t)
+
+  /** Does triangle t (of a star, sharing no vertex with the ribbon) meet it? */
+  bool MeetsApart(const StarTriangle& t) const
   {
-    const Star& star = fb.Around;
-    const auto& ids = star[t].Ids;
-    const auto& pt = star[t].Points;
-    if (Contains(ids, a))
+    return TrianglesMeetImproperly(this->R1, this->I1, t.Points, t.Ids) ||
+      TrianglesMeetImproperly(this->R2, this->I2, t.Points, t.Ids);
+  }
+};
+
+/**
+ * The first, quick test of TrianglesMeetImproperly for triangles sharing one vertex: they
+ * meet only there when the other two corners of one lie strictly on one side of the
+ * other's plane (tp: the triangle's plane, r1o r2o: the ribbon triangle's other corners;
+ * rp, t1 t2 the other way round).
+ */
+bool SharedOneApart(const OrientedPlane& tp, const Vec3& r1o, const Vec3& r2o,
+  const OrientedPlane& rp, const Vec3& t1, const Vec3& t2)
+{
+  const int s1 = tp.Sign(r1o), s2 = tp.Sign(r2o);
+  if (s1 == s2 && s1 != 0)
+  {
+    return true;
+  }
+  const int s3 = rp.Sign(t1), s4 = rp.Sign(t2);
+  return s3 == s4 && s3 != 0;
+}
+
+/** Are all three signs strictly one way? */
+bool OneSide(int s0, int s1, int s2)
+{
+  return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+}
+
+/** Index of v among ids (2 if not the first two). */
+int CornerOf(const std::array<Id, 3>& ids, Id v)
+{
+  return ids[0] == v ? 0 : (ids[1] == v ? 1 : 2);
+}
+
+/** Does T (of a's star, at a alone, corners t1 t2 besides a) meet r1 or r2 away from a?
+ * The exact tests, each after its quick one (the planes made here: this is rare). */
+bool MeetsAwayFromA(const Ribbon& r, const StarTriangle& t, const Vec3& t1, const Vec3& t2)
+{
+  const OrientedPlane tp(t.Points[0], t.Points[1], t.Points[2]);
+  const OrientedPlane p1(r.R1[0], r.R1[1], r.R1[2]), p2(r.R2[0], r.R2[1], r.R2[2]);
+  return !(SharedOneApart(tp, r.Fb.Point, r.B2, p1, t1, t2) ||
+           !TrianglesMeetImproperly(r.R1, r.I1, t.Points, t.Ids)) ||
+    !(SharedOneApart(tp, r.B2, r.A2, p2, t1, t2) ||
+      !TrianglesMeetImproperly(r.R2, r.I2, t.Points, t.Ids));
+}
+
+/** Does T (of b's star, at b and not at a, corners t1 t2 besides b) meet r1 away from b,
+ * or r2 (which does not hold b) at all? */
+bool MeetsAwayFromB(const Ribbon& r, const StarTriangle& t, const Vec3& t1, const Vec3& t2)
+{
+  const OrientedPlane tp(t.Points[0], t.Points[1], t.Points[2]);
+  const OrientedPlane p1(r.R1[0], r.R1[1], r.R1[2]), p2(r.R2[0], r.R2[1], r.R2[2]);
+  const auto& pt = t.Points;
+  const bool clear1 = SharedOneApart(tp, r.Fa.Point, r.B2, p1, t1, t2) ||
+    !TrianglesMeetImproperly(r.R1, r.I1, pt, t.Ids);
+  return !clear1 ||
+    !(OneSide(p2.Sign(pt[0]), p2.Sign(pt[1]), p2.Sign(pt[2])) ||
+      OneSide(tp.Sign(r.R2[0]), tp.Sign(r.R2[1]), tp.Sign(r.R2[2])) ||
+      !TrianglesMeetImproperly(r.R2, r.I2, pt, t.Ids));
+}
+
+/**
+ * Is the ribbon clear of the triangles around a? A triangle T at a (and not at b) is
+ * certified without a test when the ribbon lies strictly on the pushed side of T's plane:
+ * side * n_T . (b - a) > 0 and n_T . d_b >= 0 (then side * n_T . (x - a) > 0 on the
+ * ribbon away from a, because n_T . d_a >= kappa_a > 0), or T also holds b. Across the
+ * push line of a: a plane through a and a2 (the line a + t d_a) with b and b2 strictly on
+ * one side meets r1 in a and r2 in the segment a a2 only, so a T whose other two corners
+ * lie strictly on the other side meets the ribbon in a alone. Others get the exact tests.
+ */
+bool ClearAroundA(const Ribbon& r)
+{
+  const PushFrame &fa = r.Fa, &fb = r.Fb;
+  const LineSeparation across(fa.Point, fa.Direction, fb.Point, r.B2);
+  for (const StarTriangle& t : fa.Around)
+  {
+    if (!Contains(t.Ids, r.A))
     {
-      continue; // seen from a
-    }
-    if (!Contains(ids, b))
-    {
-      if (TrianglesMeetImproperly(r1, i1, pt, ids) || TrianglesMeetImproperly(r2, i2, pt, ids))
+      if (r.MeetsApart(t))
       {
         return false;
       }
       continue;
     }
-    const Vec3& n = star[t].Normal;
-    if (side * n.dot(fa.Point - fb.Point) > tolerance && n.dot(fa.Direction) >= 0.0)
+    const Vec3& n = t.Normal;
+    if (Contains(t.Ids, r.B) ||
+      (r.Side * n.dot(fb.Point - fa.Point) > r.Tolerance && n.dot(fb.Direction) >= 0.0))
     {
       continue;
     }
-    // T shares b alone with r1 (a, b, b2) and nothing with r2.
-    const int j = at(ids, b);
-    if (acrossB.Separates(pt[(j + 1) % 3], pt[(j + 2) % 3]))
-    {
-      continue;
-    }
-    const OrientedPlane& tp = star[t].Plane;
-    const bool clear1 = sharedOne(tp, fa.Point, b2, p1, pt[(j + 1) % 3], pt[(j + 2) % 3]) ||
-      !TrianglesMeetImproperly(r1, i1, pt, ids);
-    if (!clear1 ||
-      !(oneSide(p2.Sign(pt[0]), p2.Sign(pt[1]), p2.Sign(pt[2])) ||
-        oneSide(tp.Sign(r2[0]), tp.Sign(r2[1]), tp.Sign(r2[2])) ||
-        !TrianglesMeetImproperly(r2, i2, pt, ids)))
+    const int j = CornerOf(t.Ids, r.A);
+    const Vec3 &t1 = t.Points[(j + 1) % 3], &t2 = t.Points[(j + 2) % 3];
+    if (!across.Separates(t1, t2) && MeetsAwayFromA(r, t, t1, t2))
     {
       return false;
     }
   }
   return true;
+}
+
+/** Is the ribbon clear of the triangles around b that do not hold a (those were seen from
+ * a)? The same certificates as ClearAroundA, from b (the line b + t d_b; a and a2 on the
+ * ribbon's side). */
+bool ClearAroundB(const Ribbon& r)
+{
+  const PushFrame &fa = r.Fa, &fb = r.Fb;
+  const LineSeparation across(fb.Point, fb.Direction, fa.Point, r.A2);
+  for (const StarTriangle& t : fb.Around)
+  {
+    if (Contains(t.Ids, r.A))
+    {
+      continue; // seen from a
+    }
+    if (!Contains(t.Ids, r.B))
+    {
+      if (r.MeetsApart(t))
+      {
+        return false;
+      }
+      continue;
+    }
+    const Vec3& n = t.Normal;
+    if (r.Side * n.dot(fa.Point - fb.Point) > r.Tolerance && n.dot(fa.Direction) >= 0.0)
+    {
+      continue;
+    }
+    const int j = CornerOf(t.Ids, r.B);
+    const Vec3 &t1 = t.Points[(j + 1) % 3], &t2 = t.Points[(j + 2) % 3];
+    if (!across.Separates(t1, t2) && MeetsAwayFromB(r, t, t1, t2))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Does the ribbon from edge ab to its push-off (side +1 outer, -1 inner) stay clear of the
+ * triangles around a and b? */
+bool RibbonIsClear(
+  const PushFrame& fa, Id a, double da, const PushFrame& fb, Id b, double db, double side)
+{
+  const Ribbon r(fa, a, da, fb, b, db, side);
+  return ClearAroundA(r) && ClearAroundB(r);
 }
 
 } // namespace
@@ -1223,8 +1286,65 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
 namespace
 {
 
+/** Are all three corners strictly beyond reach on one side of a plane (values d_k =
+ * normal . (p_k - origin), reach scaled by |normal|)? */
+bool CornersBeyond(double d0, double d1, double d2, double reach)
+{
+  return (d0 > reach && d1 > reach && d2 > reach) || (d0 < -reach && d1 < -reach && d2 < -reach);
+}
+
+/**
+ * Is triangle p0 p1 p2 provably further than bound from the segment pa pb (u = pb - pa)?
+ * Lower bounds of the distance, each by a plane that puts the two apart: the triangle's
+ * own plane (both ends beyond bound on one side), the plane through the segment across
+ * the triangle's plane (all corners beyond bound on one side), and the plane through each
+ * edge across the triangle's plane, outward (both ends beyond bound outside it). The
+ * margin 1.000001 is far above rounding, so the exact distance would not be below bound.
+ */
+bool TriangleBeyond(const Vec3& pa, const Vec3& pb, const Vec3& u, const Vec3& p0, const Vec3& p1,
+  const Vec3& p2, double bound)
+{
+  const Vec3 nrm = (p1 - p0).cross(p2 - p0);
+  const double len = nrm.norm();
+  if (len <= 0.0)
+  {
+    return false;
+  }
+  const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
+  if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
+  {
+    return true;
+  }
+  const Vec3 across = u.cross(nrm);
+  const double mlen = across.norm();
+  if (mlen > 0.0 &&
+    CornersBeyond(
+      across.dot(p0 - pa), across.dot(p1 - pa), across.dot(p2 - pa), 1.000001 * bound * mlen))
+  {
+    return true;
+  }
+  // Edge k from corner k: (p_{k+1} - p_k) x nrm points out of the triangle. Compared in
+  // squares (no root per edge): s > 0 and s^2 > (1.000001 bound |edge x nrm|)^2.
+  const std::array<const Vec3*, 3> corner{ &p0, &p1, &p2 };
+  const double reach2 = 1.000001 * 1.000001 * bound * bound;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3& c = *corner[k];
+    const Vec3 out = (*corner[(k + 1) % 3] - c).cross(nrm);
+    const double sa = out.dot(pa - c), sb = out.dot(pb - c), limit = reach2 * out.squaredNorm();
+    if (sa > 0.0 && sb > 0.0 && sa * sa > limit && sb * sb > limit)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /** The distance from edge ab (frames fa, fb) to the nearest triangle of a face touching
- * neither end, searched as far as it can bound the offsets (infinity: none that near). */
+ * neither end, searched as far as it can bound the offsets (infinity: none that near).
+ * A triangle TriangleBeyond the smaller of the nearest so far and the search radius is
+ * skipped: a nearer one would be found anyway, and a clearance beyond the radius gives the
+ * wanted offsets whatever its value. */
 double EdgeClearance(const SurfaceMesh& m, const NearbyTriangles& index, Id a, Id b,
   const PushFrame& fa, const PushFrame& fb, double clearanceFraction)
 {
@@ -1242,34 +1362,10 @@ double EdgeClearance(const SurfaceMesh& m, const NearbyTriangles& index, Id a, I
         return; // adjacent: the ribbon test handles it
       }
       const Vec3 p0 = PointOf(m, tv[0]), p1 = PointOf(m, tv[1]), p2 = PointOf(m, tv[2]);
-      // The distance to the plane bounds the distance to the triangle from below.
-      const Vec3 nrm = (p1 - p0).cross(p2 - p0);
-      const double len = nrm.norm();
-      const double bound = std::min(best, radius);
-      if (len > 0.0)
+      if (!TriangleBeyond(pa, pb, segment, p0, p1, p2, std::min(best, radius)))
       {
-        const double da = nrm.dot(pa - p0) / len, db = nrm.dot(pb - p0) / len;
-        if (da * db > 0.0 && std::min(std::abs(da), std::abs(db)) >= bound)
-        {
-          return;
-        }
-        // Nor can it be nearer than the plane through the segment's line across the
-        // triangle's plane (m = u x n): all three corners beyond `bound` on one side of it
-        // (with a margin far above rounding) put the triangle beyond `bound`.
-        const Vec3 across = segment.cross(nrm);
-        const double mlen = across.norm();
-        if (mlen > 0.0)
-        {
-          const double reach = 1.000001 * bound * mlen;
-          const double d0 = across.dot(p0 - pa), d1 = across.dot(p1 - pa), d2 = across.dot(p2 - pa);
-          if ((d0 > reach && d1 > reach && d2 > reach) ||
-            (d0 < -reach && d1 < -reach && d2 < -reach))
-          {
-            return;
-          }
-        }
+        best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
       }
-      best = std::min(best, SegmentTriangleDistance(pa, pb, p0, p1, p2));
     });
   return best;
 }
@@ -1423,24 +1519,64 @@ void ComputeFrames(const SurfaceMesh& m, const std::vector<int>& outward, double
     });
 }
 
-/** EdgeClearance of each of the sorted distinct directed `edges` (EdgeKey), in parallel. */
+/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
+ * looked up in the shared ones (Clear: after EdgeClearances). */
+struct CycleFrames
+{
+  std::vector<const PushFrame*> Frame;
+  std::vector<size_t> Edge;
+  std::vector<double> Clear;
+
+  CycleFrames() = default;
+  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
+    const std::vector<std::uint64_t>& edges)
+  {
+    const size_t n = cycle.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Frame.push_back(&frame[at[i]]);
+      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
+      this->Edge.push_back(
+        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
+    }
+  }
+};
+
+/**
+ * EdgeClearance of each of the edgeCount distinct directed edges of the cycles with frames
+ * (work[k].Edge), in key order, in parallel blocks; the frames of an edge's ends are those
+ * of its first use (no search by vertex).
+ */
 std::vector<double> EdgeClearances(const SurfaceMesh& m, const NearbyTriangles* index,
-  const std::vector<std::uint64_t>& edges, const std::vector<Id>& vertices, const PushFrame* frame,
+  const std::vector<const Cycle*>& cycles, const std::vector<CycleFrames>& work, size_t edgeCount,
   double clearanceFraction, const ParallelFor& pfor)
 {
-  std::vector<double> clearance(edges.size());
-  // A reference: a PushFrame copy would copy its star's six vectors.
-  const auto frameOf = [&](Id v) -> const PushFrame&
-  { return frame[std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin()]; };
-  const Id blocks = static_cast<Id>((edges.size() + FrameBlock - 1) / FrameBlock);
+  std::vector<double> clearance(edgeCount);
+  constexpr size_t Unused = std::numeric_limits<size_t>::max();
+  // (cycle, position) of each edge's first use.
+  std::vector<std::pair<size_t, size_t>> first(edgeCount, { Unused, 0 });
+  for (size_t k = 0; k < work.size(); ++k)
+  {
+    for (size_t i = 0; i < work[k].Edge.size(); ++i)
+    {
+      if (first[work[k].Edge[i]].first == Unused)
+      {
+        first[work[k].Edge[i]] = { k, i };
+      }
+    }
+  }
+  const Id blocks = static_cast<Id>((edgeCount + FrameBlock - 1) / FrameBlock);
   RunBlocks(pfor, blocks,
     [&](Id begin, Id end)
     {
       for (size_t e = static_cast<size_t>(begin) * FrameBlock;
-           e < std::min(edges.size(), static_cast<size_t>(end) * FrameBlock); ++e)
+           e < std::min(edgeCount, static_cast<size_t>(end) * FrameBlock); ++e)
       {
-        const Id a = static_cast<Id>(edges[e] >> 32), b = static_cast<Id>(edges[e] & 0xffffffffu);
-        clearance[e] = EdgeClearance(m, *index, a, b, frameOf(a), frameOf(b), clearanceFraction);
+        const auto [k, i] = first[e];
+        const std::vector<Id>& cv = cycles[k]->Vertices;
+        const size_t j = (i + 1) % cv.size();
+        clearance[e] = EdgeClearance(
+          m, *index, cv[i], cv[j], *work[k].Frame[i], *work[k].Frame[j], clearanceFraction);
       }
     });
   return clearance;
@@ -1559,30 +1695,6 @@ std::vector<std::uint64_t> CycleEdges(const std::vector<const Cycle*>& cycles,
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
 }
-
-/** One cycle's frames, edges (indices into the distinct edges) and their clearances,
- * looked up in the shared ones. */
-struct CycleFrames
-{
-  std::vector<const PushFrame*> Frame;
-  std::vector<size_t> Edge;
-  std::vector<double> Clear;
-
-  CycleFrames() = default;
-  CycleFrames(const Cycle& cycle, const std::vector<size_t>& at, const PushFrame* frame,
-    const std::vector<std::uint64_t>& edges, const std::vector<double>& clearance)
-  {
-    const size_t n = cycle.Vertices.size();
-    for (size_t i = 0; i < n; ++i)
-    {
-      this->Frame.push_back(&frame[at[i]]);
-      const std::uint64_t key = EdgeKey(cycle.Vertices[i], cycle.Vertices[(i + 1) % n]);
-      this->Edge.push_back(
-        static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin()));
-      this->Clear.push_back(clearance[this->Edge.back()]);
-    }
-  }
-};
 
 /** The ribbons of the cycles with initial offsets (has[k]) as (cycle, position), grouped
  * by edge (a counting sort), and which[x]: the first of member x's group with its offsets
@@ -1714,16 +1826,25 @@ std::vector<unsigned char> LinkingContext::PushOffAll(const std::vector<const Cy
   {
     index = &this->AllTriangles();
   }
+  std::vector<CycleFrames> work(count);
+  for (size_t k = 0; k < count; ++k)
+  {
+    if (eligible[k])
+    {
+      work[k] = CycleFrames(*cycles[k], at[k], frame, edges);
+    }
+  }
   const std::vector<double> clearance =
-    EdgeClearances(this->M, index, edges, vertices, frame, this->Opt.ClearanceFraction, pfor);
+    EdgeClearances(this->M, index, cycles, work, edges.size(), this->Opt.ClearanceFraction, pfor);
   // Initial offsets per cycle; the first ribbons once per distinct ribbon; then the
   // (rare, short) halvings cycle by cycle.
-  std::vector<CycleFrames> work;
   std::vector<unsigned char> has(count, 0);
   for (size_t k = 0; k < count; ++k)
   {
-    work.push_back(
-      eligible[k] ? CycleFrames(*cycles[k], at[k], frame, edges, clearance) : CycleFrames());
+    for (const size_t e : work[k].Edge)
+    {
+      work[k].Clear.push_back(clearance[e]);
+    }
     has[k] = eligible[k] &&
       InitialOffsets(
         this->Opt, *cycles[k], work[k].Frame, work[k].Clear, pushed[k].Offset, problems[k]);
