@@ -499,6 +499,85 @@ bool SharedEdgeTrianglesMeet(
   return pa.dot(pb) >= 0.0;
 }
 
+/**
+ * The segment pq stays further than 1e-6 of the extent of the five points from the triangle
+ * abc (plus 1e-10 of their largest coordinate, for rounding): far beyond every tolerance of
+ * these tests, so no tolerant contact is possible. Computed on the points moved to their box
+ * corner and scaled to unit extent; any NaN reads as "not apart". Not used for a sliver
+ * (twice its area under 1e-6 of its longest edge squared: its plane says little), nor beyond
+ * coordinates of 1e60 or extents below 1e-60, where the orientation tests' products over- or
+ * underflow: there the tolerant answer stands.
+ */
+bool ClearlyApart(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 lo = p.cwiseMin(q).cwiseMin(a).cwiseMin(b).cwiseMin(c);
+  const Vec3 hi = p.cwiseMax(q).cwiseMax(a).cwiseMax(b).cwiseMax(c);
+  const double extent = (hi - lo).maxCoeff();
+  const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+  if (!(extent > 1e-60) || !(magnitude < 1e60))
+  {
+    return false; // there the orientation tests' products leave the range of double anyway
+  }
+  const double margin = 1e-6 + 1e-10 * (magnitude / extent); // in units of the extent
+  const auto unit = [&](const Vec3& x) -> Vec3 { return (x - lo) / extent; };
+  const Vec3 p1 = unit(p), q1 = unit(q), a1 = unit(a), b1 = unit(b), c1 = unit(c);
+  const Vec3 n = (b1 - a1).cross(c1 - a1);
+  const double longest =
+    std::max({ (b1 - a1).squaredNorm(), (c1 - b1).squaredNorm(), (a1 - c1).squaredNorm() });
+  if (!(n.norm() > 1e-6 * longest))
+  {
+    return false; // a sliver: its plane is no guide, keep the tolerant answer
+  }
+  const Vec3 segLo = p1.cwiseMin(q1), segHi = p1.cwiseMax(q1);
+  const Vec3 triLo = a1.cwiseMin(b1).cwiseMin(c1), triHi = a1.cwiseMax(b1).cwiseMax(c1);
+  if ((segLo - triHi).maxCoeff() > margin || (triLo - segHi).maxCoeff() > margin)
+  {
+    return true; // boxes apart by more than the margin along some axis
+  }
+  double d = std::min((ClosestPointOnTriangleImpl(p1, a1, b1, c1) - p1).norm(),
+    (ClosestPointOnTriangleImpl(q1, a1, b1, c1) - q1).norm());
+  d = std::min({ d, SegmentSegmentDistance(p1, q1, a1, b1), SegmentSegmentDistance(p1, q1, b1, c1),
+    SegmentSegmentDistance(p1, q1, c1, a1) });
+  const double hp = n.dot(p1 - a1), hq = n.dot(q1 - a1);
+  if (hp != hq)
+  {
+    const Vec3 x = p1 + (q1 - p1) * std::clamp(hp / (hp - hq), 0.0, 1.0);
+    d = std::min(d, (ClosestPointOnTriangleImpl(x, a1, b1, c1) - x).norm());
+  }
+  return d > margin;
+}
+
+/**
+ * The tolerant tests above say "meets" for nearly coplanar pieces that lie clearly apart in
+ * their plane: a segment with one end within the tolerance of a plane and the other just
+ * beyond has all three edge orientations of the crossing test within the tolerance. That
+ * refused flat CAD faces whose points lie 1e-13 off their plane (the bracket: 104 pairs, all
+ * of them neighbours around a vertex on a straight crease). A "meets" is therefore checked
+ * against the distances: two triangles meet only where an edge of one meets the other, so
+ * six clearly apart edges mean no contact.
+ */
+bool TrianglesClearlyApart(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    const int j = (i + 1) % 3;
+    if (!ClearlyApart(a[i], a[j], b[0], b[1], b[2]) || !ClearlyApart(b[i], b[j], a[0], a[1], a[2]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Triangles sharing the vertex v = a[ia] = b[ib] meet elsewhere only where the edge of one
+ * opposite v meets the other (the far end of their common part is on such an edge, or is an
+ * end of one): both opposite edges clearly apart mean no contact but v. */
+bool OppositeEdgesClear(const std::array<Vec3, 3>& a, int ia, const std::array<Vec3, 3>& b, int ib)
+{
+  return ClearlyApart(a[(ia + 1) % 3], a[(ia + 2) % 3], b[0], b[1], b[2]) &&
+    ClearlyApart(b[(ib + 1) % 3], b[(ib + 2) % 3], a[0], a[1], a[2]);
+}
+
 /** TrianglesMeetImproperly given the triangles' planes (OrientedPlane(t[0], t[1], t[2])) and
  * shared vertices. */
 bool MeetImproperly(const std::array<Vec3, 3>& a, const OrientedPlane& planeA,
@@ -506,11 +585,12 @@ bool MeetImproperly(const std::array<Vec3, 3>& a, const OrientedPlane& planeA,
 {
   if (shared.Count == 0)
   {
-    return DisjointTrianglesMeet(a, planeA, b, planeB);
+    return DisjointTrianglesMeet(a, planeA, b, planeB) && !TrianglesClearlyApart(a, b);
   }
   if (shared.Count == 1)
   {
-    return SharedVertexTrianglesMeet(a, planeA, shared.A[0], b, planeB, shared.B[0]);
+    return SharedVertexTrianglesMeet(a, planeA, shared.A[0], b, planeB, shared.B[0]) &&
+      !OppositeEdgesClear(a, shared.A[0], b, shared.B[0]);
   }
   return shared.Count == 3 || SharedEdgeTrianglesMeet(a, b, shared);
 }

@@ -5,7 +5,10 @@
 // integer grids, near-coplanar and near-collinear points within the tolerance, folds about a
 // shared edge, slivers, duplicated points, tiny and huge coordinates), and CheckEmbedding
 // against a brute force over all pairs with overlapping boxes using the old predicate
-// (counts and first pairs per component, serial and in chunks in any order).
+// (counts and first pairs per component, serial and in chunks in any order). One kind of
+// answer may differ, by design: the old predicates said "meets" for nearly coplanar pieces
+// that lie clearly apart in their plane (the CAD bracket's flat faces); each such difference
+// must be confirmed apart by a bound that does not use the predicates (SampledGap).
 #include "Embedding.h"
 #include "EmbeddingReference.h"
 #include "GeneratedMeshes.h"
@@ -32,8 +35,108 @@ using Pool = std::vector<Vec3>;
 /** Tallies of one family: how many pairs met, how many did not (both must occur). */
 struct Tally
 {
-  long long Met = 0, Apart = 0, Mismatches = 0;
+  long long Met = 0, Apart = 0, Mismatches = 0, Cleared = 0;
 };
+
+/**
+ * The distance between the segment pq and the triangle abc, free of the predicates under
+ * test: t -> |x(t) - closest point of abc to x(t)| is convex along the segment, so a golden
+ * section search (ClosestPointOnTriangle, Ericson's) finds its least value.
+ */
+double SegmentGap(const Vec3& p, const Vec3& q, const std::array<Vec3, 3>& t)
+{
+  const auto f = [&](double s)
+  {
+    const Vec3 x = p + (q - p) * s;
+    return (ClosestPointOnTriangle(x, t[0], t[1], t[2]) - x).norm();
+  };
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-17; ++i)
+  {
+    const double m1 = hi - r * (hi - lo), m2 = lo + r * (hi - lo);
+    (f(m1) < f(m2) ? hi : lo) = f(m1) < f(m2) ? m2 : m1;
+  }
+  return std::min({ f(0.0), f(1.0), f(0.5 * (lo + hi)) });
+}
+
+/**
+ * The distance between the triangles (or segments, c = b) a and b in units of the pair's box,
+ * by SegmentGap: two triangles meet iff an edge of one meets the other. Positive beyond
+ * rounding (1e-9; the library clears only beyond 1e-6): they are apart.
+ */
+double SampledGap(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b)
+{
+  Vec3 lo = a[0], hi = a[0];
+  for (const auto* t : { &a, &b })
+  {
+    for (const Vec3& v : *t)
+    {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  const double extent = (hi - lo).maxCoeff();
+  if (!(extent > 0.0))
+  {
+    return 0.0;
+  }
+  const auto unit = [&](const std::array<Vec3, 3>& t) {
+    return std::array<Vec3, 3>{ (t[0] - lo) / extent, (t[1] - lo) / extent, (t[2] - lo) / extent };
+  };
+  const std::array<Vec3, 3> ua = unit(a), ub = unit(b);
+  double gap = 1e300;
+  for (int i = 0; i < 3; ++i)
+  {
+    gap = std::min(
+      { gap, SegmentGap(ua[i], ua[(i + 1) % 3], ub), SegmentGap(ub[i], ub[(i + 1) % 3], ua) });
+  }
+  return gap - 1e-9;
+}
+
+/** The reference said "meets" and the library "apart", and the pair is apart (SampledGap). */
+bool ClearedDifference(
+  bool reference, bool now, const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b)
+{
+  return reference && !now && SampledGap(a, b) > 0.0;
+}
+
+/**
+ * ClearedDifference for a triangle pair with ids. Sharing no vertex: the triangles are apart.
+ * Sharing one vertex v: what the change can turn from "meets" to "apart" is only the edge
+ * opposite v of either against the other triangle (the corner tests at v are the old ones),
+ * so both opposite edges must be apart from the other triangle. Sharing an edge: no test
+ * there changed, so no difference is cleared.
+ */
+bool ClearedDifference(bool reference, bool now, const std::array<Vec3, 3>& a,
+  const std::array<Id, 3>& ia, const std::array<Vec3, 3>& b, const std::array<Id, 3>& ib)
+{
+  int shared = 0, va = -1, vb = -1;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      if (ia[i] >= 0 && ia[i] == ib[j])
+      {
+        ++shared;
+        va = i;
+        vb = j;
+      }
+    }
+  }
+  if (shared == 0)
+  {
+    return ClearedDifference(reference, now, a, b);
+  }
+  if (shared != 1)
+  {
+    return false;
+  }
+  const Vec3 &a1 = a[(va + 1) % 3], &a2 = a[(va + 2) % 3];
+  const Vec3 &b1 = b[(vb + 1) % 3], &b2 = b[(vb + 2) % 3];
+  return reference && !now && SampledGap({ a1, a2, a2 }, b) > 0.0 &&
+    SampledGap({ b1, b2, b2 }, a) > 0.0;
+}
 
 /** A random rigid motion with scale: rotation, then scale, then translation. */
 struct Motion
@@ -175,11 +278,17 @@ void ComparePairs(std::mt19937& rng, const Pool& pool, Tally& tally)
     const std::array<Vec3, 3> b{ pool[ib[0]], pool[ib[1]], pool[ib[2]] };
     const bool now = TrianglesMeetImproperly(a, ia, b, ib);
     const bool swapped = TrianglesMeetImproperly(b, ib, a, ia);
-    const bool ok = now == reference::TrianglesMeetImproperly(a, ia, b, ib) &&
-      swapped == reference::TrianglesMeetImproperly(b, ib, a, ia);
+    const bool ref = reference::TrianglesMeetImproperly(a, ia, b, ib);
+    const bool refSwapped = reference::TrianglesMeetImproperly(b, ib, a, ia);
     const int e = static_cast<int>(rng() % 3);
-    const bool segOk = SegmentMeetsTriangle(a[e], a[(e + 1) % 3], b[0], b[1], b[2]) ==
-      reference::SegmentMeetsTriangle(a[e], a[(e + 1) % 3], b[0], b[1], b[2]);
+    const bool segNow = SegmentMeetsTriangle(a[e], a[(e + 1) % 3], b[0], b[1], b[2]);
+    const bool segRef = reference::SegmentMeetsTriangle(a[e], a[(e + 1) % 3], b[0], b[1], b[2]);
+    const bool cleared = ClearedDifference(ref, now, a, ia, b, ib) ||
+      ClearedDifference(refSwapped, swapped, b, ib, a, ia);
+    tally.Cleared += cleared;
+    const bool ok = (now == ref || ClearedDifference(ref, now, a, ia, b, ib)) &&
+      (swapped == refSwapped || ClearedDifference(refSwapped, swapped, b, ib, a, ia));
+    const bool segOk = segNow == segRef;
     tally.Mismatches += !ok + !segOk;
     ++(now ? tally.Met : tally.Apart);
   }
@@ -233,7 +342,8 @@ void TestPredicatesAgainstReference(Checker& check)
       }
       ComparePairs(rng, pool, tally);
     }
-    std::printf("%s: %lld pairs met, %lld apart\n", names[family], tally.Met, tally.Apart);
+    std::printf("%s: %lld pairs met, %lld apart, %lld differ from the reference and are apart\n",
+      names[family], tally.Met, tally.Apart, tally.Cleared);
     check(tally.Mismatches == 0,
       std::string(names[family]) + ": every answer as the reference's (" +
         std::to_string(tally.Mismatches) + " differ)");
@@ -265,7 +375,9 @@ std::vector<ComponentEmbedding> BruteForce(const SurfaceMesh& m, const FaceTrian
       const Id fi = t.Face[i], fj = t.Face[j], c = m.FaceComponent[fi];
       if (fi == fj || c != m.FaceComponent[fj] || (lo[i].array() > hi[j].array()).any() ||
         (lo[j].array() > hi[i].array()).any() ||
-        !reference::TrianglesMeetImproperly(p[i], t.Vertices[i], p[j], t.Vertices[j]))
+        !reference::TrianglesMeetImproperly(p[i], t.Vertices[i], p[j], t.Vertices[j]) ||
+        ClearedDifference(true, TrianglesMeetImproperly(p[i], t.Vertices[i], p[j], t.Vertices[j]),
+          p[i], t.Vertices[i], p[j], t.Vertices[j]))
       {
         continue;
       }
