@@ -1103,85 +1103,106 @@ std::vector<std::uint32_t> PointCodes(
 }
 
 /**
- * Per real face, 1 when its box touches a marked cell. Cells are at least as long as any
- * edge, so such a face has every corner in a dilated cell: a face with none is skipped
- * (nearly all), one with a corner in a marked cell is kept (its box holds the corner), one
- * within a single unmarked cell is skipped, and only the others get the box test.
+ * Does face f's box touch a marked cell? Cells are at least as long as any edge, so such a
+ * face has every corner in a dilated cell: a face with none is skipped (nearly all), one with
+ * a corner in a marked cell is kept (its box holds the corner), one within a single unmarked
+ * cell is skipped, and only the others get the box test.
  */
-std::vector<unsigned char> KeepFaces(const SurfaceMesh& m, const NearGrid& grid,
-  const std::vector<std::uint32_t>& code, const ParallelFor& pfor)
+bool KeepFace(
+  const SurfaceMesh& m, const NearGrid& grid, const std::uint32_t* code, Id first, Id last)
 {
-  std::vector<unsigned char> keep(m.NumberOfRealFaces, 0);
-  // Only triangles (each face has at least 3 corners): no offsets to read.
-  const bool triangles = m.FaceOffsets[m.NumberOfRealFaces] == 3 * m.NumberOfRealFaces;
-  const auto body = [&](Id begin, Id end)
+  const Id* corner = &m.FaceVertices[first];
+  // Triangles (nearly all faces) without a branch per corner.
+  const std::uint32_t c0 = code[corner[0]];
+  std::uint32_t any = c0 | code[corner[1]] | code[corner[2]];
+  std::uint32_t differ = (c0 ^ code[corner[1]]) | (c0 ^ code[corner[2]]);
+  for (Id h = 3; h < last - first; ++h)
   {
-    for (Id f = begin; f < end; ++f)
-    {
-      const Id first = triangles ? 3 * f : m.FaceOffsets[f],
-               last = triangles ? first + 3 : m.FaceOffsets[f + 1];
-      const Id* corner = &m.FaceVertices[first];
-      // Triangles (nearly all faces) without a branch per corner.
-      const std::uint32_t c0 = code[corner[0]];
-      std::uint32_t any = c0 | code[corner[1]] | code[corner[2]];
-      std::uint32_t differ = (c0 ^ code[corner[1]]) | (c0 ^ code[corner[2]]);
-      for (Id h = 3; h < last - first; ++h)
-      {
-        any |= code[corner[h]];
-        differ |= c0 ^ code[corner[h]];
-      }
-      if (!(any & InDilated) || ((any & InMarked) == 0 && (differ & CellBits) == 0))
-      {
-        continue;
-      }
-      if (any & InMarked)
-      {
-        keep[f] = 1;
-        continue;
-      }
-      Vec3 flo = PointOf(m, corner[0]), fhi = flo;
-      for (Id h = 1; h < last - first; ++h)
-      {
-        const Vec3 p = PointOf(m, corner[h]);
-        flo = flo.cwiseMin(p);
-        fhi = fhi.cwiseMax(p);
-      }
-      keep[f] = grid.TouchesMarked(flo, fhi);
-    }
-  };
-  pfor ? pfor(m.NumberOfRealFaces, body) : body(0, m.NumberOfRealFaces);
-  return keep;
+    any |= code[corner[h]];
+    differ |= c0 ^ code[corner[h]];
+  }
+  if (!(any & InDilated) || ((any & InMarked) == 0 && (differ & CellBits) == 0))
+  {
+    return false;
+  }
+  if (any & InMarked)
+  {
+    return true;
+  }
+  Vec3 flo = PointOf(m, corner[0]), fhi = flo;
+  for (Id h = 1; h < last - first; ++h)
+  {
+    const Vec3 p = PointOf(m, corner[h]);
+    flo = flo.cwiseMin(p);
+    fhi = fhi.cwiseMax(p);
+  }
+  return grid.TouchesMarked(flo, fhi);
 }
 
-/** The fan triangles of the kept faces, in face order (kept faces are few: eight flags are
- * skipped at a time where none is set). */
-void AppendKeptFaces(const SurfaceMesh& m, const std::vector<unsigned char>& keep, FaceTriangles& t)
+/** The fan triangles of the kept faces among [begin, end), in face order, appended to t
+ * while the corners are at hand (as AppendFaceTriangles appends them). */
+void KeepFaces(const SurfaceMesh& m, const NearGrid& grid, const std::vector<std::uint32_t>& code,
+  Id begin, Id end, FaceTriangles& t)
 {
-  const Id faces = m.NumberOfRealFaces;
-  const size_t kept = static_cast<size_t>(std::count(keep.begin(), keep.end(), 1));
-  t.Vertices.reserve(kept);
-  t.Face.reserve(kept);
-  t.WholeFace.reserve(kept);
-  Id f = 0;
-  for (; f + 8 <= faces; f += 8)
+  // Only triangles (each face has at least 3 corners): no offsets to read.
+  const bool triangles = m.FaceOffsets[m.NumberOfRealFaces] == 3 * m.NumberOfRealFaces;
+  const Id* corners = m.FaceVertices.data();
+  for (Id f = begin; f < end; ++f)
   {
-    std::uint64_t word;
-    std::memcpy(&word, &keep[f], sizeof(word));
-    for (Id k = f; word != 0 && k < f + 8; ++k)
+    const Id first = triangles ? 3 * f : m.FaceOffsets[f],
+             last = triangles ? first + 3 : m.FaceOffsets[f + 1];
+    if (!KeepFace(m, grid, code.data(), first, last))
     {
-      if (keep[k])
-      {
-        AppendFaceTriangles(m, k, t);
-      }
+      continue;
     }
-  }
-  for (; f < faces; ++f)
-  {
-    if (keep[f])
+    if (last - first != 3)
     {
       AppendFaceTriangles(m, f, t);
+      continue;
     }
+    t.Vertices.push_back({ corners[first], corners[first + 1], corners[first + 2] });
+    t.Face.push_back(f);
+    t.WholeFace.push_back(1);
   }
+}
+
+/** KeepFaces over all real faces: in fixed blocks of faces when parallel, joined in order. */
+FaceTriangles KeptFaces(const SurfaceMesh& m, const NearGrid& grid,
+  const std::vector<std::uint32_t>& code, const ParallelFor& pfor)
+{
+  FaceTriangles t;
+  const Id faces = m.NumberOfRealFaces;
+  constexpr Id BlockSize = 16384;
+  const Id blocks = (faces + BlockSize - 1) / BlockSize;
+  if (!pfor || blocks <= 1)
+  {
+    KeepFaces(m, grid, code, 0, faces, t);
+    return t;
+  }
+  std::vector<FaceTriangles> part(blocks);
+  pfor(blocks,
+    [&](Id begin, Id end)
+    {
+      for (Id k = begin; k < end; ++k)
+      {
+        KeepFaces(m, grid, code, k * BlockSize, std::min(faces, (k + 1) * BlockSize), part[k]);
+      }
+    });
+  size_t n = 0;
+  for (const FaceTriangles& p : part)
+  {
+    n += p.Face.size();
+  }
+  t.Vertices.reserve(n);
+  t.Face.reserve(n);
+  t.WholeFace.reserve(n);
+  for (const FaceTriangles& p : part)
+  {
+    t.Vertices.insert(t.Vertices.end(), p.Vertices.begin(), p.Vertices.end());
+    t.Face.insert(t.Face.end(), p.Face.begin(), p.Face.end());
+    t.WholeFace.insert(t.WholeFace.end(), p.WholeFace.begin(), p.WholeFace.end());
+  }
+  return t;
 }
 
 } // namespace
@@ -1212,9 +1233,8 @@ NearbyTriangles LinkingContext::TrianglesNear(const std::vector<const Cycle*>& c
   }
   NearGrid grid(this->Extent, std::max((1.0 + 2.0 * reach) * edge, this->Extent.LongestEdge));
   MarkCells(this->M, cycles, reach, grid);
-  const std::vector<unsigned char> keep =
-    KeepFaces(this->M, grid, PointCodes(this->M, grid, this->Opt.For), this->Opt.For);
-  AppendKeptFaces(this->M, keep, near.Triangles);
+  near.Triangles =
+    KeptFaces(this->M, grid, PointCodes(this->M, grid, this->Opt.For), this->Opt.For);
   // Cells of about one edge: the clearance boxes are a little longer than an edge.
   near.Grid.Build(this->M, near.Triangles, (1.0 + 2.0 * reach) * edge / 2.0);
   return near;
