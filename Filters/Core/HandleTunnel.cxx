@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -24,6 +25,47 @@ namespace
 constexpr int SeifertSign = -1;
 
 using Vector = std::vector<std::int64_t>;
+
+/** One entry of a push-off cochain: cycle's push-off crosses edge with this value. */
+struct CochainEntry
+{
+  Id Edge, Cycle;
+  int Value;
+};
+
+/** Entries in cycle order sorted by (edge, cycle, value): stably by edge, least significant
+ * 11 bits first (a few passes over the few entries, none over all edges), then the few
+ * entries of one cycle on one edge by value. */
+void SortCochainEntries(std::vector<CochainEntry>& entries, Id edges)
+{
+  std::vector<CochainEntry> sorted(entries.size());
+  for (int shift = 0; shift < 31 && ((edges - 1) >> shift) > 0; shift += 11)
+  {
+    std::array<size_t, 2049> start{};
+    for (const CochainEntry& x : entries)
+    {
+      ++start[((x.Edge >> shift) & 2047) + 1];
+    }
+    for (size_t d = 1; d < start.size(); ++d)
+    {
+      start[d] += start[d - 1];
+    }
+    for (const CochainEntry& x : entries)
+    {
+      sorted[start[(x.Edge >> shift) & 2047]++] = x;
+    }
+    entries.swap(sorted);
+  }
+  for (size_t k = 1; k < entries.size(); ++k)
+  {
+    for (size_t to = k; to > 0 && entries[to - 1].Edge == entries[to].Edge &&
+         entries[to - 1].Cycle == entries[to].Cycle && entries[to - 1].Value > entries[to].Value;
+         --to)
+    {
+      std::swap(entries[to - 1], entries[to]);
+    }
+  }
+}
 
 /** Rank over Q of a small integer matrix. */
 int RationalRank(const std::vector<int>& m, Id rows, Id cols)
@@ -204,49 +246,33 @@ std::vector<Cycle> ReferenceBasis(const SurfaceMesh& mesh)
 void ReferenceLinking::BuildCochainIndex()
 {
   // Per edge, the entries (cycle, value) of every reference cycle's push-off cochain,
-  // ordered by (edge, cycle, value): a counting sort by edge keeps the cycles in order, and
-  // the few entries of one cycle on one edge are sorted by value.
+  // ordered by (edge, cycle, value): the few entries sorted as such, then EdgeStart written
+  // in one pass (no counting over all edges, no second array of their size).
   const SurfaceMesh& mesh = *this->Mesh;
   const Id ne = mesh.NumberOfEdges();
-  std::vector<PushOffCochain> cochains;
-  cochains.reserve(this->Cycles.size());
-  this->EdgeStart.assign(static_cast<size_t>(ne) + 1, 0);
-  for (const Cycle& cy : this->Cycles)
+  std::vector<CochainEntry> entries;
+  for (size_t j = 0; j < this->Cycles.size(); ++j)
   {
-    cochains.push_back(LeftPushOff(mesh, cy));
-    for (Id e : cochains.back().Edges)
-    {
-      ++this->EdgeStart[e + 1];
-    }
-  }
-  for (Id e = 0; e < ne; ++e)
-  {
-    this->EdgeStart[e + 1] += this->EdgeStart[e];
-  }
-  const size_t total = static_cast<size_t>(this->EdgeStart[ne]);
-  this->EntryCycle.assign(total, 0);
-  this->EntryValue.assign(total, 0);
-  std::vector<Id> fill(this->EdgeStart.begin(), this->EdgeStart.end() - 1);
-  for (size_t j = 0; j < cochains.size(); ++j)
-  {
-    const PushOffCochain& cochain = cochains[j];
+    const PushOffCochain cochain = LeftPushOff(mesh, this->Cycles[j]);
     for (size_t k = 0; k < cochain.Edges.size(); ++k)
     {
-      const Id e = cochain.Edges[k];
-      const Id at = fill[e]++;
-      // Insertion by value among this cycle's earlier entries on e.
-      Id to = at;
-      while (to > this->EdgeStart[e] && this->EntryCycle[to - 1] == static_cast<Id>(j) &&
-        this->EntryValue[to - 1] > cochain.Values[k])
-      {
-        this->EntryCycle[to] = this->EntryCycle[to - 1];
-        this->EntryValue[to] = this->EntryValue[to - 1];
-        --to;
-      }
-      this->EntryCycle[to] = static_cast<Id>(j);
-      this->EntryValue[to] = cochain.Values[k];
+      entries.push_back({ cochain.Edges[k], static_cast<Id>(j), cochain.Values[k] });
     }
   }
+  SortCochainEntries(entries, ne);
+  const size_t n = entries.size();
+  this->EdgeStart.clear();
+  this->EdgeStart.reserve(static_cast<size_t>(ne) + 1);
+  this->EntryCycle.resize(n);
+  this->EntryValue.resize(n);
+  for (size_t k = 0; k < n; ++k)
+  {
+    // Edges up to this entry's start here.
+    this->EdgeStart.resize(static_cast<size_t>(entries[k].Edge) + 1, static_cast<Id>(k));
+    this->EntryCycle[k] = entries[k].Cycle;
+    this->EntryValue[k] = entries[k].Value;
+  }
+  this->EdgeStart.resize(static_cast<size_t>(ne) + 1, static_cast<Id>(n));
 }
 
 ReferenceLinking ComputeReferenceLinking(const LinkingContext& context, Id c,

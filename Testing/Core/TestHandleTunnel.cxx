@@ -15,6 +15,7 @@
 #include "Surgery.h"
 #include "TestChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -535,6 +536,82 @@ void TestMug(Checker& check)
   check(handles == 1 && tunnels == 1, "mug: one handle loop and one tunnel loop");
 }
 
+/**
+ * The cochain index of ComputeReferenceLinking on a shuffled mesh of three components
+ * (a torus of triangles, one of quads inside it, a sphere around both): per reference cycle,
+ * the entries ForEachCochainEntry visits are its LeftPushOff cochain, visited by (cycle,
+ * value) on each edge; IntersectionsWith(c)[j] = SignedIntersection(r_j, c) for every
+ * reference and tree-cotree cycle c of the component.
+ */
+void TestCochainIndex(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(Shuffle(
+    Concatenate({ Torus(60, 24, true), Torus(40, 16, false, 2.0, 0.5), UvSphere(4.0, 16, 20) }), 3,
+    false));
+  const LinkingContext ctx(m, LinkingOptions());
+  const std::vector<Cycle> reference = ReferenceBasis(m);
+  const CycleSet other = ComputeFundamentalCycles(m, {}, FundamentalCycleOptions());
+  int components = 0, wrong = 0;
+  for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
+  {
+    if (m.Components[c].Genus <= 0)
+    {
+      continue;
+    }
+    const ReferenceLinking ref = ComputeReferenceLinking(ctx, c, reference);
+    check(ref.Valid, "cochain test: component linked (" + ref.Problem + ")");
+    ++components;
+    std::vector<std::vector<std::pair<Id, int>>> seen(ref.Cycles.size());
+    for (Id e = 0; e < m.NumberOfEdges(); ++e)
+    {
+      std::pair<Id, int> last{ -1, 0 };
+      ref.ForEachCochainEntry(e,
+        [&](Id j, int value)
+        {
+          wrong += std::make_pair(j, value) < last;
+          last = { j, value };
+          seen[j].push_back({ e, value });
+        });
+    }
+    for (size_t j = 0; j < ref.Cycles.size(); ++j)
+    {
+      const PushOffCochain cochain = LeftPushOff(m, ref.Cycles[j]);
+      std::vector<std::pair<Id, int>> expected;
+      for (size_t k = 0; k < cochain.Edges.size(); ++k)
+      {
+        expected.push_back({ cochain.Edges[k], cochain.Values[k] });
+      }
+      std::sort(expected.begin(), expected.end());
+      std::sort(seen[j].begin(), seen[j].end());
+      wrong += expected != seen[j];
+    }
+    std::vector<const Cycle*> cycles;
+    for (const Cycle& cy : ref.Cycles)
+    {
+      cycles.push_back(&cy);
+    }
+    for (const Cycle& cy : other.Cycles)
+    {
+      if (!cy.IsBoundaryLoop && m.VertexComponent[cy.Vertices[0]] == c)
+      {
+        cycles.push_back(&cy);
+      }
+    }
+    for (const Cycle* cy : cycles)
+    {
+      const std::vector<std::int64_t> w = ref.IntersectionsWith(*cy);
+      for (size_t j = 0; j < ref.Cycles.size(); ++j)
+      {
+        wrong += w[j] != SignedIntersection(m, ref.Cycles[j], *cy);
+      }
+    }
+  }
+  check(components == 2 && wrong == 0,
+    "cochain index: each reference cycle's LeftPushOff, in (cycle, value) order per edge, and "
+    "IntersectionsWith = SignedIntersection (" +
+      std::to_string(wrong) + " wrong)");
+}
+
 } // namespace
 
 int main()
@@ -546,6 +623,7 @@ int main()
   TestTrefoil(check);
   TestTorusInSphere(check);
   TestRefusals(check);
+  TestCochainIndex(check);
   TestBasis(check, TorusWithCurves(16, 10), "torus");
   TestBasis(check, PlateWithCurves(2), "genus-2 plate");
   TestBasis(check, PlateWithCurves(3, true, 4), "genus-3 plate");
