@@ -5,6 +5,7 @@
 // force, refusals of self-intersecting surfaces, orientation by signed volume; push-offs on
 // the right side (ray parity).
 #include "Embedding.h"
+#include "HandleTunnel.h"
 #include "Intersection.h"
 #include "Linking.h"
 #include "LoopTestMeshes.h"
@@ -518,6 +519,94 @@ void TestPushOffSides(Checker& check)
       " of " + std::to_string(total) + " wrong)");
 }
 
+/**
+ * TrianglesNear on a shuffled mesh of four components (a triangle torus, a quad torus of
+ * 20,000 faces inside it: two blocks of the parallel pass, a sphere around both, a bounded
+ * torus around that): the same triangles serially and in blocks run last to first; in face
+ * order, each face's fan as AppendFaceTriangles gives it; every triangle within reach
+ * (OffsetFraction / ClearanceFraction |ab|) of a cycle edge ab among them (brute force);
+ * nothing for no cycles.
+ */
+void TestTrianglesNear(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(
+    Shuffle(Concatenate({ Torus(24, 12, true), Torus(200, 100, false, 2.0, 0.5),
+              UvSphere(4.0, 16, 20), DropFaces(Torus(16, 10, true, 6.0, 0.7), { 5 }) }),
+      5, false));
+  LinkingOptions serial, blocks;
+  blocks.For = [](Id n, const std::function<void(Id, Id)>& body)
+  {
+    for (Id k = n; k-- > 0;)
+    {
+      body(k, k + 1);
+    }
+  };
+  const LinkingContext one(m, serial), many(m, blocks);
+  const std::vector<Cycle> cycles = ReferenceBasis(m);
+  std::vector<const Cycle*> list;
+  for (const Cycle& c : cycles)
+  {
+    list.push_back(&c);
+  }
+  const NearbyTriangles a = one.TrianglesNear(list), b = many.TrianglesNear(list);
+  check(m.Components.size() == 4 && m.NumberOfRealFaces > 16384 && cycles.size() >= 4,
+    "near test mesh: four components, more than one block of faces, cycles on the tori");
+  check(a.Triangles.Vertices == b.Triangles.Vertices && a.Triangles.Face == b.Triangles.Face &&
+      a.Triangles.WholeFace == b.Triangles.WholeFace,
+    "TrianglesNear: the same triangles serially and in blocks run last to first");
+  FaceTriangles fans;
+  bool ordered = true;
+  for (size_t k = 0; k < a.Triangles.Face.size(); ++k)
+  {
+    const Id f = a.Triangles.Face[k];
+    if (k == 0 || f != a.Triangles.Face[k - 1])
+    {
+      ordered = ordered && (k == 0 || f > a.Triangles.Face[k - 1]);
+      AppendFaceTriangles(m, f, fans);
+    }
+  }
+  check(ordered && fans.Vertices == a.Triangles.Vertices && fans.Face == a.Triangles.Face &&
+      fans.WholeFace == a.Triangles.WholeFace,
+    "TrianglesNear: whole fans of faces in increasing order, as AppendFaceTriangles gives them");
+  std::vector<unsigned char> everyComponent(m.Components.size(), 1), near(m.NumberOfRealFaces, 0);
+  for (Id f : a.Triangles.Face)
+  {
+    near[f] = 1;
+  }
+  const FaceTriangles all = TriangulateFaces(m, everyComponent);
+  const double reach = serial.OffsetFraction / serial.ClearanceFraction;
+  Id missing = 0, within = 0;
+  for (const Cycle& c : cycles)
+  {
+    const size_t n = c.Vertices.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      const Vec3 p = PointOf(m, c.Vertices[i]), q = PointOf(m, c.Vertices[(i + 1) % n]);
+      const double r = reach * (q - p).norm();
+      const Vec3 lo = p.cwiseMin(q).array() - r, hi = p.cwiseMax(q).array() + r;
+      for (size_t t = 0; t < all.Vertices.size(); ++t)
+      {
+        const Vec3 x = PointOf(m, all.Vertices[t][0]), y = PointOf(m, all.Vertices[t][1]),
+                   z = PointOf(m, all.Vertices[t][2]);
+        if ((x.cwiseMin(y).cwiseMin(z).array() > hi.array()).any() ||
+          (x.cwiseMax(y).cwiseMax(z).array() < lo.array()).any() ||
+          SegmentTriangleDistance(p, q, x, y, z) > r)
+        {
+          continue;
+        }
+        ++within;
+        missing += !near[all.Face[t]];
+      }
+    }
+  }
+  check(missing == 0 && within > 0 && a.Triangles.Face.size() < all.Face.size(),
+    "TrianglesNear: every triangle within reach of a cycle edge, not all (" +
+      std::to_string(missing) + " of " + std::to_string(within) + " missing)");
+  check(
+    one.TrianglesNear({}).Triangles.Face.empty() && many.TrianglesNear({}).Triangles.Face.empty(),
+    "TrianglesNear: no triangles for no cycles");
+}
+
 } // namespace
 
 /**
@@ -615,5 +704,6 @@ int main()
   TestNoVolume(check);
   TestPushOffSides(check);
   TestPushOffAllShared(check);
+  TestTrianglesNear(check);
   return check.Result("TestLinking");
 }
