@@ -455,30 +455,19 @@ LoopType ReferenceLinking::TypeOf(const std::vector<std::int64_t>& x) const
 namespace
 {
 
-/**
- * Labels and linking matrix of cycles `which` of component c by their own push-offs, then
- * the same by coordinates in the reference basis; a disagreement refuses the component.
- */
-void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cycle>& cycles,
-  const std::vector<Id>& which, const std::vector<Cycle>& reference, LoopClassification& result)
+/** Does cycle a run through the same vertices and edges as b? */
+bool SameCycle(const Cycle& a, const Cycle& b)
 {
-  const SurfaceMesh& mesh = context.Mesh();
-  const auto refuse = [&](const std::string& why)
-  {
-    result.ComponentProblems[c] = why;
-    for (Id k : which)
-    {
-      result.Types[k] = LoopType::Unclassified;
-      result.Problems[k] = why;
-    }
-  };
-  if (!context.Classifiable(c))
-  {
-    refuse(context.Problem(c));
-    return;
-  }
-  // One pass over the faces finds the triangles near these cycles and the reference (a
-  // reference cycle that is one of them once: the same triangles).
+  return a.Edges == b.Edges && a.Vertices == b.Vertices;
+}
+
+/** The cycles whose near triangles one pass finds: cycles `which`, then the reference cycles
+ * of component c that are not one of them (a reference cycle that is one of them once: the
+ * same triangles). */
+std::vector<const Cycle*> CyclesToIndex(const SurfaceMesh& mesh, Id c,
+  const std::vector<Cycle>& cycles, const std::vector<Id>& which,
+  const std::vector<Cycle>& reference)
+{
   std::vector<const Cycle*> near;
   for (Id k : which)
   {
@@ -486,73 +475,78 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
   }
   for (const Cycle& r : reference)
   {
-    const auto same = [&](Id k)
-    { return cycles[k].Edges == r.Edges && cycles[k].Vertices == r.Vertices; };
     if (!r.Vertices.empty() && mesh.VertexComponent[r.Vertices[0]] == c &&
-      std::none_of(which.begin(), which.end(), same))
+      std::none_of(which.begin(), which.end(), [&](Id k) { return SameCycle(cycles[k], r); }))
     {
       near.push_back(&r);
     }
   }
-  const NearbyTriangles nearby = context.TrianglesNear(near);
-  const ReferenceLinking ref = ComputeReferenceLinking(context, c, reference, &nearby);
-  result.MaximumRoundingError = std::max(result.MaximumRoundingError, ref.MaximumRoundingError);
-  result.SegmentPairs += ref.SegmentPairs;
-  if (!ref.Valid)
-  {
-    refuse(ref.Problem);
-    return;
-  }
-  // Slots: the reference cycles 0..2g-1, then the cycles that are not one of them.
+  return near;
+}
+
+/** The slots of the labelled cycles: the reference cycles 0..2g-1, then the pushed-off
+ * cycles that are not one of them (Own, in order). */
+struct CycleSlots
+{
+  std::vector<Id> Labelled, Slot;
+  std::vector<PushedCycle> Own;
+};
+
+/** Slots of cycles `which`: a reference cycle keeps its slot; the others are pushed off
+ * together (shared vertices and edges once), and those that cannot be get a problem. */
+CycleSlots PushOffOwn(const LinkingContext& context, const std::vector<Cycle>& cycles,
+  const std::vector<Id>& which, const ReferenceLinking& ref, const NearbyTriangles& nearby,
+  LoopClassification& result)
+{
   const Id g2 = static_cast<Id>(ref.Cycles.size());
-  std::vector<PushedCycle> own;
-  own.reserve(which.size());
-  std::vector<Id> labelled, slot;
-  // The cycles that are not reference cycles are pushed off together (shared vertices and
-  // edges once), then taken in order.
   std::vector<Id> refSlot(which.size(), NoId);
   std::vector<const Cycle*> toPush;
   for (size_t w = 0; w < which.size(); ++w)
   {
-    const Id k = which[w];
-    const auto same = std::find_if(ref.Cycles.begin(), ref.Cycles.end(),
-      [&](const Cycle& r)
-      { return r.Edges == cycles[k].Edges && r.Vertices == cycles[k].Vertices; });
+    const Cycle& cy = cycles[which[w]];
+    const auto same = std::find_if(
+      ref.Cycles.begin(), ref.Cycles.end(), [&](const Cycle& r) { return SameCycle(r, cy); });
     if (same != ref.Cycles.end())
     {
       refSlot[w] = static_cast<Id>(same - ref.Cycles.begin());
     }
     else
     {
-      toPush.push_back(&cycles[k]);
+      toPush.push_back(&cy);
     }
   }
-  std::vector<PushedCycle> pushedOwn;
-  std::vector<std::string> whyOwn;
-  const std::vector<unsigned char> ok = context.PushOffAll(toPush, pushedOwn, whyOwn, &nearby);
+  std::vector<PushedCycle> pushed;
+  std::vector<std::string> why;
+  const std::vector<unsigned char> ok = context.PushOffAll(toPush, pushed, why, &nearby);
+  CycleSlots slots;
+  slots.Own.reserve(which.size());
   size_t next = 0;
   for (size_t w = 0; w < which.size(); ++w)
   {
     const Id k = which[w];
-    if (refSlot[w] != NoId)
+    const size_t q = refSlot[w] == NoId ? next++ : 0;
+    if (refSlot[w] == NoId && !ok[q])
     {
-      labelled.push_back(k);
-      slot.push_back(refSlot[w]);
+      result.Problems[k] = "cycle " + std::to_string(k) + " cannot be pushed off: " + why[q];
       continue;
     }
-    const size_t q = next++;
-    if (ok[q])
+    if (refSlot[w] == NoId)
     {
-      own.push_back(std::move(pushedOwn[q]));
-      labelled.push_back(k);
-      slot.push_back(g2 + static_cast<Id>(own.size()) - 1);
+      slots.Own.push_back(std::move(pushed[q]));
     }
-    else
-    {
-      result.Problems[k] = "cycle " + std::to_string(k) + " cannot be pushed off: " + whyOwn[q];
-    }
+    slots.Labelled.push_back(k);
+    slots.Slot.push_back(
+      refSlot[w] != NoId ? refSlot[w] : g2 + static_cast<Id>(slots.Own.size()) - 1);
   }
-  // Geometric linking numbers of every slot pair: the reference block is known.
+  return slots;
+}
+
+/** Geometric linking numbers lk(slot i-, slot j+) of every slot pair (size x size, the
+ * reference block known); empty why when they are all within the rounding tolerance. */
+std::vector<int> SlotLinking(const LinkingContext& context, Id c, const ReferenceLinking& ref,
+  const std::vector<PushedCycle>& own, LoopClassification& result, std::string& why)
+{
+  const Id g2 = static_cast<Id>(ref.Cycles.size());
   std::vector<const PushedCycle*> all;
   for (const PushedCycle& p : ref.Pushed)
   {
@@ -564,51 +558,55 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
     all.push_back(&p);
     mine.push_back(&p);
   }
-  const Id size = static_cast<Id>(all.size());
+  const Id size = static_cast<Id>(all.size()), m = static_cast<Id>(mine.size());
   std::vector<int> lk(static_cast<size_t>(size) * size, 0);
   for (Id i = 0; i < g2; ++i)
   {
-    for (Id j = 0; j < g2; ++j)
-    {
-      lk[i * size + j] = ref.Linking[i * g2 + j];
-    }
+    std::copy_n(&ref.Linking[i * g2], g2, &lk[i * size]);
   }
-  if (!mine.empty())
+  if (mine.empty())
   {
-    const double margin = 0.25 * MinimumOffset(all);
-    // Rows of the own cycles against every slot, then the reference rows against them.
-    const LinkingNumbers rows =
-      ComputeLinkingNumbers(Inner(mine), Outer(all), margin, context.Options());
-    std::vector<const PushedCycle*> refs(all.begin(), all.begin() + g2);
-    const LinkingNumbers cols =
-      ComputeLinkingNumbers(Inner(refs), Outer(mine), margin, context.Options());
-    result.MaximumRoundingError = std::max(
-      { result.MaximumRoundingError, rows.MaximumRoundingError, cols.MaximumRoundingError });
-    result.SegmentPairs += rows.SegmentPairs + cols.SegmentPairs;
-    if (!rows.Valid || !cols.Valid)
+    return lk;
+  }
+  const double margin = 0.25 * MinimumOffset(all);
+  // Rows of the own cycles against every slot, then the reference rows against them.
+  const LinkingNumbers rows =
+    ComputeLinkingNumbers(Inner(mine), Outer(all), margin, context.Options());
+  std::vector<const PushedCycle*> refs(all.begin(), all.begin() + g2);
+  const LinkingNumbers cols =
+    ComputeLinkingNumbers(Inner(refs), Outer(mine), margin, context.Options());
+  result.MaximumRoundingError =
+    std::max({ result.MaximumRoundingError, rows.MaximumRoundingError, cols.MaximumRoundingError });
+  result.SegmentPairs += rows.SegmentPairs + cols.SegmentPairs;
+  if (!rows.Valid || !cols.Valid)
+  {
+    std::ostringstream text;
+    text << "linking numbers on component " << c << " are "
+         << std::max(rows.MaximumRoundingError, cols.MaximumRoundingError)
+         << " from an integer: the push-offs are too close to be summed reliably";
+    why = text.str();
+    return lk;
+  }
+  for (Id a = 0; a < m; ++a)
+  {
+    std::copy_n(&rows.Matrix[a * size], size, &lk[(g2 + a) * size]);
+    for (Id i = 0; i < g2; ++i)
     {
-      std::ostringstream why;
-      why << "linking numbers on component " << c << " are "
-          << std::max(rows.MaximumRoundingError, cols.MaximumRoundingError)
-          << " from an integer: the push-offs are too close to be summed reliably";
-      refuse(why.str());
-      return;
-    }
-    const Id m = static_cast<Id>(mine.size());
-    for (Id a = 0; a < m; ++a)
-    {
-      for (Id j = 0; j < size; ++j)
-      {
-        lk[(g2 + a) * size + j] = rows.Matrix[a * size + j];
-      }
-      for (Id i = 0; i < g2; ++i)
-      {
-        lk[i * size + g2 + a] = cols.Matrix[i * m + a];
-      }
+      lk[i * size + g2 + a] = cols.Matrix[i * m + a];
     }
   }
-  // Labels and matrix from the push-offs; the same by coordinates must agree.
-  const Id total = static_cast<Id>(cycles.size()), n = static_cast<Id>(labelled.size());
+  return lk;
+}
+
+/** Labels and linking matrix of the slotted cycles from lk (size x size); empty when the
+ * same by coordinates in the reference basis agrees, else why not. */
+std::string LabelBySlots(Id c, const std::vector<Cycle>& cycles, const ReferenceLinking& ref,
+  const CycleSlots& slots, const std::vector<int>& lk, LoopClassification& result)
+{
+  const Id g2 = static_cast<Id>(ref.Cycles.size()), size = g2 + static_cast<Id>(slots.Own.size());
+  const Id total = static_cast<Id>(cycles.size()), n = static_cast<Id>(slots.Labelled.size());
+  const std::vector<Id>& labelled = slots.Labelled;
+  const std::vector<Id>& slot = slots.Slot;
   std::vector<Vector> x(n);
   for (Id a = 0; a < n; ++a)
   {
@@ -629,12 +627,56 @@ void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cy
       result.LinkingMatrix[labelled[a] * total + labelled[b]] = geometric;
       if (geometric != ref.LinkingOf(x[a], x[b]) || result.Types[labelled[a]] != ref.TypeOf(x[a]))
       {
-        refuse("component " + std::to_string(c) + ": the linking numbers of cycle " +
+        return "component " + std::to_string(c) + ": the linking numbers of cycle " +
           std::to_string(labelled[a]) +
-          " by push-offs and by coordinates in the reference basis disagree");
-        return;
+          " by push-offs and by coordinates in the reference basis disagree";
       }
     }
+  }
+  return "";
+}
+
+/**
+ * Labels and linking matrix of cycles `which` of component c by their own push-offs, then
+ * the same by coordinates in the reference basis; a disagreement refuses the component.
+ */
+void ClassifyComponent(const LinkingContext& context, Id c, const std::vector<Cycle>& cycles,
+  const std::vector<Id>& which, const std::vector<Cycle>& reference, LoopClassification& result)
+{
+  const auto refuse = [&](const std::string& why)
+  {
+    result.ComponentProblems[c] = why;
+    for (Id k : which)
+    {
+      result.Types[k] = LoopType::Unclassified;
+      result.Problems[k] = why;
+    }
+  };
+  if (!context.Classifiable(c))
+  {
+    refuse(context.Problem(c));
+    return;
+  }
+  const NearbyTriangles nearby =
+    context.TrianglesNear(CyclesToIndex(context.Mesh(), c, cycles, which, reference));
+  const ReferenceLinking ref = ComputeReferenceLinking(context, c, reference, &nearby);
+  result.MaximumRoundingError = std::max(result.MaximumRoundingError, ref.MaximumRoundingError);
+  result.SegmentPairs += ref.SegmentPairs;
+  if (!ref.Valid)
+  {
+    refuse(ref.Problem);
+    return;
+  }
+  const CycleSlots slots = PushOffOwn(context, cycles, which, ref, nearby, result);
+  std::string why;
+  const std::vector<int> lk = SlotLinking(context, c, ref, slots.Own, result, why);
+  if (why.empty())
+  {
+    why = LabelBySlots(c, cycles, ref, slots, lk, result);
+  }
+  if (!why.empty())
+  {
+    refuse(why);
   }
 }
 

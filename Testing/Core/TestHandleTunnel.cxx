@@ -612,6 +612,55 @@ void TestCochainIndex(Checker& check)
       std::to_string(wrong) + " wrong)");
 }
 
+/**
+ * ClassifyLoops on a shuffled mesh of a triangle torus, a quad torus inside it and a bounded
+ * torus around both, with tree-cotree cycles (not the reference ones) and two reference
+ * cycles: on the closed tori every cycle labelled, by the same label as alone on its
+ * component, the reference cycles in their slots; on the bounded one refused; nothing for
+ * no cycles.
+ */
+void TestClassifyMixed(Checker& check)
+{
+  const SurfaceMesh m =
+    BuildSurfaceMesh(Shuffle(Concatenate({ Torus(24, 12, true), Torus(12, 8, false, 2.0, 0.5),
+                               DropFaces(Torus(16, 10, true, 6.0, 0.7), { 5 }) }),
+      9, false));
+  const LinkingContext ctx(m, LinkingOptions());
+  const std::vector<Cycle> reference = ReferenceBasis(m);
+  std::vector<Cycle> cycles;
+  for (Cycle& c : ComputeFundamentalCycles(m, {}, FundamentalCycleOptions()).Cycles)
+  {
+    if (!c.IsBoundaryLoop)
+    {
+      cycles.push_back(std::move(c));
+    }
+  }
+  cycles.push_back(reference[0]);
+  cycles.push_back(reference[1]);
+  const LoopClassification all = ClassifyLoops(ctx, cycles, reference);
+  int wrong = 0, refused = 0;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    const Id c = m.VertexComponent[cycles[k].Vertices[0]];
+    if (m.Components[c].BoundaryLoops > 0)
+    {
+      refused += all.Types[k] == LoopType::Unclassified && !all.Problems[k].empty();
+      continue;
+    }
+    const LoopClassification alone = ClassifyLoops(ctx, { cycles[k] }, reference);
+    wrong += all.Types[k] == LoopType::Unclassified || all.Types[k] != alone.Types[0] ||
+      all.LinkingMatrix[k * cycles.size() + k] != alone.LinkingMatrix[0];
+  }
+  check(m.Components.size() == 3 && refused > 0 && wrong == 0,
+    "mixed mesh: cycles on the closed tori labelled as alone, on the bounded one refused (" +
+      std::to_string(wrong) + " wrong)");
+  const LoopClassification none = ClassifyLoops(ctx, {}, reference);
+  check(none.Types.empty() && none.LinkingMatrix.empty() && none.ComponentProblems.size() == 3 &&
+      std::all_of(none.ComponentProblems.begin(), none.ComponentProblems.end(),
+        [](const std::string& p) { return p.empty(); }),
+    "ClassifyLoops of no cycles: nothing labelled, no component refused");
+}
+
 } // namespace
 
 int main()
@@ -624,6 +673,7 @@ int main()
   TestTorusInSphere(check);
   TestRefusals(check);
   TestCochainIndex(check);
+  TestClassifyMixed(check);
   TestBasis(check, TorusWithCurves(16, 10), "torus");
   TestBasis(check, PlateWithCurves(2), "genus-2 plate");
   TestBasis(check, PlateWithCurves(3, true, 4), "genus-3 plate");
