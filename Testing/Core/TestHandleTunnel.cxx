@@ -15,6 +15,7 @@
 #include "Surgery.h"
 #include "TestChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -535,6 +536,131 @@ void TestMug(Checker& check)
   check(handles == 1 && tunnels == 1, "mug: one handle loop and one tunnel loop");
 }
 
+/**
+ * The cochain index of ComputeReferenceLinking on a shuffled mesh of three components
+ * (a torus of triangles, one of quads inside it, a sphere around both): per reference cycle,
+ * the entries ForEachCochainEntry visits are its LeftPushOff cochain, visited by (cycle,
+ * value) on each edge; IntersectionsWith(c)[j] = SignedIntersection(r_j, c) for every
+ * reference and tree-cotree cycle c of the component.
+ */
+void TestCochainIndex(Checker& check)
+{
+  const SurfaceMesh m = BuildSurfaceMesh(Shuffle(
+    Concatenate({ Torus(60, 24, true), Torus(40, 16, false, 2.0, 0.5), UvSphere(4.0, 16, 20) }), 3,
+    false));
+  const LinkingContext ctx(m, LinkingOptions());
+  const std::vector<Cycle> reference = ReferenceBasis(m);
+  const CycleSet other = ComputeFundamentalCycles(m, {}, FundamentalCycleOptions());
+  int components = 0, wrong = 0;
+  for (Id c = 0; c < static_cast<Id>(m.Components.size()); ++c)
+  {
+    if (m.Components[c].Genus <= 0)
+    {
+      continue;
+    }
+    const ReferenceLinking ref = ComputeReferenceLinking(ctx, c, reference);
+    check(ref.Valid, "cochain test: component linked (" + ref.Problem + ")");
+    ++components;
+    std::vector<std::vector<std::pair<Id, int>>> seen(ref.Cycles.size());
+    for (Id e = 0; e < m.NumberOfEdges(); ++e)
+    {
+      std::pair<Id, int> last{ -1, 0 };
+      ref.ForEachCochainEntry(e,
+        [&](Id j, int value)
+        {
+          wrong += std::make_pair(j, value) < last;
+          last = { j, value };
+          seen[j].push_back({ e, value });
+        });
+    }
+    for (size_t j = 0; j < ref.Cycles.size(); ++j)
+    {
+      const PushOffCochain cochain = LeftPushOff(m, ref.Cycles[j]);
+      std::vector<std::pair<Id, int>> expected;
+      for (size_t k = 0; k < cochain.Edges.size(); ++k)
+      {
+        expected.push_back({ cochain.Edges[k], cochain.Values[k] });
+      }
+      std::sort(expected.begin(), expected.end());
+      std::sort(seen[j].begin(), seen[j].end());
+      wrong += expected != seen[j];
+    }
+    std::vector<const Cycle*> cycles;
+    for (const Cycle& cy : ref.Cycles)
+    {
+      cycles.push_back(&cy);
+    }
+    for (const Cycle& cy : other.Cycles)
+    {
+      if (!cy.IsBoundaryLoop && m.VertexComponent[cy.Vertices[0]] == c)
+      {
+        cycles.push_back(&cy);
+      }
+    }
+    for (const Cycle* cy : cycles)
+    {
+      const std::vector<std::int64_t> w = ref.IntersectionsWith(*cy);
+      for (size_t j = 0; j < ref.Cycles.size(); ++j)
+      {
+        wrong += w[j] != SignedIntersection(m, ref.Cycles[j], *cy);
+      }
+    }
+  }
+  check(components == 2 && wrong == 0,
+    "cochain index: each reference cycle's LeftPushOff, in (cycle, value) order per edge, and "
+    "IntersectionsWith = SignedIntersection (" +
+      std::to_string(wrong) + " wrong)");
+}
+
+/**
+ * ClassifyLoops on a shuffled mesh of a triangle torus, a quad torus inside it and a bounded
+ * torus around both, with tree-cotree cycles (not the reference ones) and two reference
+ * cycles: on the closed tori every cycle labelled, by the same label as alone on its
+ * component, the reference cycles in their slots; on the bounded one refused; nothing for
+ * no cycles.
+ */
+void TestClassifyMixed(Checker& check)
+{
+  const SurfaceMesh m =
+    BuildSurfaceMesh(Shuffle(Concatenate({ Torus(24, 12, true), Torus(12, 8, false, 2.0, 0.5),
+                               DropFaces(Torus(16, 10, true, 6.0, 0.7), { 5 }) }),
+      9, false));
+  const LinkingContext ctx(m, LinkingOptions());
+  const std::vector<Cycle> reference = ReferenceBasis(m);
+  std::vector<Cycle> cycles;
+  for (Cycle& c : ComputeFundamentalCycles(m, {}, FundamentalCycleOptions()).Cycles)
+  {
+    if (!c.IsBoundaryLoop)
+    {
+      cycles.push_back(std::move(c));
+    }
+  }
+  cycles.push_back(reference[0]);
+  cycles.push_back(reference[1]);
+  const LoopClassification all = ClassifyLoops(ctx, cycles, reference);
+  int wrong = 0, refused = 0;
+  for (size_t k = 0; k < cycles.size(); ++k)
+  {
+    const Id c = m.VertexComponent[cycles[k].Vertices[0]];
+    if (m.Components[c].BoundaryLoops > 0)
+    {
+      refused += all.Types[k] == LoopType::Unclassified && !all.Problems[k].empty();
+      continue;
+    }
+    const LoopClassification alone = ClassifyLoops(ctx, { cycles[k] }, reference);
+    wrong += all.Types[k] == LoopType::Unclassified || all.Types[k] != alone.Types[0] ||
+      all.LinkingMatrix[k * cycles.size() + k] != alone.LinkingMatrix[0];
+  }
+  check(m.Components.size() == 3 && refused > 0 && wrong == 0,
+    "mixed mesh: cycles on the closed tori labelled as alone, on the bounded one refused (" +
+      std::to_string(wrong) + " wrong)");
+  const LoopClassification none = ClassifyLoops(ctx, {}, reference);
+  check(none.Types.empty() && none.LinkingMatrix.empty() && none.ComponentProblems.size() == 3 &&
+      std::all_of(none.ComponentProblems.begin(), none.ComponentProblems.end(),
+        [](const std::string& p) { return p.empty(); }),
+    "ClassifyLoops of no cycles: nothing labelled, no component refused");
+}
+
 } // namespace
 
 int main()
@@ -546,6 +672,8 @@ int main()
   TestTrefoil(check);
   TestTorusInSphere(check);
   TestRefusals(check);
+  TestCochainIndex(check);
+  TestClassifyMixed(check);
   TestBasis(check, TorusWithCurves(16, 10), "torus");
   TestBasis(check, PlateWithCurves(2), "genus-2 plate");
   TestBasis(check, PlateWithCurves(3, true, 4), "genus-3 plate");
