@@ -47,6 +47,30 @@ inline double ProcessCpuMs()
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+/** Best wall ms of `repeat` runs of f, with the CPU ms (all threads) of that run. */
+struct Timing
+{
+  double Wall = 1e300, Cpu = 0.0;
+};
+inline Timing Best(int repeat, const std::function<void()>& f)
+{
+  Timing t;
+  for (int r = 0; r < repeat; ++r)
+  {
+    const double c0 = ProcessCpuMs();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (wall < t.Wall)
+    {
+      t.Wall = wall;
+      t.Cpu = ProcessCpuMs() - c0;
+    }
+  }
+  return t;
+}
+
 /** vtkSMPTools::For as a core ParallelFor (ParallelFor.h). */
 inline void SMPFor(Id n, const std::function<void(Id, Id)>& body)
 {

@@ -15,7 +15,6 @@
 #include "Embedding.h"
 #include "GeneratedMeshes.h"
 
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -25,31 +24,8 @@ using namespace curvaturecycles;
 namespace
 {
 
-struct Timing
-{
-  double Wall = 1e300, Cpu = 0.0;
-};
-
-/** Best wall time of `repeat` runs of f, with the CPU time of that run. */
-template<typename F>
-Timing Best(int repeat, F&& f)
-{
-  Timing t;
-  for (int r = 0; r < repeat; ++r)
-  {
-    const double c0 = bench::ProcessCpuMs();
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    const double wall =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (wall < t.Wall)
-    {
-      t.Wall = wall;
-      t.Cpu = bench::ProcessCpuMs() - c0;
-    }
-  }
-  return t;
-}
+using bench::Best;
+using bench::Timing;
 
 PolygonSoup MeshByName(const std::string& name)
 {

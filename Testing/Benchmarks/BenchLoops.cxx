@@ -65,7 +65,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -78,29 +77,8 @@ using namespace curvaturecycles;
 namespace
 {
 
-/** Best wall ms (and the CPU ms of that run) of `repeat` runs of f. */
-struct Timing
-{
-  double Wall = 1e300, Cpu = 0.0;
-};
-Timing Best(int repeat, const std::function<void()>& f)
-{
-  Timing t;
-  for (int r = 0; r < repeat; ++r)
-  {
-    const double c0 = bench::ProcessCpuMs();
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    const double wall =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (wall < t.Wall)
-    {
-      t.Wall = wall;
-      t.Cpu = bench::ProcessCpuMs() - c0;
-    }
-  }
-  return t;
-}
+using bench::Best;
+using bench::Timing;
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const PolygonSoup& soup)
 {
