@@ -459,7 +459,9 @@ double SegmentSegmentDistance(const Vec3& p1, const Vec3& q1, const Vec3& p2, co
 }
 
 /** The vertices two triangles share by id (ids < 0 are never shared): A[i], B[i] for
- * i < Count, in the order of a's corners. */
+ * i < Count, in the order of a's corners. Triangles with repeated ids (never from a mesh:
+ * BuildSurfaceMesh drops such faces) can match more than three times; Count stops at 3,
+ * which reads as the same triangle twice (they meet). */
 struct SharedIds
 {
   int Count = 0, A[3] = { -1, -1, -1 }, B[3] = { -1, -1, -1 };
@@ -467,7 +469,7 @@ struct SharedIds
   {
     for (int i = 0; i < 3; ++i)
     {
-      for (int j = 0; j < 3; ++j)
+      for (int j = 0; j < 3 && this->Count < 3; ++j)
       {
         if (aIds[i] >= 0 && aIds[i] == bIds[j])
         {

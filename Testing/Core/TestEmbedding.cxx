@@ -294,6 +294,17 @@ void ComparePairs(std::mt19937& rng, const Pool& pool, Tally& tally)
   }
 }
 
+/** Triangles that both repeat an id (a mesh never gives them) match more than three times:
+ * no write past the three shared slots (ASan), and they read as meeting. */
+void TestRepeatedIds(Checker& check)
+{
+  const std::array<Vec3, 3> a{ Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0) };
+  const std::array<Id, 3> ids{ 7, 7, 7 };
+  check(TrianglesMeetImproperly(a, ids, a, ids) &&
+      TrianglesMeetImproperly(a, { 7, 7, 8 }, a, { 7, 7, 8 }),
+    "triangles repeating ids: nine matches, counted as the same triangle twice");
+}
+
 void TestPredicatesAgainstReference(Checker& check)
 {
   std::mt19937 rng(13);
@@ -472,6 +483,7 @@ int main()
 {
   Checker check;
   TestPredicatesAgainstReference(check);
+  TestRepeatedIds(check);
   TestSearchAgainstBruteForce(check);
   return check.Result("TestEmbedding");
 }
