@@ -14,7 +14,10 @@
  *
  * Predicates are evaluated in double precision with a relative tolerance: a configuration
  * within the tolerance of touching counts as touching, so every decision errs towards
- * "intersecting" (a refusal), never towards a wrong classification.
+ * "intersecting" (a refusal), never towards a wrong classification. A "meets" of two
+ * triangles is then checked against distances: when the edges through which they could meet
+ * are further apart than 1e-6 of the pair's extent, they do not (nearly coplanar flat faces
+ * of CAD meshes read as touching otherwise).
  */
 #ifndef curvaturecycles_Embedding_h
 #define curvaturecycles_Embedding_h
