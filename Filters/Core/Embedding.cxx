@@ -507,8 +507,9 @@ bool SharedEdgeTrianglesMeet(
  * these tests, so no tolerant contact is possible. Computed on the points moved to their box
  * corner and scaled to unit extent; any NaN reads as "not apart". Not used for a sliver
  * (twice its area under 1e-6 of its longest edge squared: its plane says little), nor beyond
- * coordinates of 1e60 or extents below 1e-60, where the orientation tests' products over- or
- * underflow: there the tolerant answer stands.
+ * coordinates of 1e60 or extents below 1e-60, where the tolerant answer stands. (The
+ * orientation tests' products already overflow from coordinates of about 1e51 and read
+ * "touching"; between that and 1e60 this check is what tells such pieces apart.)
  */
 bool ClearlyApart(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -518,7 +519,7 @@ bool ClearlyApart(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, co
   const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
   if (!(extent > 1e-60) || !(magnitude < 1e60))
   {
-    return false; // there the orientation tests' products leave the range of double anyway
+    return false; // out of the range this check is written for: keep the tolerant answer
   }
   const double margin = 1e-6 + 1e-10 * (magnitude / extent); // in units of the extent
   const auto unit = [&](const Vec3& x) -> Vec3 { return (x - lo) / extent; };
